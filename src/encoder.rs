@@ -1,0 +1,288 @@
+//! The GOSELO encoder (paper III.A, Fig. 4): obstacle map + visit-count map + agent + goal →
+//! a `[6, S, S]` tensor, channel-planar.
+//!
+//! 1. `θ` is the direction from the agent P to the goal G; the maps are turned and moved so
+//!    that G lies straight above P and the midpoint M of PG is the image centre.
+//! 2. `L = floor(|PG|)` in cells (the released code's `int(distance)`).
+//! 3. Three squares centred at M, of side `L + 4`, `4L` and `8L`, are resized to `S x S` by area
+//!    averaging. Channels: obstacles at the three sides, then visits at the three sides.
+//!
+//! Area averaging: output pixel `(i, j)` of a crop of side `C` covers a square of side
+//! `s = C / S` map cells around its sample point. Its value is the exact mean of the map over
+//! the square of side `s` centred on that point and aligned with the map axes (the map is
+//! piecewise constant, so the integral is exact, read from a [`BoxSum`] in O(1)); for `θ` a
+//! multiple of 90° this is exactly the rotated pixel's footprint, otherwise the footprint with
+//! the same centre and area turned back to the map axes. One encoding reads O(6·S²) table
+//! entries whatever `L` and the map size are; changing a cell costs O(T² + W + H + WH/T²).
+//!
+//! Cells outside the map read as 0 (free, unvisited), as in the released code.
+//!
+//! Edge cases the released code leaves open:
+//! * P == G: `L = 0` and the "up" direction is the agent's heading;
+//! * crops never shrink below `L + 4 = 4`, `4·max(L, 1)` and `8·max(L, 1)` cells, so P next
+//!   to G (`L = 1`) gives sides 5, 4 and 8.
+
+use crate::grid::{Cell, Dir, Grid};
+use crate::sat::BoxSum;
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+/// Channels of a GOSELO map.
+pub const CHANNELS: usize = 6;
+
+/// Default input side (pixels).
+pub const DEFAULT_SIZE: usize = 32;
+
+/// The largest input side the encoder accepts.
+pub const MAX_SIZE: usize = 256;
+
+/// The visit value of a visited cell is `max(1, count / 2)` as in the released code, capped at
+/// this value so that the network sees bounded inputs.
+pub const VISIT_CAP: f32 = 4.0;
+
+/// Visit values are stored in half units: `count` visits → `clamp(count, 2, 8)` half units.
+pub fn visit_units(count: u32) -> u8 {
+    if count == 0 {
+        0
+    } else {
+        count.clamp(2, (2.0 * VISIT_CAP) as u32) as u8
+    }
+}
+
+/// The goal-aligned frame of one encoding: where P, G and M are and how the image axes lie on
+/// the map.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Frame {
+    pub agent: Cell,
+    pub goal: Cell,
+    /// Midpoint of PG (map coordinates, cell centres at +0.5).
+    pub centre: [f64; 2],
+    /// `floor(|PG|)`.
+    pub l: u32,
+    /// Image-space angle of G - P in degrees (the heading's angle when P == G).
+    pub theta_deg: f64,
+    /// Unit vector of the image's +x (right) axis on the map.
+    pub right: [f64; 2],
+    /// Unit vector of the image's +y (down) axis on the map: from G towards P.
+    pub down: [f64; 2],
+    /// Crop sides in map cells: `L + 4`, `4·max(L, 1)`, `8·max(L, 1)`.
+    pub sides: [f64; 3],
+}
+
+impl Frame {
+    /// The frame for agent `agent`, goal `goal`; `heading` sets "up" only when P == G.
+    pub fn new(agent: Cell, goal: Cell, heading: Dir) -> Frame {
+        let p = agent.centre();
+        let g = goal.centre();
+        let d = g - p;
+        let dx = goal.x as i64 - agent.x as i64;
+        let dy = goal.y as i64 - agent.y as i64;
+        let l = ((dx * dx + dy * dy) as u64).isqrt() as u32;
+        let (u, theta_deg) = if dx == 0 && dy == 0 {
+            let (hx, hy) = heading.offset();
+            (
+                DVec2::new(hx as f64, hy as f64).normalize(),
+                heading.degrees(),
+            )
+        } else {
+            (d.normalize(), (dy as f64).atan2(dx as f64).to_degrees())
+        };
+        let down = -u;
+        let right = DVec2::new(-u.y, u.x);
+        let lm = l.max(1) as f64;
+        Frame {
+            agent,
+            goal,
+            centre: ((p + g) * 0.5).to_array(),
+            l,
+            theta_deg,
+            right: right.to_array(),
+            down: down.to_array(),
+            sides: [l as f64 + 4.0, 4.0 * lm, 8.0 * lm],
+        }
+    }
+
+    /// The map point under continuous pixel coordinates `(px, py)` of crop `crop` at input
+    /// side `size` (pixel centres at +0.5).
+    pub fn to_map(&self, crop: usize, size: usize, px: f64, py: f64) -> DVec2 {
+        let s = self.sides[crop] / size as f64;
+        let half = size as f64 / 2.0;
+        DVec2::from(self.centre)
+            + DVec2::from(self.right) * ((px - half) * s)
+            + DVec2::from(self.down) * ((py - half) * s)
+    }
+
+    /// Continuous pixel coordinates of a map point in crop `crop` at input side `size`.
+    pub fn to_pixel(&self, crop: usize, size: usize, p: DVec2) -> DVec2 {
+        let s = self.sides[crop] / size as f64;
+        let half = size as f64 / 2.0;
+        let v = p - DVec2::from(self.centre);
+        DVec2::new(
+            v.dot(DVec2::from(self.right)) / s + half,
+            v.dot(DVec2::from(self.down)) / s + half,
+        )
+    }
+
+    /// The world move for network class `k` (classes use the direction table in the goal
+    /// frame; class 6, "up", is straight towards the goal):
+    /// `round((45k + θ + 90) / 45) mod 8`.
+    pub fn world_dir(&self, class: usize) -> Dir {
+        Dir::from_degrees(45.0 * class as f64 + self.theta_deg + 90.0)
+    }
+
+    /// The network class whose world move is nearest to `d` (the inverse of
+    /// [`Frame::world_dir`] up to rounding).
+    pub fn class_of(&self, d: Dir) -> usize {
+        let k = ((d.degrees() - self.theta_deg - 90.0) / 45.0).round() as i64;
+        k.rem_euclid(8) as usize
+    }
+}
+
+/// One GOSELO map: `CHANNELS x size x size` values, channel-planar, and its frame.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Encoding {
+    pub size: usize,
+    pub frame: Frame,
+    pub data: Vec<f32>,
+}
+
+impl Encoding {
+    /// Value of channel `c` at row `i`, column `j`.
+    pub fn at(&self, c: usize, i: usize, j: usize) -> f32 {
+        self.data[(c * self.size + i) * self.size + j]
+    }
+}
+
+/// Keeps the box-sum tables of the obstacle and visit maps and produces encodings.
+#[derive(Clone, Debug)]
+pub struct Encoder {
+    size: usize,
+    obstacles: BoxSum,
+    visits: BoxSum,
+}
+
+/// The input side is not allowed.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("the encoding side must be between 4 and {MAX_SIZE}, got {0}")]
+pub struct SizeError(pub usize);
+
+impl Encoder {
+    /// An encoder of side `size` for `grid` with visit counts `visits` (row-major, one per cell).
+    pub fn new(grid: &Grid, visits: &[u32], size: usize) -> Result<Encoder, SizeError> {
+        if !(4..=MAX_SIZE).contains(&size) {
+            return Err(SizeError(size));
+        }
+        assert_eq!(visits.len(), grid.len(), "one visit count per cell");
+        let (w, h) = (grid.width() as usize, grid.height() as usize);
+        let obstacles = BoxSum::new(w, h, grid.cells().iter().map(|&b| b as u8).collect());
+        let visits = BoxSum::new(w, h, visits.iter().map(|&v| visit_units(v)).collect());
+        Ok(Encoder {
+            size,
+            obstacles,
+            visits,
+        })
+    }
+
+    pub fn size(&self) -> usize {
+        self.size
+    }
+
+    /// Tells the encoder that a cell changed.
+    pub fn set_blocked(&mut self, c: Cell, blocked: bool) {
+        self.obstacles
+            .set(c.x as usize, c.y as usize, blocked as u8);
+    }
+
+    /// Tells the encoder a cell's visit count.
+    pub fn set_visits(&mut self, c: Cell, count: u32) {
+        self.visits
+            .set(c.x as usize, c.y as usize, visit_units(count));
+    }
+
+    /// Encodes the state `agent`, `goal`, `heading`.
+    pub fn encode(&self, agent: Cell, goal: Cell, heading: Dir) -> Encoding {
+        let frame = Frame::new(agent, goal, heading);
+        let mut data = vec![0.0; CHANNELS * self.size * self.size];
+        self.encode_into(&frame, &mut data);
+        Encoding {
+            size: self.size,
+            frame,
+            data,
+        }
+    }
+
+    /// Writes the encoding for `frame` into `out` (`CHANNELS * size * size` values).
+    pub fn encode_into(&self, frame: &Frame, out: &mut [f32]) {
+        let n = self.size;
+        assert_eq!(out.len(), CHANNELS * n * n);
+        let right = DVec2::from(frame.right);
+        let down = DVec2::from(frame.down);
+        for crop in 0..3 {
+            let s = frame.sides[crop] / n as f64;
+            let half = s / 2.0;
+            let inv_area = 1.0 / (s * s);
+            let origin = frame.to_map(crop, n, 0.5, 0.5);
+            let (obst, rest) = out[crop * n * n..].split_at_mut(n * n);
+            let vis = &mut rest[(2 * n * n)..(3 * n * n)];
+            for i in 0..n {
+                let row = origin + down * (i as f64 * s);
+                for j in 0..n {
+                    let p = row + right * (j as f64 * s);
+                    let (x0, y0, x1, y1) = (p.x - half, p.y - half, p.x + half, p.y + half);
+                    let o = self.obstacles.box_integral(x0, y0, x1, y1) * inv_area;
+                    let v = self.visits.box_integral(x0, y0, x1, y1) * inv_area * 0.5;
+                    obst[i * n + j] = o as f32;
+                    vis[i * n + j] = v as f32;
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn classes_map_to_world_moves() {
+        // Goal straight east of the agent: "up" (class 6) is east.
+        let f = Frame::new(Cell::new(2, 5), Cell::new(9, 5), Dir::N);
+        assert_eq!(f.world_dir(6), Dir::E);
+        assert_eq!(f.world_dir(0), Dir::S, "goal-frame east is world south");
+        for d in Dir::ALL {
+            assert_eq!(f.world_dir(f.class_of(d)), d);
+        }
+        // Goal straight north: the frame is the identity.
+        let f = Frame::new(Cell::new(5, 9), Cell::new(5, 2), Dir::E);
+        for k in 0..8 {
+            assert_eq!(f.world_dir(k), Dir::from_index(k));
+        }
+    }
+
+    #[test]
+    fn same_cell_uses_the_heading() {
+        let f = Frame::new(Cell::new(3, 3), Cell::new(3, 3), Dir::W);
+        assert_eq!(f.l, 0);
+        assert_eq!(f.world_dir(6), Dir::W);
+        assert_eq!(f.sides, [4.0, 4.0, 8.0]);
+        let f = Frame::new(Cell::new(3, 3), Cell::new(4, 4), Dir::W);
+        assert_eq!(f.l, 1);
+        assert_eq!(f.sides, [5.0, 4.0, 8.0]);
+        assert_eq!(f.world_dir(6), Dir::SE);
+    }
+
+    #[test]
+    fn visit_units_are_bounded() {
+        assert_eq!(visit_units(0), 0);
+        assert_eq!(visit_units(1), 2);
+        assert_eq!(visit_units(5), 5);
+        assert_eq!(visit_units(u32::MAX), 8);
+    }
+
+    #[test]
+    fn bad_sizes_are_errors() {
+        let g = Grid::new(4, 4).unwrap();
+        assert!(Encoder::new(&g, &[0; 16], 3).is_err());
+        assert!(Encoder::new(&g, &[0; 16], MAX_SIZE + 1).is_err());
+    }
+}

@@ -1,0 +1,284 @@
+//! Seeded map generators: VIN-style worlds, rooms, mazes and random noise.
+//!
+//! Every generator is a pure function of its size and seed: the same arguments give the same
+//! grid natively and in WebAssembly (ChaCha8 is portable).
+
+use crate::grid::{Cell, Grid, GridError};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+/// The kinds of generated maps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MapKind {
+    /// A full border and random rectangles, as in the VIN paper's grid worlds.
+    Vin,
+    /// A grid of rooms joined by doors.
+    Rooms,
+    /// A perfect maze (one path between any two corridor cells) with corridors of a few cells.
+    Maze,
+    /// Independent random obstacle cells inside a border.
+    Noise,
+}
+
+impl MapKind {
+    pub const ALL: [MapKind; 4] = [MapKind::Vin, MapKind::Rooms, MapKind::Maze, MapKind::Noise];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            MapKind::Vin => "vin",
+            MapKind::Rooms => "rooms",
+            MapKind::Maze => "maze",
+            MapKind::Noise => "noise",
+        }
+    }
+}
+
+impl std::str::FromStr for MapKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        MapKind::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| format!("unknown map kind '{s}' (expected vin, rooms, maze or noise)"))
+    }
+}
+
+/// A deterministic random number generator from a seed.
+pub fn rng(seed: u64) -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(seed)
+}
+
+/// Generates a `width` x `height` map of the given kind.
+pub fn generate(kind: MapKind, width: u32, height: u32, seed: u64) -> Result<Grid, GridError> {
+    let mut r = rng(seed);
+    match kind {
+        MapKind::Vin => vin_world(width, height, &mut r),
+        MapKind::Rooms => rooms(width, height, &mut r),
+        MapKind::Maze => maze(width, height, &mut r),
+        MapKind::Noise => noise(width, height, 0.2, &mut r),
+    }
+}
+
+fn bordered(width: u32, height: u32) -> Result<Grid, GridError> {
+    let mut g = Grid::new(width, height)?;
+    for x in 0..width {
+        g.set_blocked(Cell::new(x, 0), true);
+        g.set_blocked(Cell::new(x, height - 1), true);
+    }
+    for y in 0..height {
+        g.set_blocked(Cell::new(0, y), true);
+        g.set_blocked(Cell::new(width - 1, y), true);
+    }
+    Ok(g)
+}
+
+fn fill_rect(g: &mut Grid, x0: u32, y0: u32, w: u32, h: u32, blocked: bool) {
+    for y in y0..(y0 + h).min(g.height()) {
+        for x in x0..(x0 + w).min(g.width()) {
+            g.set_blocked(Cell::new(x, y), blocked);
+        }
+    }
+}
+
+/// VIN's obstacle budget for a world of side `n`: (max rectangle count, max extra side).
+/// 8: (30, 0), 16: (40, 1), 28: (50, 2) as in the VIN code; larger worlds scale the count
+/// with the area and the size with the side, keeping the density near 20 %.
+pub fn vin_obstacle_budget(n: u32) -> (u32, u32) {
+    match n {
+        0..=8 => (30, 0),
+        9..=16 => (40, 1),
+        17..=28 => (50, 2),
+        _ => {
+            let s = n as f64 / 28.0;
+            ((50.0 * s * s).round() as u32, (2.0 * s).round() as u32)
+        }
+    }
+}
+
+fn vin_world(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError> {
+    let mut g = bordered(width, height)?;
+    if width < 3 || height < 3 {
+        return Ok(g);
+    }
+    let (max_count, max_extra) = vin_obstacle_budget(width.max(height));
+    let count = r.random_range(1..=max_count.max(1));
+    for _ in 0..count {
+        let w = 1 + r.random_range(0..=max_extra);
+        let h = 1 + r.random_range(0..=max_extra);
+        let x = r.random_range(1..width - 1);
+        let y = r.random_range(1..height - 1);
+        fill_rect(
+            &mut g,
+            x,
+            y,
+            w.min(width - 1 - x),
+            h.min(height - 1 - y),
+            true,
+        );
+    }
+    Ok(g)
+}
+
+fn noise(width: u32, height: u32, density: f64, r: &mut ChaCha8Rng) -> Result<Grid, GridError> {
+    let mut g = bordered(width, height)?;
+    for y in 1..height.saturating_sub(1) {
+        for x in 1..width.saturating_sub(1) {
+            if r.random_bool(density) {
+                g.set_blocked(Cell::new(x, y), true);
+            }
+        }
+    }
+    Ok(g)
+}
+
+fn rooms(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError> {
+    let mut g = bordered(width, height)?;
+    if width < 5 || height < 5 {
+        return Ok(g);
+    }
+    let room = (width.min(height) / 4).clamp(4, 24);
+    // Walls every `room` cells; a random door in every wall segment between two rooms.
+    let xs: Vec<u32> = (1..)
+        .map(|i| i * room)
+        .take_while(|&x| x < width - 2)
+        .collect();
+    let ys: Vec<u32> = (1..)
+        .map(|i| i * room)
+        .take_while(|&y| y < height - 2)
+        .collect();
+    for &x in &xs {
+        fill_rect(&mut g, x, 0, 1, height, true);
+    }
+    for &y in &ys {
+        fill_rect(&mut g, 0, y, width, 1, true);
+    }
+    let mut bounds_x = vec![0];
+    bounds_x.extend(&xs);
+    bounds_x.push(width - 1);
+    let mut bounds_y = vec![0];
+    bounds_y.extend(&ys);
+    bounds_y.push(height - 1);
+    let door = |r: &mut ChaCha8Rng, lo: u32, hi: u32| -> (u32, u32) {
+        // A door of 1..=3 cells inside (lo, hi).
+        let span = hi - lo - 1;
+        let w = r.random_range(1..=3u32).min(span.max(1));
+        let start = lo + 1 + r.random_range(0..=span.saturating_sub(w));
+        (start, w)
+    };
+    for wy in bounds_y.windows(2) {
+        for &x in &xs {
+            let (y0, h) = door(r, wy[0], wy[1]);
+            fill_rect(&mut g, x, y0, 1, h, false);
+        }
+    }
+    for wx in bounds_x.windows(2) {
+        for &y in &ys {
+            let (x0, w) = door(r, wx[0], wx[1]);
+            fill_rect(&mut g, x0, y, w, 1, false);
+        }
+    }
+    // A little clutter inside the rooms.
+    let clutter = (width as u64 * height as u64 / 200) as u32;
+    for _ in 0..clutter {
+        let x = r.random_range(1..width - 1);
+        let y = r.random_range(1..height - 1);
+        if !xs.iter().any(|&w| w.abs_diff(x) <= 1) && !ys.iter().any(|&w| w.abs_diff(y) <= 1) {
+            g.set_blocked(Cell::new(x, y), true);
+        }
+    }
+    Ok(g)
+}
+
+fn maze(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError> {
+    let mut g = Grid::from_cells(width, height, vec![true; width as usize * height as usize])?;
+    // Corridors `c` cells wide separated by walls one cell thick.
+    let c = (width.min(height) / 16).clamp(1, 4);
+    let pitch = c + 1;
+    let cols = (width.saturating_sub(1)) / pitch;
+    let rows = (height.saturating_sub(1)) / pitch;
+    if cols == 0 || rows == 0 {
+        fill_rect(&mut g, 0, 0, width, height, false);
+        return Ok(g);
+    }
+    let open =
+        |g: &mut Grid, i: u32, j: u32| fill_rect(g, 1 + i * pitch, 1 + j * pitch, c, c, false);
+    let mut seen = vec![false; (cols * rows) as usize];
+    let mut stack = vec![(0u32, 0u32)];
+    seen[0] = true;
+    open(&mut g, 0, 0);
+    while let Some(&(i, j)) = stack.last() {
+        let mut next = Vec::with_capacity(4);
+        if i > 0 && !seen[(j * cols + i - 1) as usize] {
+            next.push((i - 1, j));
+        }
+        if i + 1 < cols && !seen[(j * cols + i + 1) as usize] {
+            next.push((i + 1, j));
+        }
+        if j > 0 && !seen[((j - 1) * cols + i) as usize] {
+            next.push((i, j - 1));
+        }
+        if j + 1 < rows && !seen[((j + 1) * cols + i) as usize] {
+            next.push((i, j + 1));
+        }
+        if next.is_empty() {
+            stack.pop();
+            continue;
+        }
+        let (ni, nj) = next[r.random_range(0..next.len())];
+        seen[(nj * cols + ni) as usize] = true;
+        open(&mut g, ni, nj);
+        // Knock down the wall between the two cells.
+        let (x0, y0) = (1 + i.min(ni) * pitch, 1 + j.min(nj) * pitch);
+        if ni != i {
+            fill_rect(&mut g, x0 + c, y0, 1, c, false);
+        } else {
+            fill_rect(&mut g, x0, y0 + c, c, 1, false);
+        }
+        stack.push((ni, nj));
+    }
+    Ok(g)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn density(g: &Grid) -> f64 {
+        g.cells().iter().filter(|&&b| b).count() as f64 / g.len() as f64
+    }
+
+    #[test]
+    fn generators_are_deterministic_and_different_per_seed() {
+        for kind in MapKind::ALL {
+            let a = generate(kind, 40, 30, 7).unwrap();
+            let b = generate(kind, 40, 30, 7).unwrap();
+            let c = generate(kind, 40, 30, 8).unwrap();
+            assert_eq!(a, b, "{kind:?}");
+            assert_ne!(a, c, "{kind:?}");
+            let d = density(&a);
+            assert!(d > 0.05 && d < 0.8, "{kind:?} density {d}");
+        }
+    }
+
+    #[test]
+    fn vin_worlds_have_a_border() {
+        let g = generate(MapKind::Vin, 16, 16, 1).unwrap();
+        for i in 0..16 {
+            assert!(g.is_blocked(Cell::new(i, 0)) && g.is_blocked(Cell::new(0, i)));
+            assert!(g.is_blocked(Cell::new(i, 15)) && g.is_blocked(Cell::new(15, i)));
+        }
+    }
+
+    #[test]
+    fn tiny_and_odd_sizes_work() {
+        for kind in MapKind::ALL {
+            for (w, h) in [(1, 1), (2, 3), (5, 5), (9, 4)] {
+                let g = generate(kind, w, h, 3).unwrap();
+                assert_eq!((g.width(), g.height()), (w, h));
+            }
+        }
+        assert!(generate(MapKind::Vin, 0, 4, 1).is_err());
+    }
+}

@@ -1,0 +1,27 @@
+//! GOSELO: goal-directed obstacle and self-location maps for robot navigation with a reactive
+//! network (Kanezaki et al., RA-L 2018), as a Rust library that runs natively and in
+//! WebAssembly.
+//!
+//! Data flow (see ARCHITECTURE.md): [`grid`] / [`formats`] / [`generate`] make a map;
+//! [`encoder`] turns map + visits + agent + goal into the 6-channel GOSELO tensor; a
+//! [`policy::Policy`] scores the eight moves; the [`navigator::Navigator`] records visits,
+//! decides, avoids and moves; `wasm` exposes it to the page.
+
+pub mod builtin;
+pub mod encoder;
+pub mod formats;
+pub mod generate;
+pub mod grid;
+pub mod navigator;
+pub mod planner;
+pub mod policy;
+pub mod sat;
+pub mod scenarios;
+
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
+
+pub use encoder::{Encoder, Encoding, Frame};
+pub use grid::{Cell, CornerRule, Dir, Grid};
+pub use navigator::{Navigator, Status, StepReport};
+pub use policy::{ExpertPolicy, GreedyPolicy, Observation, Policy, PolicyKind};

@@ -1,0 +1,610 @@
+//! The navigator: the map, visit counts, agent, heading, goal and a policy; one [`step`] =
+//! record the visit, decide, forced avoidance, move.
+//!
+//! Edits (cells, goal, robot) between steps take effect on the next step. The navigator never
+//! panics and always acts when a legal move exists; when the goal cannot be reached it says
+//! why in [`Status`].
+//!
+//! [`step`]: Navigator::step
+
+use crate::encoder::{Encoder, Encoding, SizeError};
+use crate::grid::{Cell, CornerRule, Dir, Grid};
+use crate::planner;
+use crate::policy::{Observation, Policy};
+use serde::{Deserialize, Serialize};
+
+/// Where the navigator stands after a step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Status {
+    /// On its way; the goal is reachable.
+    Moving,
+    /// On the goal cell.
+    Arrived,
+    /// No path from the robot to the goal on the current map; it still moves.
+    NoPath,
+    /// Every neighbouring move is blocked; it cannot move at all.
+    Boxed,
+}
+
+impl Status {
+    /// A sentence for the user.
+    pub fn message(self) -> &'static str {
+        match self {
+            Status::Moving => "driving to the goal",
+            Status::Arrived => "goal reached",
+            Status::NoPath => "no path to the goal: it is walled off, the robot keeps exploring",
+            Status::Boxed => "boxed in: every neighbouring cell is blocked",
+        }
+    }
+}
+
+/// What one step did.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StepReport {
+    pub status: Status,
+    /// The move taken, if any.
+    pub dir: Option<Dir>,
+    /// Whether forced avoidance replaced the policy's choice.
+    pub avoided: bool,
+    /// The robot's cell after the step.
+    pub at: Cell,
+}
+
+/// Why an edit was refused.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum EditError {
+    #[error("cell ({x}, {y}) is outside the {width}x{height} map")]
+    Outside {
+        x: i64,
+        y: i64,
+        width: u32,
+        height: u32,
+    },
+    #[error("cell ({0}, {1}) is an obstacle")]
+    Blocked(u32, u32),
+}
+
+/// Relative turns tried by forced avoidance, in steps of 45 degrees.
+pub const AVOIDANCE_ORDER: [i32; 7] = [1, -1, 2, -2, 3, -3, 4];
+
+/// The robot and its world.
+pub struct Navigator {
+    grid: Grid,
+    visits: Vec<u32>,
+    encoder: Encoder,
+    agent: Cell,
+    goal: Cell,
+    heading: Dir,
+    rule: CornerRule,
+    policy: Box<dyn Policy>,
+    path: Vec<Cell>,
+    path_length: f64,
+    steps: u64,
+    map_version: u64,
+    last_scores: [f32; 8],
+    last_encoding: Option<Encoding>,
+    keep_encoding: bool,
+    status: Status,
+    /// `(map_version, goal, rule, cells connected to the goal)`.
+    reach: Option<(u64, Cell, CornerRule, Vec<bool>)>,
+}
+
+impl Navigator {
+    /// A navigator on `grid` from `start` to `goal` (both must be free) with input side
+    /// `encoding_size`.
+    pub fn new(
+        grid: Grid,
+        start: Cell,
+        goal: Cell,
+        rule: CornerRule,
+        policy: Box<dyn Policy>,
+        encoding_size: usize,
+    ) -> Result<Navigator, NavigatorError> {
+        check_free(&grid, start)?;
+        check_free(&grid, goal)?;
+        let visits = vec![0; grid.len()];
+        let encoder = Encoder::new(&grid, &visits, encoding_size)?;
+        let mut nav = Navigator {
+            grid,
+            visits,
+            encoder,
+            agent: start,
+            goal,
+            heading: Dir::E,
+            rule,
+            policy,
+            path: vec![start],
+            path_length: 0.0,
+            steps: 0,
+            map_version: 0,
+            last_scores: [0.0; 8],
+            last_encoding: None,
+            keep_encoding: false,
+            status: Status::Moving,
+            reach: None,
+        };
+        nav.heading = nav.initial_heading();
+        nav.status = nav.current_status();
+        Ok(nav)
+    }
+
+    fn initial_heading(&self) -> Dir {
+        if self.agent == self.goal {
+            return self.heading;
+        }
+        let d = self.goal.centre() - self.agent.centre();
+        Dir::from_degrees(d.y.atan2(d.x).to_degrees())
+    }
+
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+    pub fn visits(&self) -> &[u32] {
+        &self.visits
+    }
+    pub fn agent(&self) -> Cell {
+        self.agent
+    }
+    pub fn goal(&self) -> Cell {
+        self.goal
+    }
+    pub fn heading(&self) -> Dir {
+        self.heading
+    }
+    pub fn rule(&self) -> CornerRule {
+        self.rule
+    }
+    pub fn policy_name(&self) -> &'static str {
+        self.policy.name()
+    }
+    /// Cells visited so far, the start first.
+    pub fn path(&self) -> &[Cell] {
+        &self.path
+    }
+    pub fn path_length(&self) -> f64 {
+        self.path_length
+    }
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    pub fn map_version(&self) -> u64 {
+        self.map_version
+    }
+    /// The policy's scores at the last step (world directions).
+    pub fn last_scores(&self) -> [f32; 8] {
+        self.last_scores
+    }
+    /// The encoding of the last step, when kept (see [`Navigator::keep_encoding`]) or when
+    /// the policy needs one.
+    pub fn last_encoding(&self) -> Option<&Encoding> {
+        self.last_encoding.as_ref()
+    }
+    pub fn status(&self) -> Status {
+        self.status
+    }
+    pub fn encoder(&self) -> &Encoder {
+        &self.encoder
+    }
+
+    /// Keep the encoding of every step for display even when the policy does not need it.
+    pub fn keep_encoding(&mut self, keep: bool) {
+        self.keep_encoding = keep;
+    }
+
+    /// The encoding of the current state (computed now).
+    pub fn encode_now(&self) -> Encoding {
+        self.encoder.encode(self.agent, self.goal, self.heading)
+    }
+
+    pub fn set_policy(&mut self, policy: Box<dyn Policy>) {
+        self.policy = policy;
+    }
+
+    pub fn set_rule(&mut self, rule: CornerRule) {
+        self.rule = rule;
+        self.status = self.current_status();
+    }
+
+    /// Blocks or frees one cell. The robot's and the goal's cells cannot be blocked (returns
+    /// `Ok(false)` for them); returns whether the map changed.
+    pub fn set_cell(&mut self, c: Cell, blocked: bool) -> Result<bool, EditError> {
+        self.check_inside(c.x as i64, c.y as i64)?;
+        if blocked && (c == self.agent || c == self.goal) {
+            return Ok(false);
+        }
+        if self.grid.set_blocked(c, blocked) {
+            self.encoder.set_blocked(c, blocked);
+            self.map_version += 1;
+            return Ok(true);
+        }
+        Ok(false)
+    }
+
+    /// Blocks or frees every cell within `radius` (Euclidean, cells) of `centre`; cells
+    /// outside the map are skipped. Returns how many cells changed.
+    pub fn paint(&mut self, centre: Cell, radius: u32, blocked: bool) -> Result<u32, EditError> {
+        self.check_inside(centre.x as i64, centre.y as i64)?;
+        let r = radius as i64;
+        let mut changed = 0;
+        for dy in -r..=r {
+            for dx in -r..=r {
+                if dx * dx + dy * dy > r * r {
+                    continue;
+                }
+                let (x, y) = (centre.x as i64 + dx, centre.y as i64 + dy);
+                if x < 0 || y < 0 || x >= self.grid.width() as i64 || y >= self.grid.height() as i64
+                {
+                    continue;
+                }
+                if self.set_cell(Cell::new(x as u32, y as u32), blocked)? {
+                    changed += 1;
+                }
+            }
+        }
+        Ok(changed)
+    }
+
+    /// Moves the goal (a free cell). Starts a new episode: visits and the path so far reset.
+    pub fn set_goal(&mut self, c: Cell) -> Result<(), EditError> {
+        self.check_inside(c.x as i64, c.y as i64)?;
+        if self.grid.is_blocked(c) {
+            return Err(EditError::Blocked(c.x, c.y));
+        }
+        self.goal = c;
+        self.new_episode();
+        Ok(())
+    }
+
+    /// Moves the robot (to a free cell). Starts a new episode.
+    pub fn set_robot(&mut self, c: Cell) -> Result<(), EditError> {
+        self.check_inside(c.x as i64, c.y as i64)?;
+        if self.grid.is_blocked(c) {
+            return Err(EditError::Blocked(c.x, c.y));
+        }
+        self.agent = c;
+        self.heading = self.initial_heading();
+        self.new_episode();
+        Ok(())
+    }
+
+    /// Clears the visits and the path; the robot stays where it is.
+    pub fn new_episode(&mut self) {
+        for (i, v) in self.visits.iter_mut().enumerate() {
+            if *v != 0 {
+                *v = 0;
+                let c = self.grid.cell(i);
+                self.encoder.set_visits(c, 0);
+            }
+        }
+        self.path = vec![self.agent];
+        self.path_length = 0.0;
+        self.steps = 0;
+        self.last_encoding = None;
+        self.last_scores = [0.0; 8];
+        self.status = self.current_status();
+    }
+
+    fn check_inside(&self, x: i64, y: i64) -> Result<(), EditError> {
+        if x < 0 || y < 0 || x >= self.grid.width() as i64 || y >= self.grid.height() as i64 {
+            return Err(EditError::Outside {
+                x,
+                y,
+                width: self.grid.width(),
+                height: self.grid.height(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Whether the goal can be reached from the robot's cell on the current map (a flood fill
+    /// from the goal, recomputed only after the map, goal or rule changed).
+    pub fn goal_reachable(&mut self) -> bool {
+        let fresh = matches!(&self.reach, Some((v, g, r, _))
+            if *v == self.map_version && *g == self.goal && *r == self.rule);
+        if !fresh {
+            let set = planner::flood(&self.grid, self.goal, self.rule);
+            self.reach = Some((self.map_version, self.goal, self.rule, set));
+        }
+        let set = &self.reach.as_ref().expect("just set").3;
+        set[self.grid.index(self.agent)]
+    }
+
+    fn current_status(&mut self) -> Status {
+        if self.agent == self.goal {
+            Status::Arrived
+        } else if self.grid.moves(self.agent, self.rule).next().is_none() {
+            Status::Boxed
+        } else if !self.goal_reachable() {
+            Status::NoPath
+        } else {
+            Status::Moving
+        }
+    }
+
+    /// One step: record the visit, decide, apply forced avoidance, move.
+    pub fn step(&mut self) -> StepReport {
+        if self.agent == self.goal {
+            self.status = Status::Arrived;
+            return StepReport {
+                status: self.status,
+                dir: None,
+                avoided: false,
+                at: self.agent,
+            };
+        }
+        let ai = self.grid.index(self.agent);
+        self.visits[ai] = self.visits[ai].saturating_add(1);
+        self.encoder.set_visits(self.agent, self.visits[ai]);
+
+        let encoding = (self.policy.needs_encoding() || self.keep_encoding)
+            .then(|| self.encoder.encode(self.agent, self.goal, self.heading));
+        let obs = Observation {
+            grid: &self.grid,
+            visits: &self.visits,
+            agent: self.agent,
+            goal: self.goal,
+            heading: self.heading,
+            rule: self.rule,
+            map_version: self.map_version,
+            encoding: encoding.as_ref(),
+        };
+        let scores = self.policy.scores(&obs);
+        self.last_scores = scores;
+        self.last_encoding = encoding;
+
+        let (choice, avoided) = self.decide(&scores);
+        if let Some(d) = choice {
+            let next = self
+                .grid
+                .step(self.agent, d, self.rule)
+                .expect("decide returns legal moves only");
+            self.agent = next;
+            self.heading = d;
+            self.path.push(next);
+            self.path_length += d.cost();
+            self.steps += 1;
+        }
+        self.status = self.current_status();
+        StepReport {
+            status: self.status,
+            dir: choice,
+            avoided,
+            at: self.agent,
+        }
+    }
+
+    /// The policy's best move, replaced by forced avoidance when it is illegal: relative turns
+    /// [`AVOIDANCE_ORDER`] from it, the legal one whose cell has the fewest visits (first in
+    /// that order on ties). `None` when no move is legal.
+    fn decide(&self, scores: &[f32; 8]) -> (Option<Dir>, bool) {
+        let mut best = Dir::E;
+        let mut best_score = f32::NEG_INFINITY;
+        let mut any = false;
+        for d in Dir::ALL {
+            let s = scores[d.index()];
+            let s = if s.is_nan() { f32::NEG_INFINITY } else { s };
+            if !any || s > best_score {
+                best = d;
+                best_score = s;
+                any = true;
+            }
+        }
+        if self.grid.step(self.agent, best, self.rule).is_some() {
+            return (Some(best), false);
+        }
+        let mut pick: Option<(Dir, u32)> = None;
+        for k in AVOIDANCE_ORDER {
+            let d = best.rotate(k);
+            if let Some(n) = self.grid.step(self.agent, d, self.rule) {
+                let v = self.visits[self.grid.index(n)];
+                if pick.is_none_or(|(_, pv)| v < pv) {
+                    pick = Some((d, v));
+                }
+            }
+        }
+        (pick.map(|(d, _)| d), true)
+    }
+
+    /// Runs until arrival or `max_steps` steps; returns the final status.
+    pub fn run(&mut self, max_steps: u64) -> Status {
+        for _ in 0..max_steps {
+            let r = self.step();
+            if r.status == Status::Arrived || r.status == Status::Boxed {
+                break;
+            }
+        }
+        self.status
+    }
+}
+
+/// A navigator could not be made.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum NavigatorError {
+    #[error("{0}")]
+    Edit(#[from] EditError),
+    #[error("{0}")]
+    Size(#[from] SizeError),
+}
+
+fn check_free(grid: &Grid, c: Cell) -> Result<(), EditError> {
+    if !grid.contains(c) {
+        return Err(EditError::Outside {
+            x: c.x as i64,
+            y: c.y as i64,
+            width: grid.width(),
+            height: grid.height(),
+        });
+    }
+    if grid.is_blocked(c) {
+        return Err(EditError::Blocked(c.x, c.y));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::policy::{ExpertPolicy, GreedyPolicy};
+
+    fn open(w: u32, h: u32) -> Grid {
+        Grid::new(w, h).unwrap()
+    }
+
+    #[test]
+    fn expert_drives_optimally() {
+        let g = crate::generate::generate(crate::generate::MapKind::Rooms, 40, 40, 2).unwrap();
+        let (s, t) = crate::scenarios::far_pair(&g, CornerRule::NoCut).unwrap();
+        let opt = planner::CostField::new(&g, t, CornerRule::NoCut).distance(s);
+        let mut nav = Navigator::new(
+            g,
+            s,
+            t,
+            CornerRule::NoCut,
+            Box::new(ExpertPolicy::new()),
+            16,
+        )
+        .unwrap();
+        assert_eq!(nav.run(10_000), Status::Arrived);
+        assert!((nav.path_length() - opt).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_wall_painted_mid_run_is_driven_around() {
+        let g = open(20, 20);
+        let mut nav = Navigator::new(
+            g,
+            Cell::new(2, 10),
+            Cell::new(17, 10),
+            CornerRule::NoCut,
+            Box::new(ExpertPolicy::new()),
+            16,
+        )
+        .unwrap();
+        for _ in 0..3 {
+            nav.step();
+        }
+        // A wall across the straight route, open at the bottom.
+        for y in 0..18 {
+            nav.set_cell(Cell::new(10, y), true).unwrap();
+        }
+        assert_eq!(nav.run(200), Status::Arrived);
+        assert!(nav.path().iter().any(|c| c.y >= 18), "went round the wall");
+        assert!(nav.path().iter().all(|&c| nav.grid().is_free(c)));
+    }
+
+    #[test]
+    fn walled_off_goal_reports_no_path_and_keeps_acting() {
+        let mut g = open(12, 12);
+        for y in 0..12 {
+            g.set_blocked(Cell::new(6, y), true);
+        }
+        let mut nav = Navigator::new(
+            g,
+            Cell::new(1, 5),
+            Cell::new(10, 5),
+            CornerRule::Cut,
+            Box::new(ExpertPolicy::new()),
+            16,
+        )
+        .unwrap();
+        let r = nav.step();
+        assert_eq!(r.status, Status::NoPath);
+        assert!(r.dir.is_some(), "still acts");
+        nav.run(50);
+        assert_eq!(nav.status(), Status::NoPath);
+        // Opening the wall lets it arrive.
+        nav.set_cell(Cell::new(6, 5), false).unwrap();
+        assert_eq!(nav.run(100), Status::Arrived);
+    }
+
+    #[test]
+    fn boxed_in_robot_stays_put() {
+        let mut g = open(3, 3);
+        for c in g.clone().free_cells() {
+            if c != Cell::new(1, 1) && c != Cell::new(2, 2) {
+                g.set_blocked(c, true);
+            }
+        }
+        let mut nav = Navigator::new(
+            g,
+            Cell::new(1, 1),
+            Cell::new(2, 2),
+            CornerRule::NoCut,
+            Box::new(GreedyPolicy),
+            8,
+        )
+        .unwrap();
+        let r = nav.step();
+        assert_eq!(r.status, Status::Boxed);
+        assert_eq!(r.dir, None);
+        assert_eq!(nav.agent(), Cell::new(1, 1));
+    }
+
+    #[test]
+    fn greedy_uses_forced_avoidance() {
+        let mut g = open(10, 5);
+        g.set_blocked(Cell::new(4, 2), true);
+        let mut nav = Navigator::new(
+            g,
+            Cell::new(3, 2),
+            Cell::new(8, 2),
+            CornerRule::Cut,
+            Box::new(GreedyPolicy),
+            8,
+        )
+        .unwrap();
+        let r = nav.step();
+        assert!(r.avoided);
+        assert!(matches!(r.dir, Some(Dir::SE) | Some(Dir::NE)));
+        assert_eq!(nav.run(50), Status::Arrived);
+    }
+
+    #[test]
+    fn edits_are_validated() {
+        let mut nav = Navigator::new(
+            open(5, 5),
+            Cell::new(0, 0),
+            Cell::new(4, 4),
+            CornerRule::Cut,
+            Box::new(GreedyPolicy),
+            8,
+        )
+        .unwrap();
+        assert!(nav.set_cell(Cell::new(5, 0), true).is_err());
+        assert_eq!(nav.set_cell(Cell::new(0, 0), true), Ok(false), "robot cell");
+        assert_eq!(nav.set_cell(Cell::new(4, 4), true), Ok(false), "goal cell");
+        nav.set_cell(Cell::new(2, 2), true).unwrap();
+        assert!(matches!(
+            nav.set_goal(Cell::new(2, 2)),
+            Err(EditError::Blocked(2, 2))
+        ));
+        assert!(nav.set_robot(Cell::new(9, 9)).is_err());
+        assert_eq!(nav.paint(Cell::new(2, 2), 1, true).unwrap(), 4);
+        assert!(Navigator::new(
+            open(5, 5),
+            Cell::new(0, 0),
+            Cell::new(9, 4),
+            CornerRule::Cut,
+            Box::new(GreedyPolicy),
+            8
+        )
+        .is_err());
+    }
+
+    #[test]
+    fn visit_counts_saturate() {
+        let mut nav = Navigator::new(
+            open(3, 3),
+            Cell::new(1, 1),
+            Cell::new(2, 2),
+            CornerRule::Cut,
+            Box::new(GreedyPolicy),
+            8,
+        )
+        .unwrap();
+        nav.visits[4] = u32::MAX;
+        nav.step();
+        assert_eq!(nav.visits()[4], u32::MAX);
+    }
+}

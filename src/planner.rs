@@ -1,0 +1,322 @@
+//! The expert planner: Dijkstra from the goal over the whole grid (the cost-to-go of every cell
+//! and the best move from any cell) and A* for one query, under either corner rule.
+//!
+//! Both corner rules give a symmetric move relation (a move from `a` to `b` is legal exactly
+//! when the move back is), so the distance from the goal equals the distance to the goal.
+//!
+//! The whole-grid Dijkstra runs on flat arrays; A* uses the `pathfinding` crate. The benchmark
+//! (`goselo bench`) times both this Dijkstra and `pathfinding::dijkstra_all` on the same maps:
+//! the crate's hash-map version is several times slower on 512² and 1024² maps, which is why
+//! the whole-grid field is hand-written.
+
+use crate::grid::{Cell, CornerRule, Dir, Grid};
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// Cost-to-go of every cell to one goal.
+#[derive(Clone, Debug)]
+pub struct CostField {
+    width: u32,
+    height: u32,
+    goal: Cell,
+    rule: CornerRule,
+    dist: Vec<f64>,
+}
+
+#[derive(Clone, Copy, PartialEq)]
+struct Entry {
+    cost: f64,
+    index: u32,
+}
+
+impl Eq for Entry {}
+
+impl Ord for Entry {
+    fn cmp(&self, other: &Self) -> Ordering {
+        // Min-heap on cost, then on index for a deterministic order.
+        other
+            .cost
+            .total_cmp(&self.cost)
+            .then_with(|| other.index.cmp(&self.index))
+    }
+}
+
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl CostField {
+    /// Dijkstra from `goal` over every cell reachable from it. A blocked or outside goal gives
+    /// a field where every cell is unreachable.
+    pub fn new(grid: &Grid, goal: Cell, rule: CornerRule) -> CostField {
+        Self::search(grid, goal, rule, None)
+    }
+
+    /// Dijkstra from `goal` that may stop as soon as `stop` is settled: `distance(stop)` is
+    /// exact, other cells may be unsettled (infinite or an upper bound).
+    pub fn until(grid: &Grid, goal: Cell, rule: CornerRule, stop: Cell) -> CostField {
+        Self::search(grid, goal, rule, Some(stop))
+    }
+
+    fn search(grid: &Grid, goal: Cell, rule: CornerRule, stop: Option<Cell>) -> CostField {
+        let mut dist = vec![f64::INFINITY; grid.len()];
+        let mut field = CostField {
+            width: grid.width(),
+            height: grid.height(),
+            goal,
+            rule,
+            dist: Vec::new(),
+        };
+        if grid.is_blocked(goal) {
+            field.dist = dist;
+            return field;
+        }
+        let stop = stop
+            .filter(|&s| grid.contains(s))
+            .map(|s| grid.index(s) as u32);
+        let mut heap = BinaryHeap::new();
+        let gi = grid.index(goal);
+        dist[gi] = 0.0;
+        heap.push(Entry {
+            cost: 0.0,
+            index: gi as u32,
+        });
+        while let Some(Entry { cost, index }) = heap.pop() {
+            if cost > dist[index as usize] {
+                continue;
+            }
+            if Some(index) == stop {
+                break;
+            }
+            let c = grid.cell(index as usize);
+            for (d, n) in grid.moves(c, rule) {
+                let ni = grid.index(n);
+                let nc = cost + d.cost();
+                if nc < dist[ni] {
+                    dist[ni] = nc;
+                    heap.push(Entry {
+                        cost: nc,
+                        index: ni as u32,
+                    });
+                }
+            }
+        }
+        field.dist = dist;
+        field
+    }
+
+    pub fn goal(&self) -> Cell {
+        self.goal
+    }
+
+    pub fn rule(&self) -> CornerRule {
+        self.rule
+    }
+
+    /// The cost-to-go of a cell (`f64::INFINITY` when unreachable or outside).
+    pub fn distance(&self, c: Cell) -> f64 {
+        if c.x < self.width && c.y < self.height {
+            self.dist[c.y as usize * self.width as usize + c.x as usize]
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// Whether the goal can be reached from `c`.
+    pub fn reachable(&self, c: Cell) -> bool {
+        self.distance(c).is_finite()
+    }
+
+    /// `step cost + cost-to-go` for each legal move from `c` (infinite for illegal moves).
+    pub fn move_costs(&self, grid: &Grid, c: Cell) -> [f64; 8] {
+        let mut out = [f64::INFINITY; 8];
+        for (d, n) in grid.moves(c, self.rule) {
+            out[d.index()] = d.cost() + self.distance(n);
+        }
+        out
+    }
+
+    /// The best move from `c`: the legal neighbour minimising step cost + cost-to-go (the first
+    /// direction in index order on ties). `None` at the goal or where the goal is unreachable.
+    pub fn best_move(&self, grid: &Grid, c: Cell) -> Option<Dir> {
+        if c == self.goal || !self.reachable(c) {
+            return None;
+        }
+        let costs = self.move_costs(grid, c);
+        let mut best: Option<(Dir, f64)> = None;
+        for d in Dir::ALL {
+            let v = costs[d.index()];
+            if v.is_finite() && best.is_none_or(|(_, b)| v < b - 1e-9) {
+                best = Some((d, v));
+            }
+        }
+        best.map(|(d, _)| d)
+    }
+
+    /// The optimal path from `start` to the goal (both included), if the goal is reachable.
+    pub fn path(&self, grid: &Grid, start: Cell) -> Option<Vec<Cell>> {
+        if !self.reachable(start) {
+            return None;
+        }
+        let mut path = vec![start];
+        let mut c = start;
+        while c != self.goal {
+            let d = self.best_move(grid, c)?;
+            c = grid.neighbour(c, d)?;
+            path.push(c);
+            if path.len() > grid.len() {
+                return None;
+            }
+        }
+        Some(path)
+    }
+}
+
+/// Length of a path of 8-neighbour moves (1 straight, sqrt(2) diagonal).
+pub fn path_length(path: &[Cell]) -> f64 {
+    path.windows(2)
+        .map(|w| {
+            if w[0].x != w[1].x && w[0].y != w[1].y {
+                std::f64::consts::SQRT_2
+            } else {
+                1.0
+            }
+        })
+        .sum()
+}
+
+/// A* for one query with the octile heuristic (the `pathfinding` crate). Returns the path
+/// (start and goal included) and its length.
+///
+/// ```
+/// use goselo::{Cell, CornerRule, Grid};
+/// let g = Grid::new(5, 5).unwrap();
+/// let (path, len) = goselo::planner::astar(&g, Cell::new(0, 0), Cell::new(4, 2), CornerRule::NoCut).unwrap();
+/// assert_eq!(path.len(), 5);
+/// assert!((len - (2.0 + 2.0 * 2f64.sqrt())).abs() < 1e-9);
+/// ```
+pub fn astar(grid: &Grid, start: Cell, goal: Cell, rule: CornerRule) -> Option<(Vec<Cell>, f64)> {
+    if grid.is_blocked(start) || grid.is_blocked(goal) {
+        return None;
+    }
+    // Costs in fixed point (1e-9 cells) so that they are `Ord`; exact to far below 1e-4 for
+    // any path on a 4096² grid.
+    const SCALE: f64 = 1e9;
+    let straight = SCALE as u64;
+    let diagonal = (std::f64::consts::SQRT_2 * SCALE).round() as u64;
+    let (path, _) = pathfinding::directed::astar::astar(
+        &start,
+        |&c| {
+            grid.moves(c, rule)
+                .map(|(d, n)| (n, if d.is_diagonal() { diagonal } else { straight }))
+                .collect::<Vec<_>>()
+        },
+        |&c| (c.octile(goal) * SCALE).floor() as u64,
+        |&c| c == goal,
+    )?;
+    let len = path_length(&path);
+    Some((path, len))
+}
+
+/// The cells connected to `from` (row-major flags): a flat breadth-first flood fill, O(cells).
+pub fn flood(grid: &Grid, from: Cell, rule: CornerRule) -> Vec<bool> {
+    let mut seen = vec![false; grid.len()];
+    if grid.is_blocked(from) {
+        return seen;
+    }
+    let mut queue = std::collections::VecDeque::new();
+    seen[grid.index(from)] = true;
+    queue.push_back(from);
+    while let Some(c) = queue.pop_front() {
+        for (_, n) in grid.moves(c, rule) {
+            let i = grid.index(n);
+            if !seen[i] {
+                seen[i] = true;
+                queue.push_back(n);
+            }
+        }
+    }
+    seen
+}
+
+/// Breadth-first reachability of `goal` from `start` (cheap check, no costs).
+pub fn connected(grid: &Grid, start: Cell, goal: Cell, rule: CornerRule) -> bool {
+    if grid.is_blocked(start) || grid.is_blocked(goal) {
+        return false;
+    }
+    pathfinding::directed::bfs::bfs_reach(start, |&c| {
+        grid.moves(c, rule).map(|(_, n)| n).collect::<Vec<_>>()
+    })
+    .any(|c| c == goal)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn wall_grid() -> Grid {
+        // A wall with one gap at the bottom.
+        let mut g = Grid::new(7, 7).unwrap();
+        for y in 0..6 {
+            g.set_blocked(Cell::new(3, y), true);
+        }
+        g
+    }
+
+    #[test]
+    fn dijkstra_and_astar_agree() {
+        let g = wall_grid();
+        for rule in [CornerRule::Cut, CornerRule::NoCut] {
+            let f = CostField::new(&g, Cell::new(6, 0), rule);
+            for s in g.free_cells() {
+                let (_, len) = astar(&g, s, Cell::new(6, 0), rule).unwrap();
+                assert!((f.distance(s) - len).abs() < 1e-9, "{s:?} {rule:?}");
+                let p = f.path(&g, s).unwrap();
+                assert!((path_length(&p) - len).abs() < 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn unreachable_and_blocked_goals() {
+        let mut g = wall_grid();
+        g.set_blocked(Cell::new(3, 6), true);
+        let f = CostField::new(&g, Cell::new(6, 0), CornerRule::Cut);
+        assert!(!f.reachable(Cell::new(0, 0)));
+        assert_eq!(f.best_move(&g, Cell::new(0, 0)), None);
+        assert!(f.path(&g, Cell::new(0, 0)).is_none());
+        assert!(astar(&g, Cell::new(0, 0), Cell::new(6, 0), CornerRule::Cut).is_none());
+        assert!(!connected(
+            &g,
+            Cell::new(0, 0),
+            Cell::new(6, 0),
+            CornerRule::Cut
+        ));
+        let f = CostField::new(&g, Cell::new(3, 0), CornerRule::Cut);
+        assert!(!f.reachable(Cell::new(0, 0)));
+    }
+
+    #[test]
+    fn corner_rule_changes_lengths() {
+        let mut g = Grid::new(3, 3).unwrap();
+        g.set_blocked(Cell::new(1, 0), true);
+        let cut = CostField::new(&g, Cell::new(2, 1), CornerRule::Cut);
+        let nocut = CostField::new(&g, Cell::new(2, 1), CornerRule::NoCut);
+        // From (0,0): cut goes SE then E (sqrt2 + 1); no cut goes S, E, E... or S then SE? SE from
+        // (0,1) to (1,2)? Either way it is longer than with cutting.
+        assert!(cut.distance(Cell::new(0, 0)) < nocut.distance(Cell::new(0, 0)));
+    }
+
+    #[test]
+    fn early_stop_is_exact_at_the_stop_cell() {
+        let g = wall_grid();
+        let full = CostField::new(&g, Cell::new(6, 0), CornerRule::NoCut);
+        let part = CostField::until(&g, Cell::new(6, 0), CornerRule::NoCut, Cell::new(0, 0));
+        assert_eq!(
+            full.distance(Cell::new(0, 0)),
+            part.distance(Cell::new(0, 0))
+        );
+    }
+}

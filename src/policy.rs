@@ -1,0 +1,145 @@
+//! Policies: what the robot sees → 8 scores, one per world direction (index = [`Dir`] index,
+//! higher is better). The navigator takes the best and applies forced avoidance.
+//!
+//! Here: the expert (Dijkstra from the goal, replanned when the map, goal or corner rule
+//! changes) and a greedy straight-to-goal policy. The CNN policy lives in `model`.
+
+use crate::encoder::Encoding;
+use crate::grid::{Cell, CornerRule, Dir, Grid};
+use crate::planner::CostField;
+use serde::{Deserialize, Serialize};
+
+/// What a policy sees at one step.
+pub struct Observation<'a> {
+    /// The map the robot plans on.
+    pub grid: &'a Grid,
+    /// Visit counts, row-major (the current cell already counted).
+    pub visits: &'a [u32],
+    pub agent: Cell,
+    pub goal: Cell,
+    pub heading: Dir,
+    pub rule: CornerRule,
+    /// Changes whenever any cell of `grid` changes.
+    pub map_version: u64,
+    /// The GOSELO encoding of this step, present when the policy asks for it.
+    pub encoding: Option<&'a Encoding>,
+}
+
+/// A navigation policy.
+pub trait Policy {
+    /// Short name (`expert`, `greedy`, `cnn`, ...).
+    fn name(&self) -> &'static str;
+
+    /// Whether [`Observation::encoding`] must be filled in.
+    fn needs_encoding(&self) -> bool {
+        false
+    }
+
+    /// Scores of the eight world moves; higher is better. Illegal moves may score anything:
+    /// the navigator never takes them.
+    fn scores(&mut self, obs: &Observation) -> [f32; 8];
+}
+
+/// The names of the built-in policies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PolicyKind {
+    Expert,
+    Greedy,
+    Cnn,
+}
+
+impl std::str::FromStr for PolicyKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "expert" => Ok(PolicyKind::Expert),
+            "greedy" => Ok(PolicyKind::Greedy),
+            "cnn" | "goselo" => Ok(PolicyKind::Cnn),
+            _ => Err(format!(
+                "unknown policy '{s}' (expected cnn, expert or greedy)"
+            )),
+        }
+    }
+}
+
+/// The optimal planner as a policy: score = -(step cost + cost-to-go). When the goal cannot be
+/// reached it still acts, scoring moves by the octile distance of their target to the goal.
+#[derive(Default)]
+pub struct ExpertPolicy {
+    field: Option<(u64, CostField)>,
+    replans: u64,
+}
+
+impl ExpertPolicy {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// How many times the cost field was computed.
+    pub fn replans(&self) -> u64 {
+        self.replans
+    }
+
+    /// The cost field for this observation, recomputed only when the map, goal or rule changed.
+    pub fn field(&mut self, obs: &Observation) -> &CostField {
+        let stale = match &self.field {
+            Some((v, f)) => *v != obs.map_version || f.goal() != obs.goal || f.rule() != obs.rule,
+            None => true,
+        };
+        if stale {
+            self.replans += 1;
+            self.field = Some((
+                obs.map_version,
+                CostField::new(obs.grid, obs.goal, obs.rule),
+            ));
+        }
+        &self.field.as_ref().expect("just set").1
+    }
+}
+
+impl Policy for ExpertPolicy {
+    fn name(&self) -> &'static str {
+        "expert"
+    }
+
+    fn scores(&mut self, obs: &Observation) -> [f32; 8] {
+        let field = self.field(obs);
+        let reachable = field.reachable(obs.agent);
+        let costs = field.move_costs(obs.grid, obs.agent);
+        let mut out = [f32::NEG_INFINITY; 8];
+        for d in Dir::ALL {
+            if reachable {
+                out[d.index()] = -(costs[d.index()] as f32);
+            } else if let Some(n) = obs.grid.step(obs.agent, d, obs.rule) {
+                out[d.index()] = -(d.cost() + n.octile(obs.goal)) as f32;
+            }
+        }
+        out
+    }
+}
+
+/// Moves straight towards the goal: score = cosine between the move and the goal direction.
+#[derive(Default)]
+pub struct GreedyPolicy;
+
+impl Policy for GreedyPolicy {
+    fn name(&self) -> &'static str {
+        "greedy"
+    }
+
+    fn scores(&mut self, obs: &Observation) -> [f32; 8] {
+        let to_goal = obs.goal.centre() - obs.agent.centre();
+        let mut out = [0.0; 8];
+        if to_goal.length_squared() == 0.0 {
+            return out;
+        }
+        let to_goal = to_goal.normalize();
+        for d in Dir::ALL {
+            let (dx, dy) = d.offset();
+            let v = glam::DVec2::new(dx as f64, dy as f64).normalize();
+            out[d.index()] = v.dot(to_goal) as f32;
+        }
+        out
+    }
+}

@@ -1,0 +1,324 @@
+//! The WebAssembly binding: the only code that knows about JavaScript. Every entry point checks
+//! its arguments and returns a JS `Error` with a message instead of panicking; the core below
+//! is plain Rust that tests natively.
+
+use crate::builtin;
+use crate::formats;
+use crate::generate::{generate, MapKind};
+use crate::grid::{Cell, CornerRule, Grid, MAX_SIDE};
+use crate::navigator::Navigator;
+use crate::planner::CostField;
+use crate::policy::{ExpertPolicy, GreedyPolicy, Policy, PolicyKind};
+use crate::scenarios::far_pair;
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+/// The one error conversion of the binding.
+fn js_err(e: impl std::fmt::Display) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+/// Installs the panic hook so that a bug shows as a readable console message.
+#[wasm_bindgen(start)]
+pub fn start() {
+    console_error_panic_hook::set_once();
+}
+
+/// A whole number in `lo..=hi` from a JS number.
+fn whole(name: &str, v: f64, lo: f64, hi: f64) -> Result<u32, JsError> {
+    if !v.is_finite() || v.fract() != 0.0 || v < lo || v > hi {
+        return Err(JsError::new(&format!(
+            "{name} must be a whole number between {lo} and {hi}, got {v}"
+        )));
+    }
+    Ok(v as u32)
+}
+
+fn cell(x: f64, y: f64) -> Result<Cell, JsError> {
+    let m = (MAX_SIDE - 1) as f64;
+    Ok(Cell::new(whole("x", x, 0.0, m)?, whole("y", y, 0.0, m)?))
+}
+
+fn make_policy(kind: PolicyKind) -> Result<Box<dyn Policy>, JsError> {
+    match kind {
+        PolicyKind::Expert => Ok(Box::new(ExpertPolicy::new())),
+        PolicyKind::Greedy => Ok(Box::new(GreedyPolicy)),
+        PolicyKind::Cnn => Err(JsError::new(
+            "the cnn policy is not available in this build",
+        )),
+    }
+}
+
+/// The best policy available in this build.
+fn default_policy() -> PolicyKind {
+    PolicyKind::Expert
+}
+
+fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
+    serde_wasm_bindgen::to_value(v).map_err(js_err)
+}
+
+/// Encoding side used by the page.
+const PAGE_ENCODING_SIZE: usize = crate::encoder::DEFAULT_SIZE;
+
+/// A robot on a map, driven by a policy.
+#[wasm_bindgen(js_name = Navigator)]
+pub struct WasmNavigator {
+    nav: Navigator,
+    policy: PolicyKind,
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct State {
+    width: u32,
+    height: u32,
+    agent: Cell,
+    goal: Cell,
+    heading: u8,
+    status: crate::navigator::Status,
+    message: &'static str,
+    steps: u64,
+    path_length: f64,
+    scores: [f32; 8],
+    policy: PolicyKind,
+    corner_rule: CornerRule,
+    map_version: u64,
+}
+
+impl WasmNavigator {
+    fn on(grid: Grid, start: Cell, goal: Cell) -> Result<WasmNavigator, JsError> {
+        let policy = default_policy();
+        let mut nav = Navigator::new(
+            grid,
+            start,
+            goal,
+            CornerRule::NoCut,
+            make_policy(policy)?,
+            PAGE_ENCODING_SIZE,
+        )
+        .map_err(js_err)?;
+        nav.keep_encoding(true);
+        Ok(WasmNavigator { nav, policy })
+    }
+
+    fn on_grid(grid: Grid) -> Result<WasmNavigator, JsError> {
+        let (s, g) = far_pair(&grid, CornerRule::NoCut)
+            .ok_or_else(|| JsError::new("the map has no two connected free cells"))?;
+        Self::on(grid, s, g)
+    }
+}
+
+#[wasm_bindgen(js_class = Navigator)]
+impl WasmNavigator {
+    /// Names of the built-in maps, the default first.
+    #[wasm_bindgen(js_name = builtinNames)]
+    pub fn builtin_names() -> Vec<String> {
+        builtin::NAMES.iter().map(|s| s.to_string()).collect()
+    }
+
+    /// A navigator on a built-in map.
+    #[wasm_bindgen(js_name = fromBuiltin)]
+    pub fn from_builtin(name: &str) -> Result<WasmNavigator, JsError> {
+        let (g, s, t) = builtin::builtin(name).ok_or_else(|| {
+            JsError::new(&format!(
+                "unknown built-in map '{name}' (expected one of {})",
+                builtin::NAMES.join(", ")
+            ))
+        })?;
+        Self::on(g, s, t)
+    }
+
+    /// A navigator on a MovingAI `.map` text; start and goal far apart.
+    #[wasm_bindgen(js_name = fromMovingAi)]
+    pub fn from_movingai(text: &str) -> Result<WasmNavigator, JsError> {
+        Self::on_grid(formats::parse_movingai_map(text).map_err(js_err)?)
+    }
+
+    /// A navigator on RGBA pixels (dark opaque pixels are obstacles).
+    #[wasm_bindgen(js_name = fromRgba)]
+    pub fn from_rgba(width: f64, height: f64, rgba: &[u8]) -> Result<WasmNavigator, JsError> {
+        let m = MAX_SIDE as f64;
+        let w = whole("width", width, 1.0, m)?;
+        let h = whole("height", height, 1.0, m)?;
+        Self::on_grid(formats::grid_from_rgba(w, h, rgba).map_err(js_err)?)
+    }
+
+    /// A navigator on a generated map (`vin`, `rooms`, `maze` or `noise`).
+    #[wasm_bindgen(js_name = generate)]
+    pub fn generate_map(
+        kind: &str,
+        width: f64,
+        height: f64,
+        seed: f64,
+    ) -> Result<WasmNavigator, JsError> {
+        let kind: MapKind = kind.parse().map_err(js_err)?;
+        let m = MAX_SIDE as f64;
+        let w = whole("width", width, 1.0, m)?;
+        let h = whole("height", height, 1.0, m)?;
+        let seed = whole("seed", seed, 0.0, u32::MAX as f64)?;
+        Self::on_grid(generate(kind, w, h, seed as u64).map_err(js_err)?)
+    }
+
+    pub fn width(&self) -> u32 {
+        self.nav.grid().width()
+    }
+
+    pub fn height(&self) -> u32 {
+        self.nav.grid().height()
+    }
+
+    /// Blocks or frees one cell; returns whether the map changed.
+    #[wasm_bindgen(js_name = setCell)]
+    pub fn set_cell(&mut self, x: f64, y: f64, blocked: bool) -> Result<bool, JsError> {
+        self.nav.set_cell(cell(x, y)?, blocked).map_err(js_err)
+    }
+
+    /// Blocks or frees a disc of cells; returns how many changed.
+    pub fn paint(&mut self, x: f64, y: f64, radius: f64, blocked: bool) -> Result<u32, JsError> {
+        let r = whole("radius", radius, 0.0, 64.0)?;
+        self.nav.paint(cell(x, y)?, r, blocked).map_err(js_err)
+    }
+
+    /// Moves the goal to a free cell (a new episode starts).
+    #[wasm_bindgen(js_name = setGoal)]
+    pub fn set_goal(&mut self, x: f64, y: f64) -> Result<(), JsError> {
+        self.nav.set_goal(cell(x, y)?).map_err(js_err)
+    }
+
+    /// Moves the robot to a free cell (a new episode starts).
+    #[wasm_bindgen(js_name = setRobot)]
+    pub fn set_robot(&mut self, x: f64, y: f64) -> Result<(), JsError> {
+        self.nav.set_robot(cell(x, y)?).map_err(js_err)
+    }
+
+    /// Chooses the policy: `cnn`, `expert` or `greedy`.
+    #[wasm_bindgen(js_name = setPolicy)]
+    pub fn set_policy(&mut self, name: &str) -> Result<(), JsError> {
+        let kind: PolicyKind = name.parse().map_err(js_err)?;
+        self.nav.set_policy(make_policy(kind)?);
+        self.policy = kind;
+        Ok(())
+    }
+
+    /// Chooses the corner rule: `cut` or `nocut`.
+    #[wasm_bindgen(js_name = setCornerRule)]
+    pub fn set_corner_rule(&mut self, name: &str) -> Result<(), JsError> {
+        self.nav.set_rule(name.parse().map_err(js_err)?);
+        Ok(())
+    }
+
+    /// Clears visits and the path; the robot stays.
+    #[wasm_bindgen(js_name = newEpisode)]
+    pub fn new_episode(&mut self) {
+        self.nav.new_episode();
+    }
+
+    /// One step; returns `{ status, dir, avoided, at }`.
+    pub fn step(&mut self) -> Result<JsValue, JsError> {
+        let r = self.nav.step();
+        to_js(&r)
+    }
+
+    /// The whole state: robot, goal, heading, status, scores, counters.
+    pub fn state(&self) -> Result<JsValue, JsError> {
+        let n = &self.nav;
+        to_js(&State {
+            width: n.grid().width(),
+            height: n.grid().height(),
+            agent: n.agent(),
+            goal: n.goal(),
+            heading: n.heading() as u8,
+            status: n.status(),
+            message: n.status().message(),
+            steps: n.steps(),
+            path_length: n.path_length(),
+            scores: n.last_scores(),
+            policy: self.policy,
+            corner_rule: n.rule(),
+            map_version: n.map_version(),
+        })
+    }
+
+    /// The path so far as `[x0, y0, x1, y1, ...]`.
+    pub fn path(&self) -> Vec<u32> {
+        self.nav.path().iter().flat_map(|c| [c.x, c.y]).collect()
+    }
+
+    /// Visit counts, row-major.
+    pub fn visits(&self) -> Vec<u32> {
+        self.nav.visits().to_vec()
+    }
+
+    /// Obstacles, row-major (1 blocked, 0 free).
+    pub fn cells(&self) -> Vec<u8> {
+        self.nav.grid().cells().iter().map(|&b| b as u8).collect()
+    }
+
+    /// Side of the encoding.
+    #[wasm_bindgen(js_name = encodingSize)]
+    pub fn encoding_size(&self) -> usize {
+        self.nav.encoder().size()
+    }
+
+    /// The GOSELO encoding of the current state, `6 x S x S` values, channel-planar.
+    pub fn encoding(&self) -> Vec<f32> {
+        self.nav.encode_now().data
+    }
+
+    /// The optimal path from the robot to the goal under the current rule, `[x0, y0, ...]`,
+    /// empty when there is none.
+    #[wasm_bindgen(js_name = expertPath)]
+    pub fn expert_path(&self) -> Vec<u32> {
+        let f = CostField::new(self.nav.grid(), self.nav.goal(), self.nav.rule());
+        f.path(self.nav.grid(), self.nav.agent())
+            .unwrap_or_default()
+            .iter()
+            .flat_map(|c| [c.x, c.y])
+            .collect()
+    }
+
+    /// The map as MovingAI `.map` text.
+    #[wasm_bindgen(js_name = toMovingAi)]
+    pub fn to_movingai(&self) -> String {
+        formats::write_movingai_map(self.nav.grid())
+    }
+}
+
+/// The GOSELO encoding of one state, for tests and tools: `cells` row-major obstacle flags,
+/// `visits` row-major counts.
+#[wasm_bindgen(js_name = encodeState)]
+#[allow(clippy::too_many_arguments)]
+pub fn encode_state(
+    width: f64,
+    height: f64,
+    cells: &[u8],
+    visits: &[u32],
+    agent_x: f64,
+    agent_y: f64,
+    goal_x: f64,
+    goal_y: f64,
+    size: f64,
+) -> Result<Vec<f32>, JsError> {
+    let m = MAX_SIDE as f64;
+    let w = whole("width", width, 1.0, m)?;
+    let h = whole("height", height, 1.0, m)?;
+    let grid = Grid::from_cells(w, h, cells.iter().map(|&c| c != 0).collect()).map_err(js_err)?;
+    if visits.len() != grid.len() {
+        return Err(JsError::new(&format!(
+            "expected {} visit counts, got {}",
+            grid.len(),
+            visits.len()
+        )));
+    }
+    let size = whole("size", size, 4.0, crate::encoder::MAX_SIZE as f64)? as usize;
+    let agent = cell(agent_x, agent_y)?;
+    let goal = cell(goal_x, goal_y)?;
+    for (what, c) in [("agent", agent), ("goal", goal)] {
+        if !grid.contains(c) {
+            return Err(JsError::new(&format!("{what} lies outside the map")));
+        }
+    }
+    let enc = crate::encoder::Encoder::new(&grid, visits, size).map_err(js_err)?;
+    Ok(enc.encode(agent, goal, crate::grid::Dir::E).data)
+}

@@ -1,0 +1,227 @@
+//! The wasm build, under `wasm-pack test --node --release`: the binding's entry points, their
+//! errors, and the golden encoding.
+#![cfg(target_arch = "wasm32")]
+
+mod common;
+
+use goselo::wasm::{encode_state, WasmNavigator};
+use goselo::{Cell, CornerRule, Dir};
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+fn message(e: wasm_bindgen::JsError) -> String {
+    let v: JsValue = e.into();
+    js_sys::Error::from(v).message().into()
+}
+
+fn state(n: &WasmNavigator) -> serde_json::Value {
+    let v = n.state().unwrap();
+    let s: String = js_sys::JSON::stringify(&v).unwrap().into();
+    serde_json::from_str(&s).unwrap()
+}
+
+const SMALL_MAP: &str = "type octile\nheight 4\nwidth 6\nmap\n......\n.@@@..\n......\n......\n";
+
+#[wasm_bindgen_test]
+fn golden_encoding_matches_native() {
+    let (grid, visits, agent, goal) = common::golden_state();
+    let enc = goselo::Encoder::new(&grid, &visits, common::GOLDEN_SIZE)
+        .unwrap()
+        .encode(agent, goal, Dir::E);
+    let d = common::max_diff(&enc.data, &common::golden_numbers());
+    assert!(
+        d <= 1e-6,
+        "wasm encoding differs from the native golden numbers by {d}"
+    );
+    // The same through the exported function.
+    let cells: Vec<u8> = grid.cells().iter().map(|&b| b as u8).collect();
+    let out = encode_state(
+        grid.width() as f64,
+        grid.height() as f64,
+        &cells,
+        &visits,
+        agent.x as f64,
+        agent.y as f64,
+        goal.x as f64,
+        goal.y as f64,
+        common::GOLDEN_SIZE as f64,
+    )
+    .unwrap();
+    assert!(common::max_diff(&out, &common::golden_numbers()) <= 1e-6);
+}
+
+#[wasm_bindgen_test]
+fn builtin_default_map_is_driven_to_the_goal() {
+    let mut n = WasmNavigator::from_builtin("default").unwrap();
+    for _ in 0..2000 {
+        n.step().unwrap();
+        if state(&n)["status"] == "arrived" {
+            break;
+        }
+    }
+    let s = state(&n);
+    assert_eq!(s["status"], "arrived", "{s}");
+    assert_eq!(s["agent"], s["goal"]);
+}
+
+#[wasm_bindgen_test]
+fn every_builtin_loads() {
+    for name in WasmNavigator::builtin_names() {
+        let n = WasmNavigator::from_builtin(&name).unwrap();
+        assert!(n.width() > 0);
+    }
+    let e = WasmNavigator::from_builtin("nowhere").err().unwrap();
+    assert!(message(e).contains("unknown built-in map"));
+}
+
+#[wasm_bindgen_test]
+fn movingai_text_loads_and_bad_text_names_the_line() {
+    let n = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    assert_eq!((n.width(), n.height()), (6, 4));
+    let bad = "type octile\nheight 4\nwidth 6\nmap\n......\n.@x@..\n";
+    let m = message(WasmNavigator::from_movingai(bad).err().unwrap());
+    assert!(m.contains("line 6") && m.contains("unknown terrain"), "{m}");
+    let m = message(WasmNavigator::from_movingai("").err().unwrap());
+    assert!(m.contains("line 1"), "{m}");
+    // A map with no two connected free cells.
+    let m = message(
+        WasmNavigator::from_movingai("type octile\nheight 1\nwidth 2\nmap\n@@\n")
+            .err()
+            .unwrap(),
+    );
+    assert!(m.contains("no two connected free cells"), "{m}");
+}
+
+#[wasm_bindgen_test]
+fn rgba_bytes_load_and_bad_sizes_are_errors() {
+    let mut px = vec![255u8; 8 * 8 * 4];
+    for y in 2..6 {
+        let i = (y * 8 + 4) * 4;
+        px[i..i + 3].copy_from_slice(&[0, 0, 0]);
+    }
+    let n = WasmNavigator::from_rgba(8.0, 8.0, &px).unwrap();
+    assert_eq!(n.cells().iter().filter(|&&c| c == 1).count(), 4);
+    for (w, h, len) in [
+        (8.0, 8.0, 10),
+        (0.0, 8.0, 0),
+        (f64::NAN, 8.0, 256),
+        (1e9, 1.0, 4),
+    ] {
+        assert!(WasmNavigator::from_rgba(w, h, &px[..len.min(px.len())]).is_err());
+    }
+    let huge = WasmNavigator::from_rgba(5000.0, 5000.0, &[]).err().unwrap();
+    assert!(message(huge).contains("width"));
+}
+
+#[wasm_bindgen_test]
+fn generate_validates_its_arguments() {
+    let n = WasmNavigator::generate_map("maze", 40.0, 30.0, 7.0).unwrap();
+    assert_eq!((n.width(), n.height()), (40, 30));
+    assert!(WasmNavigator::generate_map("swamp", 40.0, 30.0, 7.0).is_err());
+    assert!(WasmNavigator::generate_map("vin", 40.5, 30.0, 7.0).is_err());
+    assert!(WasmNavigator::generate_map("vin", 40.0, -1.0, 7.0).is_err());
+    assert!(WasmNavigator::generate_map("vin", 40.0, 30.0, f64::INFINITY).is_err());
+    assert!(WasmNavigator::generate_map("vin", 0.0, 30.0, 1.0).is_err());
+}
+
+#[wasm_bindgen_test]
+fn edits_validate_cells() {
+    let mut n = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    assert!(n.set_cell(5.0, 0.0, true).is_ok());
+    for (x, y) in [
+        (6.0, 0.0),
+        (-1.0, 0.0),
+        (f64::NAN, 1.0),
+        (0.5, 1.0),
+        (1.0, 1e12),
+    ] {
+        assert!(n.set_cell(x, y, true).is_err(), "({x}, {y})");
+        assert!(n.paint(x, y, 1.0, true).is_err(), "({x}, {y})");
+        assert!(n.set_goal(x, y).is_err(), "({x}, {y})");
+        assert!(n.set_robot(x, y).is_err(), "({x}, {y})");
+    }
+    assert!(n.paint(2.0, 2.0, 100.0, true).is_err(), "radius too large");
+    assert!(n.paint(2.0, 2.0, f64::NAN, true).is_err());
+    let m = message(n.set_goal(2.0, 1.0).err().unwrap());
+    assert!(m.contains("obstacle"), "{m}");
+    assert!(n.set_robot(1.0, 1.0).is_err(), "robot onto an obstacle");
+}
+
+#[wasm_bindgen_test]
+fn policy_and_corner_rule_names_are_checked() {
+    let mut n = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    assert!(n.set_policy("greedy").is_ok());
+    assert!(n.set_policy("expert").is_ok());
+    assert!(n.set_policy("telepathy").is_err());
+    assert!(n.set_corner_rule("cut").is_ok());
+    assert!(n.set_corner_rule("sideways").is_err());
+    assert_eq!(state(&n)["cornerRule"], "cut");
+    assert_eq!(state(&n)["policy"], "expert");
+}
+
+#[wasm_bindgen_test]
+fn encode_state_rejects_bad_input() {
+    let cells = vec![0u8; 12];
+    let visits = vec![0u32; 12];
+    let ok = encode_state(4.0, 3.0, &cells, &visits, 0.0, 0.0, 3.0, 2.0, 8.0).unwrap();
+    assert_eq!(ok.len(), 6 * 64);
+    assert!(encode_state(4.0, 3.0, &cells[..5], &visits, 0.0, 0.0, 3.0, 2.0, 8.0).is_err());
+    assert!(encode_state(4.0, 3.0, &cells, &visits[..2], 0.0, 0.0, 3.0, 2.0, 8.0).is_err());
+    assert!(encode_state(4.0, 3.0, &cells, &visits, 9.0, 0.0, 3.0, 2.0, 8.0).is_err());
+    assert!(encode_state(4.0, 3.0, &cells, &visits, 0.0, 0.0, 3.0, 2.0, 2.0).is_err());
+    assert!(encode_state(4.0, 3.0, &cells, &visits, 0.0, 0.0, 3.0, 2.0, 1e6).is_err());
+    assert!(encode_state(f64::NAN, 3.0, &cells, &visits, 0.0, 0.0, 3.0, 2.0, 8.0).is_err());
+}
+
+#[wasm_bindgen_test]
+fn a_wall_painted_mid_run_is_driven_around() {
+    let open = format!(
+        "type octile\nheight 20\nwidth 20\nmap\n{}",
+        "....................\n".repeat(20)
+    );
+    let mut n = WasmNavigator::from_movingai(&open).unwrap();
+    n.set_robot(2.0, 10.0).unwrap();
+    n.set_goal(17.0, 10.0).unwrap();
+    for _ in 0..3 {
+        n.step().unwrap();
+    }
+    for y in 0..18 {
+        n.set_cell(10.0, y as f64, true).unwrap();
+    }
+    for _ in 0..200 {
+        n.step().unwrap();
+    }
+    assert_eq!(state(&n)["status"], "arrived");
+    let path = n.path();
+    assert!(path.chunks(2).any(|p| p[1] >= 18), "went round the wall");
+}
+
+#[wasm_bindgen_test]
+fn walled_off_goal_reports_no_path() {
+    let text = "type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n";
+    let mut n = WasmNavigator::from_movingai(text).unwrap();
+    // far_pair picks a connected pair; move the goal behind the wall.
+    n.set_goal(4.0, 1.0).unwrap();
+    n.set_robot(0.0, 1.0).unwrap();
+    n.step().unwrap();
+    let s = state(&n);
+    assert_eq!(s["status"], "no_path", "{s}");
+    assert!(s["message"].as_str().unwrap().contains("no path"));
+}
+
+#[wasm_bindgen_test]
+fn state_exposes_path_visits_encoding_and_expert_path() {
+    let mut n = WasmNavigator::from_builtin("vin16").unwrap();
+    n.step().unwrap();
+    n.step().unwrap();
+    assert_eq!(n.path().len(), 6);
+    assert_eq!(n.visits().iter().sum::<u32>(), 2);
+    let s = n.encoding_size();
+    assert_eq!(n.encoding().len(), 6 * s * s);
+    let p = n.expert_path();
+    assert!(p.len() >= 4 && p.len() % 2 == 0);
+    let st = state(&n);
+    assert_eq!(st["scores"].as_array().unwrap().len(), 8);
+    assert!(n.to_movingai().starts_with("type octile"));
+    let _ = (Cell::new(0, 0), CornerRule::Cut);
+}
