@@ -8,12 +8,14 @@
 //!    averaging. Channels: obstacles at the three sides, then visits at the three sides.
 //!
 //! Area averaging: output pixel `(i, j)` of a crop of side `C` covers a square of side
-//! `s = C / S` map cells around its sample point. Its value is the exact mean of the map over
-//! the square of side `s` centred on that point and aligned with the map axes (the map is
-//! piecewise constant, so the integral is exact, read from a [`BoxSum`] in O(1)); for `θ` a
-//! multiple of 90° this is exactly the rotated pixel's footprint, otherwise the footprint with
-//! the same centre and area turned back to the map axes. One encoding reads O(6·S²) table
-//! entries whatever `L` and the map size are; changing a cell costs O(T² + W + H + WH/T²).
+//! `s = C / S` map cells around its sample point. Its value is the mean of the map over the
+//! square of side `s` centred on that point and aligned with the map axes; for `θ` a multiple
+//! of 90° this is exactly the rotated pixel's footprint, otherwise the footprint with the same
+//! centre and area turned back to the map axes. The map is piecewise constant, so for
+//! `s < 16` the integral is exact (a summed-area table, [`crate::sat`]); wider pixels read a
+//! coarser level of a [`Pyramid`] of block sums (exact over whole blocks, proportional within
+//! the blocks the pixel's edges cut). One encoding reads O(6·S²) table entries whatever `L` and
+//! the map size are; changing a cell costs O(T² + W + H + WH/T²).
 //!
 //! Cells outside the map read as 0 (free, unvisited), as in the released code.
 //!
@@ -23,7 +25,7 @@
 //!   to G (`L = 1`) gives sides 5, 4 and 8.
 
 use crate::grid::{Cell, Dir, Grid};
-use crate::sat::BoxSum;
+use crate::pyramid::Pyramid;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
@@ -153,13 +155,16 @@ impl Encoding {
     }
 }
 
-/// Keeps the box-sum tables of the obstacle and visit maps and produces encodings.
+/// Keeps the box-sum tables of the obstacle map (lane 0) and the visit map (lane 1) and
+/// produces encodings.
 #[derive(Clone, Debug)]
 pub struct Encoder {
     size: usize,
-    obstacles: BoxSum,
-    visits: BoxSum,
+    maps: Pyramid,
 }
+
+const OBSTACLE_LANE: usize = 0;
+const VISIT_LANE: usize = 1;
 
 /// The input side is not allowed.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -174,12 +179,15 @@ impl Encoder {
         }
         assert_eq!(visits.len(), grid.len(), "one visit count per cell");
         let (w, h) = (grid.width() as usize, grid.height() as usize);
-        let obstacles = BoxSum::new(w, h, grid.cells().iter().map(|&b| b as u8).collect());
-        let visits = BoxSum::new(w, h, visits.iter().map(|&v| visit_units(v)).collect());
+        let values = grid
+            .cells()
+            .iter()
+            .zip(visits)
+            .map(|(&b, &v)| [b as u32, visit_units(v) as u32])
+            .collect();
         Ok(Encoder {
             size,
-            obstacles,
-            visits,
+            maps: Pyramid::new(w, h, values),
         })
     }
 
@@ -189,14 +197,14 @@ impl Encoder {
 
     /// Tells the encoder that a cell changed.
     pub fn set_blocked(&mut self, c: Cell, blocked: bool) {
-        self.obstacles
-            .set(c.x as usize, c.y as usize, blocked as u8);
+        self.maps
+            .set(c.x as usize, c.y as usize, OBSTACLE_LANE, blocked as u32);
     }
 
     /// Tells the encoder a cell's visit count.
     pub fn set_visits(&mut self, c: Cell, count: u32) {
-        self.visits
-            .set(c.x as usize, c.y as usize, visit_units(count));
+        self.maps
+            .set(c.x as usize, c.y as usize, VISIT_LANE, visit_units(count) as u32);
     }
 
     /// Encodes the state `agent`, `goal`, `heading`.
@@ -220,6 +228,7 @@ impl Encoder {
         for crop in 0..3 {
             let s = frame.sides[crop] / n as f64;
             let half = s / 2.0;
+            let level = self.maps.level_for(s);
             let inv_area = 1.0 / (s * s);
             let origin = frame.to_map(crop, n, 0.5, 0.5);
             let (obst, rest) = out[crop * n * n..].split_at_mut(n * n);
@@ -228,11 +237,9 @@ impl Encoder {
                 let row = origin + down * (i as f64 * s);
                 for j in 0..n {
                     let p = row + right * (j as f64 * s);
-                    let (x0, y0, x1, y1) = (p.x - half, p.y - half, p.x + half, p.y + half);
-                    let o = self.obstacles.box_integral(x0, y0, x1, y1) * inv_area;
-                    let v = self.visits.box_integral(x0, y0, x1, y1) * inv_area * 0.5;
-                    obst[i * n + j] = o as f32;
-                    vis[i * n + j] = v as f32;
+                    let [o, v] = self.maps.box_integral(p.x - half, p.y - half, s, level);
+                    obst[i * n + j] = (o * inv_area) as f32;
+                    vis[i * n + j] = (v * inv_area * 0.5) as f32;
                 }
             }
         }

@@ -83,8 +83,8 @@ fn fill_rect(g: &mut Grid, x0: u32, y0: u32, w: u32, h: u32, blocked: bool) {
 }
 
 /// VIN's obstacle budget for a world of side `n`: (max rectangle count, max extra side).
-/// 8: (30, 0), 16: (40, 1), 28: (50, 2) as in the VIN code; larger worlds scale the count
-/// with the area and the size with the side, keeping the density near 20 %.
+/// 8: (30, 0), 16: (40, 1), 28: (50, 2) as in the VIN code; larger worlds keep 28's sizes and
+/// scale the count with the area, keeping the density near 28's.
 pub fn vin_obstacle_budget(n: u32) -> (u32, u32) {
     match n {
         0..=8 => (30, 0),
@@ -92,7 +92,7 @@ pub fn vin_obstacle_budget(n: u32) -> (u32, u32) {
         17..=28 => (50, 2),
         _ => {
             let s = n as f64 / 28.0;
-            ((50.0 * s * s).round() as u32, (2.0 * s).round() as u32)
+            ((50.0 * s * s).round() as u32, 2)
         }
     }
 }

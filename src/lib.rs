@@ -7,6 +7,8 @@
 //! [`policy::Policy`] scores the eight moves; the [`navigator::Navigator`] records visits,
 //! decides, avoids and moves; `wasm` exposes it to the page.
 
+#[cfg(not(target_arch = "wasm32"))]
+pub mod bench;
 pub mod builtin;
 pub mod encoder;
 pub mod formats;
@@ -14,6 +16,7 @@ pub mod generate;
 pub mod grid;
 pub mod navigator;
 pub mod planner;
+pub mod pyramid;
 pub mod policy;
 pub mod sat;
 pub mod scenarios;

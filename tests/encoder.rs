@@ -62,8 +62,14 @@ fn the_goal_lands_straight_above_the_centre() {
 
 #[test]
 fn turning_the_world_by_90_degrees_gives_the_same_encoding() {
-    for (kind, seed) in [(MapKind::Rooms, 3), (MapKind::Noise, 4), (MapKind::Vin, 5)] {
-        let grid = generate(kind, 37, 23, seed).unwrap();
+    // The small maps use the exact table only; the 301x203 one also the coarse levels.
+    for (kind, seed, w, h) in [
+        (MapKind::Rooms, 3, 37, 23),
+        (MapKind::Noise, 4, 37, 23),
+        (MapKind::Vin, 5, 37, 23),
+        (MapKind::Rooms, 6, 301, 203),
+    ] {
+        let grid = generate(kind, w, h, seed).unwrap();
         let free: Vec<Cell> = grid.free_cells().collect();
         let mut visits = vec![0u32; grid.len()];
         for (k, c) in free.iter().enumerate().step_by(7) {
@@ -77,8 +83,8 @@ fn turning_the_world_by_90_degrees_gives_the_same_encoding() {
         let e = encoder(&grid, &visits, 32);
         let er = encoder(&rot, &rvisits, 32);
         for t in 0..10 {
-            let a = free[(t * 131) % free.len()];
-            let g = free[(t * 71 + 17) % free.len()];
+            let a = free[t * free.len() / 10];
+            let g = free[free.len() - 1 - t * free.len() / 13];
             let x = e.encode(a, g, Dir::S);
             let y = er.encode(
                 rotate_cell_cw(a, grid.height()),
