@@ -160,10 +160,12 @@ impl WasmNavigator {
         Self::on_grid(generate(kind, w, h, seed as u64).map_err(js_err)?)
     }
 
+    #[wasm_bindgen(getter)]
     pub fn width(&self) -> u32 {
         self.nav.grid().width()
     }
 
+    #[wasm_bindgen(getter)]
     pub fn height(&self) -> u32 {
         self.nav.grid().height()
     }

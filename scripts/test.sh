@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Runs every test: native (cargo test), wasm under node (wasm-pack test --node), and the
+# browser and npm-package tests when present.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+export GOSELO_MOVINGAI="${GOSELO_MOVINGAI:-$(cd .. && pwd)/shared/data/movingai}"
+
+echo "== native tests (cargo test --release)"
+cargo test --release
+
+echo "== wasm tests under node (wasm-pack test --node --release)"
+wasm-pack test --node --release --mode no-install
+
+if [ -f tests/e2e/run.mjs ]; then
+  echo "== wasm package and browser tests"
+  bash scripts/build-wasm.sh
+  node tests/e2e/run.mjs
+fi
+echo "== all tests passed"
