@@ -75,7 +75,14 @@ pub fn run(sizes: &[u32], encoding_size: usize, reps: usize, with_crate: bool) -
                                 |&c: &Cell| {
                                     grid.moves(c, CornerRule::NoCut)
                                         .map(|(d, m)| {
-                                            (m, if d.is_diagonal() { 1_414_214u64 } else { 1_000_000 })
+                                            (
+                                                m,
+                                                if d.is_diagonal() {
+                                                    1_414_214u64
+                                                } else {
+                                                    1_000_000
+                                                },
+                                            )
                                         })
                                         .collect::<Vec<_>>()
                                 },

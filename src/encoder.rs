@@ -129,14 +129,17 @@ impl Frame {
     /// frame; class 6, "up", is straight towards the goal):
     /// `round((45k + θ + 90) / 45) mod 8`.
     pub fn world_dir(&self, class: usize) -> Dir {
-        Dir::from_degrees(45.0 * class as f64 + self.theta_deg + 90.0)
+        Dir::from_index(class + self.turn())
     }
 
-    /// The network class whose world move is nearest to `d` (the inverse of
-    /// [`Frame::world_dir`] up to rounding).
+    /// `round((θ + 90) / 45) mod 8`: how many 45° steps the class table is turned on the map.
+    fn turn(&self) -> usize {
+        (((self.theta_deg + 90.0) / 45.0).round() as i64).rem_euclid(8) as usize
+    }
+
+    /// The network class whose world move is `d` (the inverse of [`Frame::world_dir`]).
     pub fn class_of(&self, d: Dir) -> usize {
-        let k = ((d.degrees() - self.theta_deg - 90.0) / 45.0).round() as i64;
-        k.rem_euclid(8) as usize
+        (d.index() + 8 - self.turn()) % 8
     }
 }
 
@@ -203,8 +206,12 @@ impl Encoder {
 
     /// Tells the encoder a cell's visit count.
     pub fn set_visits(&mut self, c: Cell, count: u32) {
-        self.maps
-            .set(c.x as usize, c.y as usize, VISIT_LANE, visit_units(count) as u32);
+        self.maps.set(
+            c.x as usize,
+            c.y as usize,
+            VISIT_LANE,
+            visit_units(count) as u32,
+        );
     }
 
     /// Encodes the state `agent`, `goal`, `heading`.

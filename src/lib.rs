@@ -10,16 +10,24 @@
 #[cfg(not(target_arch = "wasm32"))]
 pub mod bench;
 pub mod builtin;
+pub mod dataset;
 pub mod encoder;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod eval;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod evalcli;
 pub mod formats;
 pub mod generate;
 pub mod grid;
+pub mod model;
 pub mod navigator;
 pub mod planner;
-pub mod pyramid;
 pub mod policy;
+pub mod pyramid;
 pub mod sat;
 pub mod scenarios;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod train;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

@@ -13,7 +13,11 @@ mod cli {
     use clap::{Parser, Subcommand};
 
     #[derive(Parser)]
-    #[command(name = "goselo", version, about = "GOSELO robot navigation: benchmarks, training, evaluation")]
+    #[command(
+        name = "goselo",
+        version,
+        about = "GOSELO robot navigation: benchmarks, training, evaluation"
+    )]
     struct Args {
         #[command(subcommand)]
         command: Command,
@@ -21,6 +25,56 @@ mod cli {
 
     #[derive(Subcommand)]
     enum Command {
+        /// Train the GOSELO CNN from nothing and write the weights and their card.
+        Train {
+            #[arg(long, default_value_t = 1)]
+            seed: u64,
+            #[arg(long, default_value_t = 3000)]
+            expert_episodes: u64,
+            #[arg(long, default_value_t = 2)]
+            dagger_rounds: u32,
+            #[arg(long, default_value_t = 1000)]
+            dagger_episodes: u64,
+            #[arg(long, default_value_t = 2)]
+            epochs: u32,
+            #[arg(long, default_value_t = 100)]
+            validation_episodes: usize,
+            /// Where to write the weights (the card goes beside them, `.json`).
+            #[arg(long, default_value = "weights/goselo.bin")]
+            out: std::path::PathBuf,
+        },
+        /// Run a policy on MovingAI scenarios or generated worlds and print the figures.
+        Eval {
+            #[arg(long, default_value = "cnn")]
+            policy: goselo::PolicyKind,
+            /// A MovingAI `.map` file or a folder of them.
+            #[arg(long)]
+            maps: Option<std::path::PathBuf>,
+            /// A `.scen` file whose lines name maps in the `--maps` folder (default: every
+            /// `<map>.scen` beside the maps).
+            #[arg(long)]
+            scen: Option<std::path::PathBuf>,
+            /// Scenarios per map, spread evenly across the buckets (0 = all).
+            #[arg(long, default_value_t = 200)]
+            per_map: usize,
+            /// Generated VIN-style worlds of this side instead of MovingAI files.
+            #[arg(long)]
+            size: Option<u32>,
+            #[arg(long, default_value_t = 100)]
+            count: usize,
+            #[arg(long, default_value_t = 1000)]
+            seed: u64,
+            #[arg(long, default_value = "nocut")]
+            corner: goselo::CornerRule,
+            /// Step budget, in multiples of the optimal number of moves.
+            #[arg(long, default_value_t = 2.0)]
+            budget: f64,
+            /// Weights to load instead of the shipped ones.
+            #[arg(long)]
+            weights: Option<std::path::PathBuf>,
+            #[arg(long)]
+            json: bool,
+        },
         /// Median time of one encoding and one expert replan on generated maps.
         Bench {
             /// Map sides.
@@ -41,9 +95,112 @@ mod cli {
         },
     }
 
+    fn fail(msg: impl std::fmt::Display) -> ! {
+        eprintln!("error: {msg}");
+        std::process::exit(2)
+    }
+
     pub fn main() {
         let args = Args::parse();
         match args.command {
+            Command::Train {
+                seed,
+                expert_episodes,
+                dagger_rounds,
+                dagger_episodes,
+                epochs,
+                validation_episodes,
+                out,
+            } => {
+                let cfg = goselo::train::TrainConfig {
+                    seed,
+                    expert_episodes,
+                    dagger_rounds,
+                    dagger_episodes,
+                    epochs_per_round: epochs,
+                    validation_episodes,
+                    ..Default::default()
+                };
+                let net_cfg = goselo::model::shipped_config();
+                let (net, report) = goselo::train::train(&cfg, &net_cfg, false);
+                let bytes = net.to_bytes();
+                if let Some(dir) = out.parent() {
+                    let _ = std::fs::create_dir_all(dir);
+                }
+                std::fs::write(&out, &bytes)
+                    .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", out.display())));
+                let card = serde_json::json!({
+                    "command": std::env::args().collect::<Vec<_>>().join(" "),
+                    "config": cfg,
+                    "network": net_cfg,
+                    "bytes": bytes.len(),
+                    "report": report,
+                });
+                let card_path = out.with_extension("json");
+                std::fs::write(
+                    &card_path,
+                    serde_json::to_string_pretty(&card).expect("serialisable"),
+                )
+                .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", card_path.display())));
+                println!(
+                    "wrote {} ({} bytes) and {} in {:.0} s",
+                    out.display(),
+                    bytes.len(),
+                    card_path.display(),
+                    report.seconds
+                );
+            }
+            Command::Eval {
+                policy,
+                maps,
+                scen,
+                per_map,
+                size,
+                count,
+                seed,
+                corner,
+                budget,
+                weights,
+                json,
+            } => {
+                let weights = weights.map(|p| {
+                    std::fs::read(&p)
+                        .unwrap_or_else(|e| fail(format!("cannot read {}: {e}", p.display())))
+                });
+                let make = goselo::evalcli::policy_maker(policy, weights.as_deref())
+                    .unwrap_or_else(|e| fail(e));
+                let summary = if let Some(n) = size {
+                    goselo::evalcli::generated(n, count, seed, corner, budget, &*make)
+                        .unwrap_or_else(|e| fail(e))
+                } else {
+                    let maps = maps
+                        .unwrap_or_else(|| fail("give --maps (a .map file or folder) or --size"));
+                    goselo::evalcli::movingai(
+                        &maps,
+                        scen.as_deref(),
+                        per_map,
+                        corner,
+                        budget,
+                        &*make,
+                    )
+                    .unwrap_or_else(|e| fail(e))
+                };
+                if json {
+                    println!("{}", serde_json::to_string(&summary).expect("serialisable"));
+                } else {
+                    println!(
+                        "{:>9} {:>13} {:>16} {:>22}",
+                        "episodes", "success rate", "mean path ratio", "median ms / decision"
+                    );
+                    println!(
+                        "{:>9} {:>12.1}% {:>16.3} {:>22.3}",
+                        summary.episodes,
+                        100.0 * summary.success_rate,
+                        summary.mean_path_ratio,
+                        summary.median_ms_per_decision
+                    );
+                }
+            }
             Command::Bench {
                 sizes,
                 encoding_size,
@@ -56,19 +213,33 @@ mod cli {
                     std::process::exit(2);
                 }
                 if !(4..=goselo::encoder::MAX_SIZE).contains(&encoding_size) {
-                    eprintln!("error: --encoding-size must be between 4 and {}", goselo::encoder::MAX_SIZE);
+                    eprintln!(
+                        "error: --encoding-size must be between 4 and {}",
+                        goselo::encoder::MAX_SIZE
+                    );
                     std::process::exit(2);
                 }
                 let rows = goselo::bench::run(&sizes, encoding_size, reps, with_crate);
                 if json {
-                    println!("{}", serde_json::to_string_pretty(&rows).expect("serialisable"));
+                    println!(
+                        "{}",
+                        serde_json::to_string_pretty(&rows).expect("serialisable")
+                    );
                     return;
                 }
                 println!("native, encoding side {encoding_size}, median of {reps} (replans: fewer on big maps)");
-                println!("{:>6} {:>12} {:>16} {:>14} {:>22}", "map", "encode µs", "visit update µs", "replan µs", "pathfinding crate µs");
+                println!(
+                    "{:>6} {:>12} {:>16} {:>14} {:>22}",
+                    "map", "encode µs", "visit update µs", "replan µs", "pathfinding crate µs"
+                );
                 for r in rows {
-                    let c = r.replan_pathfinding_us.map_or("-".into(), |v| format!("{v:.0}"));
-                    println!("{:>5}² {:>12.1} {:>16.2} {:>14.0} {:>22}", r.size, r.encode_us, r.visit_update_us, r.replan_us, c);
+                    let c = r
+                        .replan_pathfinding_us
+                        .map_or("-".into(), |v| format!("{v:.0}"));
+                    println!(
+                        "{:>5}² {:>12.1} {:>16.2} {:>14.0} {:>22}",
+                        r.size, r.encode_us, r.visit_update_us, r.replan_us, c
+                    );
                 }
             }
         }

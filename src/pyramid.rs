@@ -146,9 +146,7 @@ impl Pyramid {
                 for (by, wy) in shares(y, oy2, b2) {
                     if wx * wy > 0 {
                         let cur = level.sums.get(bx, by, lane) as i64;
-                        level
-                            .sums
-                            .set(bx, by, lane, (cur + delta * wx * wy) as u32);
+                        level.sums.set(bx, by, lane, (cur + delta * wx * wy) as u32);
                     }
                 }
             }
@@ -216,7 +214,10 @@ mod tests {
                 let got = p.box_integral(-100.0, -100.0, 400.0, level);
                 for lane in 0..2 {
                     let want: u32 = values.iter().map(|v| v[lane]).sum();
-                    assert!((got[lane] - want as f64).abs() < 1e-6, "level {level} lane {lane}");
+                    assert!(
+                        (got[lane] - want as f64).abs() < 1e-6,
+                        "level {level} lane {lane}"
+                    );
                 }
             }
             // A wide box: the coarse level is close to the exact sum.

@@ -53,7 +53,12 @@ impl BoxSum {
     }
 
     /// As [`BoxSum::new`] with another tile side (a power of two).
-    pub fn with_tile(width: usize, height: usize, values: Vec<[u32; LANES]>, tile: usize) -> BoxSum {
+    pub fn with_tile(
+        width: usize,
+        height: usize,
+        values: Vec<[u32; LANES]>,
+        tile: usize,
+    ) -> BoxSum {
         assert!(tile.is_power_of_two(), "tile side must be a power of two");
         assert_eq!(values.len(), width * height, "one value per cell");
         let tiles_x = width.div_ceil(tile) + 1;

@@ -43,15 +43,15 @@ fn make_policy(kind: PolicyKind) -> Result<Box<dyn Policy>, JsError> {
     match kind {
         PolicyKind::Expert => Ok(Box::new(ExpertPolicy::new())),
         PolicyKind::Greedy => Ok(Box::new(GreedyPolicy)),
-        PolicyKind::Cnn => Err(JsError::new(
-            "the cnn policy is not available in this build",
+        PolicyKind::Cnn => Ok(Box::new(
+            crate::model::CnnPolicy::shipped().map_err(js_err)?,
         )),
     }
 }
 
-/// The best policy available in this build.
+/// The page drives with the GOSELO CNN by default.
 fn default_policy() -> PolicyKind {
-    PolicyKind::Expert
+    PolicyKind::Cnn
 }
 
 fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsError> {

@@ -225,3 +225,39 @@ fn state_exposes_path_visits_encoding_and_expert_path() {
     assert!(n.to_movingai().starts_with("type octile"));
     let _ = (Cell::new(0, 0), CornerRule::Cut);
 }
+
+#[wasm_bindgen_test]
+fn shipped_weights_load_in_wasm_and_drive_by_default() {
+    let net = goselo::model::shipped().expect("weights load in wasm");
+    assert!(!net.to_bytes().is_empty());
+    let n = WasmNavigator::from_builtin("vin16").unwrap();
+    assert_eq!(state(&n)["policy"], "cnn");
+}
+
+#[wasm_bindgen_test]
+fn cnn_floor_in_wasm() {
+    // The same fixed worlds as the native floor test, fewer of them (wasm is slower).
+    use goselo::generate::{generate, rng, MapKind};
+    use goselo::navigator::{Navigator, Status};
+    let mut r = rng(777);
+    let mut wins = 0;
+    let mut runs = 0;
+    while runs < 10 {
+        let grid = generate(MapKind::Vin, 16, 16, rand::Rng::random(&mut r)).unwrap();
+        let Some(task) = goselo::scenarios::random_task(&grid, CornerRule::Cut, 2.0, &mut r) else {
+            continue;
+        };
+        let field = goselo::planner::CostField::new(&grid, task.goal, CornerRule::Cut);
+        let Some(path) = field.path(&grid, task.start) else {
+            continue;
+        };
+        runs += 1;
+        let policy = Box::new(goselo::model::CnnPolicy::shipped().unwrap());
+        let mut nav =
+            Navigator::new(grid, task.start, task.goal, CornerRule::Cut, policy, 32).unwrap();
+        if nav.run(2 * (path.len() as u64 - 1)) == Status::Arrived {
+            wins += 1;
+        }
+    }
+    assert!(wins >= 8, "CNN reached the goal in {wins}/10 worlds");
+}

@@ -1,0 +1,195 @@
+//! Training data: GOSELO encodings along trajectories, each labelled with the expert's best
+//! move as a goal-frame class (paper III.C).
+//!
+//! Round 0 follows the expert; later rounds follow the network and ask the expert at every
+//! step (the paper's self-training, DAgger-style), so that the network learns to recover from
+//! its own mistakes. Every episode is reproducible from `(seed, index)`.
+
+use crate::encoder::CHANNELS;
+use crate::generate::{generate, rng, MapKind};
+use crate::grid::{CornerRule, Grid};
+use crate::navigator::Navigator;
+use crate::planner::CostField;
+use crate::policy::{ExpertPolicy, Policy};
+use crate::scenarios::random_task;
+use rand::Rng;
+
+/// Obstacle channels are stored as `round(v * 255)`, visit channels as `round(v * 255 / 4)`.
+pub const OBSTACLE_SCALE: f32 = 255.0;
+pub const VISIT_SCALE: f32 = 255.0 / crate::encoder::VISIT_CAP;
+
+/// Samples, quantised to bytes.
+#[derive(Clone, Debug, Default)]
+pub struct Samples {
+    pub size: usize,
+    pub x: Vec<u8>,
+    pub y: Vec<u8>,
+}
+
+impl Samples {
+    pub fn new(size: usize) -> Self {
+        Samples {
+            size,
+            x: Vec::new(),
+            y: Vec::new(),
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.y.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.y.is_empty()
+    }
+
+    fn plane(&self) -> usize {
+        self.size * self.size
+    }
+
+    /// Adds one encoding with its label class.
+    pub fn push(&mut self, data: &[f32], class: usize) {
+        let p = self.plane();
+        for (c, chunk) in data.chunks(p).enumerate() {
+            let scale = if c < 3 { OBSTACLE_SCALE } else { VISIT_SCALE };
+            self.x.extend(
+                chunk
+                    .iter()
+                    .map(|&v| (v * scale).round().clamp(0.0, 255.0) as u8),
+            );
+        }
+        self.y.push(class as u8);
+    }
+
+    pub fn extend(&mut self, other: Samples) {
+        self.x.extend(other.x);
+        self.y.extend(other.y);
+    }
+
+    /// Sample `i` as floats into `out`, mirrored left-right when `mirror`; returns its class
+    /// (mirrored too: goal-frame class `k` becomes `(4 - k) mod 8`).
+    pub fn get(&self, i: usize, mirror: bool, out: &mut [f32]) -> usize {
+        let (s, p) = (self.size, self.plane());
+        let src = &self.x[i * CHANNELS * p..(i + 1) * CHANNELS * p];
+        for c in 0..CHANNELS {
+            let scale = if c < 3 { OBSTACLE_SCALE } else { VISIT_SCALE };
+            for r in 0..s {
+                for j in 0..s {
+                    let sj = if mirror { s - 1 - j } else { j };
+                    out[c * p + r * s + j] = src[c * p + r * s + sj] as f32 / scale;
+                }
+            }
+        }
+        let k = self.y[i] as usize;
+        if mirror {
+            mirror_class(k)
+        } else {
+            k
+        }
+    }
+}
+
+/// Mirrored class: E↔W, SE↔SW, NE↔NW.
+pub fn mirror_class(k: usize) -> usize {
+    (12 - k) % 8
+}
+
+/// The kinds and sizes of maps episodes are drawn from.
+#[derive(Clone, Debug)]
+pub struct MapMix {
+    pub maps: Vec<(MapKind, u32)>,
+}
+
+impl Default for MapMix {
+    fn default() -> Self {
+        let mut maps = Vec::new();
+        for n in [8, 12, 16, 20, 28, 32, 48, 64, 96, 128] {
+            maps.push((MapKind::Vin, n));
+        }
+        for n in [24, 48, 64, 96, 128] {
+            maps.push((MapKind::Rooms, n));
+            maps.push((MapKind::Noise, n));
+        }
+        for n in [32, 64] {
+            maps.push((MapKind::Maze, n));
+        }
+        MapMix { maps }
+    }
+}
+
+/// The corner rule an episode on `kind` uses: VIN worlds cut corners (VIN's rule), the others
+/// do not (the MovingAI rule).
+pub fn rule_for(kind: MapKind) -> CornerRule {
+    if kind == MapKind::Vin {
+        CornerRule::Cut
+    } else {
+        CornerRule::NoCut
+    }
+}
+
+/// The map and task of episode `index` of `seed`.
+pub fn episode_setup(
+    mix: &MapMix,
+    seed: u64,
+    index: u64,
+) -> Option<(Grid, CornerRule, crate::scenarios::Task)> {
+    let mut r = rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ index);
+    let (kind, n) = mix.maps[r.random_range(0..mix.maps.len())];
+    let grid = generate(kind, n, n, r.random()).ok()?;
+    let rule = rule_for(kind);
+    let task = random_task(&grid, rule, (n as f64 / 4.0).max(2.0), &mut r)?;
+    Some((grid, rule, task))
+}
+
+/// Samples of `episodes` episodes starting at `first`, following `make_policy()` (the expert
+/// when `None`) for at most `budget` times the optimal number of moves, labelled by the expert.
+pub fn collect(
+    mix: &MapMix,
+    seed: u64,
+    first: u64,
+    episodes: u64,
+    size: usize,
+    budget: f64,
+    mut make_policy: Option<&mut dyn FnMut() -> Box<dyn Policy>>,
+) -> Samples {
+    let mut out = Samples::new(size);
+    for index in first..first + episodes {
+        let Some((grid, rule, task)) = episode_setup(mix, seed, index) else {
+            continue;
+        };
+        let field = CostField::new(&grid, task.goal, rule);
+        let Some(path) = field.path(&grid, task.start) else {
+            continue;
+        };
+        let policy: Box<dyn Policy> = match make_policy.as_mut() {
+            Some(f) => f(),
+            None => Box::new(ExpertPolicy::new()),
+        };
+        let learner = make_policy.is_some();
+        let Ok(mut nav) = Navigator::new(grid.clone(), task.start, task.goal, rule, policy, size)
+        else {
+            continue;
+        };
+        nav.keep_encoding(true);
+        let max_steps = ((path.len() - 1) as f64 * budget).ceil() as u64;
+        for _ in 0..max_steps {
+            let at = nav.agent();
+            if at == task.goal {
+                break;
+            }
+            let Some(best) = field.best_move(&grid, at) else {
+                break;
+            };
+            nav.step();
+            // The encoding the policy saw at `at` (the visit there already counted).
+            let Some(enc) = nav.last_encoding() else {
+                break;
+            };
+            out.push(&enc.data, enc.frame.class_of(best));
+            if !learner && nav.agent() != grid.neighbour(at, best).unwrap_or(at) {
+                break;
+            }
+        }
+    }
+    out
+}

@@ -1,0 +1,149 @@
+//! The scenario sets behind `goselo eval`: MovingAI files and generated worlds.
+
+use crate::eval::{run_episode, summarise, Episode, Summary};
+use crate::formats::{parse_movingai_map, parse_movingai_scen, Scenario};
+use crate::generate::{generate, rng, MapKind};
+use crate::grid::CornerRule;
+use crate::model::{CnnPolicy, GoseloNet};
+use crate::policy::{ExpertPolicy, GreedyPolicy, Policy, PolicyKind};
+use crate::scenarios::random_task;
+use std::path::Path;
+
+/// Makes a fresh policy per episode.
+pub type PolicyMaker = Box<dyn Fn() -> Box<dyn Policy>>;
+
+/// A maker for `kind`; `weights` replaces the shipped CNN weights.
+pub fn policy_maker(kind: PolicyKind, weights: Option<&[u8]>) -> Result<PolicyMaker, String> {
+    Ok(match kind {
+        PolicyKind::Expert => Box::new(|| Box::new(ExpertPolicy::new())),
+        PolicyKind::Greedy => Box::new(|| Box::new(GreedyPolicy)),
+        PolicyKind::Cnn => {
+            let cfg = crate::model::shipped_config();
+            let bytes = weights.unwrap_or(crate::model::SHIPPED_WEIGHTS);
+            let net = GoseloNet::<crate::model::Cpu>::from_bytes(&cfg, bytes, &Default::default())?;
+            Box::new(move || Box::new(CnnPolicy::new(net.clone(), Default::default())))
+        }
+    })
+}
+
+fn encoding_size() -> usize {
+    crate::model::shipped_config().input
+}
+
+/// `count` generated VIN-style worlds of side `n` from `seed`.
+pub fn generated(
+    n: u32,
+    count: usize,
+    seed: u64,
+    rule: CornerRule,
+    budget: f64,
+    make: &dyn Fn() -> Box<dyn Policy>,
+) -> Result<Summary, String> {
+    crate::grid::Grid::check_size(n, n).map_err(|e| e.to_string())?;
+    let mut r = rng(seed);
+    let mut outcomes = Vec::new();
+    let mut tries = 0;
+    while outcomes.len() < count && tries < count * 10 {
+        tries += 1;
+        let grid =
+            generate(MapKind::Vin, n, n, rand::Rng::random(&mut r)).map_err(|e| e.to_string())?;
+        let Some(task) = random_task(&grid, rule, 2.0, &mut r) else {
+            continue;
+        };
+        let ep = Episode {
+            grid: &grid,
+            start: task.start,
+            goal: task.goal,
+        };
+        if let Some(o) = run_episode(ep, rule, make(), budget, encoding_size()) {
+            outcomes.push(o);
+        }
+    }
+    Ok(summarise(&outcomes))
+}
+
+/// Every `step`-th scenario so that `per_map` are spread across the buckets.
+fn spread(scens: Vec<Scenario>, per_map: usize) -> Vec<Scenario> {
+    if per_map == 0 || scens.len() <= per_map {
+        return scens;
+    }
+    let step = scens.len() as f64 / per_map as f64;
+    (0..per_map)
+        .map(|i| scens[(i as f64 * step) as usize].clone())
+        .collect()
+}
+
+/// MovingAI maps (a `.map` file or a folder) with their scenarios.
+pub fn movingai(
+    maps: &Path,
+    scen: Option<&Path>,
+    per_map: usize,
+    rule: CornerRule,
+    budget: f64,
+    make: &dyn Fn() -> Box<dyn Policy>,
+) -> Result<Summary, String> {
+    let read = |p: &Path| {
+        std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))
+    };
+    let dir = if maps.is_dir() {
+        maps.to_path_buf()
+    } else {
+        maps.parent().unwrap_or(Path::new(".")).to_path_buf()
+    };
+    // (scen file, its scenarios)
+    let mut sets: Vec<Vec<Scenario>> = Vec::new();
+    if let Some(scen) = scen {
+        let s =
+            parse_movingai_scen(&read(scen)?).map_err(|e| format!("{}: {e}", scen.display()))?;
+        sets.push(s);
+    } else {
+        let mut files: Vec<_> = if maps.is_dir() {
+            std::fs::read_dir(maps)
+                .map_err(|e| format!("cannot read {}: {e}", maps.display()))?
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "map"))
+                .collect()
+        } else {
+            vec![maps.to_path_buf()]
+        };
+        files.sort();
+        for m in files {
+            let sp = m.with_extension("map.scen");
+            let s =
+                parse_movingai_scen(&read(&sp)?).map_err(|e| format!("{}: {e}", sp.display()))?;
+            sets.push(s);
+        }
+    }
+    let mut outcomes = Vec::new();
+    let mut grids = std::collections::HashMap::new();
+    for set in sets {
+        // A scen file may name several maps; spread per map.
+        let mut by_map: std::collections::BTreeMap<String, Vec<Scenario>> = Default::default();
+        for s in set {
+            by_map
+                .entry(s.map_file_name().to_string())
+                .or_default()
+                .push(s);
+        }
+        for (name, scens) in by_map {
+            if !grids.contains_key(&name) {
+                let p = dir.join(&name);
+                let g =
+                    parse_movingai_map(&read(&p)?).map_err(|e| format!("{}: {e}", p.display()))?;
+                grids.insert(name.clone(), g);
+            }
+            let grid = &grids[&name];
+            for sc in spread(scens, per_map) {
+                let ep = Episode {
+                    grid,
+                    start: sc.start,
+                    goal: sc.goal,
+                };
+                if let Some(o) = run_episode(ep, rule, make(), budget, encoding_size()) {
+                    outcomes.push(o);
+                }
+            }
+        }
+    }
+    Ok(summarise(&outcomes))
+}

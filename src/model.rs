@@ -1,0 +1,171 @@
+//! The network: a small CNN on the GOSELO map (burn `Module` + `Config`), its shipped weights,
+//! and the policy that drives the navigator with it.
+//!
+//! Input `[N, 6, S, S]`, three stride-2 3x3 convolutions with ReLU, a hidden fully connected
+//! layer and 8 outputs, one per direction class in the goal-aligned frame (class 6 = towards
+//! the goal). The authors used AlexNet (58 M parameters at 224²); this one has under 0.1 M.
+
+use crate::encoder::{Encoding, CHANNELS};
+use crate::policy::{Observation, Policy};
+use burn::config::Config;
+use burn::module::Module;
+use burn::nn::conv::{Conv2d, Conv2dConfig};
+use burn::nn::{Linear, LinearConfig, PaddingConfig2d};
+use burn::record::{BinBytesRecorder, HalfPrecisionSettings, Recorder};
+use burn::tensor::activation::relu;
+use burn::tensor::backend::Backend;
+use burn::tensor::{Tensor, TensorData};
+
+/// The inference backend: burn's ndarray backend on the CPU (natively and in wasm).
+pub type Cpu = burn::backend::NdArray<f32>;
+
+/// The shipped weights (half precision, burn's binary record).
+pub const SHIPPED_WEIGHTS: &[u8] = include_bytes!("../weights/goselo.bin");
+
+/// The network's shape.
+#[derive(Config, Debug)]
+pub struct GoseloNetConfig {
+    /// Input side S.
+    #[config(default = 32)]
+    pub input: usize,
+    /// Channels of the three convolutions.
+    #[config(default = "[8, 16, 32]")]
+    pub channels: [usize; 3],
+    /// Width of the hidden fully connected layer.
+    #[config(default = 128)]
+    pub hidden: usize,
+}
+
+/// The GOSELO CNN.
+#[derive(Module, Debug)]
+pub struct GoseloNet<B: Backend> {
+    conv1: Conv2d<B>,
+    conv2: Conv2d<B>,
+    conv3: Conv2d<B>,
+    fc1: Linear<B>,
+    fc2: Linear<B>,
+}
+
+impl GoseloNetConfig {
+    /// A network with freshly initialised weights.
+    pub fn init<B: Backend>(&self, device: &B::Device) -> GoseloNet<B> {
+        let [c1, c2, c3] = self.channels;
+        let conv = |i: usize, o: usize| {
+            Conv2dConfig::new([i, o], [3, 3])
+                .with_stride([2, 2])
+                .with_padding(PaddingConfig2d::Explicit(1, 1, 1, 1))
+                .init(device)
+        };
+        let side = self.input.div_ceil(8);
+        GoseloNet {
+            conv1: conv(CHANNELS, c1),
+            conv2: conv(c1, c2),
+            conv3: conv(c2, c3),
+            fc1: LinearConfig::new(c3 * side * side, self.hidden).init(device),
+            fc2: LinearConfig::new(self.hidden, 8).init(device),
+        }
+    }
+}
+
+impl<B: Backend> GoseloNet<B> {
+    /// Logits `[N, 8]` for inputs `[N, 6, S, S]`.
+    pub fn forward(&self, x: Tensor<B, 4>) -> Tensor<B, 2> {
+        let x = relu(self.conv1.forward(x));
+        let x = relu(self.conv2.forward(x));
+        let x = relu(self.conv3.forward(x));
+        let x: Tensor<B, 2> = x.flatten(1, 3);
+        let x = relu(self.fc1.forward(x));
+        self.fc2.forward(x)
+    }
+
+    /// The weights as bytes (half precision).
+    pub fn to_bytes(&self) -> Vec<u8> {
+        BinBytesRecorder::<HalfPrecisionSettings>::default()
+            .record(self.clone().into_record(), ())
+            .expect("recording to memory cannot fail")
+    }
+
+    /// Loads weights written by [`GoseloNet::to_bytes`] into a network of shape `config`.
+    pub fn from_bytes(
+        config: &GoseloNetConfig,
+        bytes: &[u8],
+        device: &B::Device,
+    ) -> Result<Self, String> {
+        let record = BinBytesRecorder::<HalfPrecisionSettings, Vec<u8>>::default()
+            .load(bytes.to_vec(), device)
+            .map_err(|e| format!("cannot read the weights: {e}"))?;
+        Ok(config.init::<B>(device).load_record(record))
+    }
+}
+
+/// The shape of the shipped network.
+pub fn shipped_config() -> GoseloNetConfig {
+    GoseloNetConfig::new()
+}
+
+/// The shipped network on the CPU backend.
+pub fn shipped() -> Result<GoseloNet<Cpu>, String> {
+    GoseloNet::from_bytes(&shipped_config(), SHIPPED_WEIGHTS, &Default::default())
+}
+
+/// One encoding as a `[1, 6, S, S]` tensor.
+pub fn input_tensor<B: Backend>(enc: &Encoding, device: &B::Device) -> Tensor<B, 4> {
+    let s = enc.size;
+    Tensor::from_data(
+        TensorData::new(enc.data.clone(), [1, CHANNELS, s, s]),
+        device,
+    )
+}
+
+/// Drives the navigator with the network: class logits mapped to world directions.
+pub struct CnnPolicy<B: Backend = Cpu> {
+    net: GoseloNet<B>,
+    device: B::Device,
+}
+
+impl CnnPolicy<Cpu> {
+    /// The policy with the shipped weights.
+    pub fn shipped() -> Result<Self, String> {
+        Ok(CnnPolicy {
+            net: shipped()?,
+            device: Default::default(),
+        })
+    }
+}
+
+impl<B: Backend> CnnPolicy<B> {
+    pub fn new(net: GoseloNet<B>, device: B::Device) -> Self {
+        CnnPolicy { net, device }
+    }
+
+    /// Logits of the 8 classes (goal-aligned frame) for one encoding.
+    pub fn logits(&self, enc: &Encoding) -> [f32; 8] {
+        let out = self.net.forward(input_tensor(enc, &self.device));
+        let v: Vec<f32> = out.into_data().into_vec().unwrap_or_else(|_| vec![0.0; 8]);
+        let mut l = [0.0; 8];
+        l.copy_from_slice(&v[..8]);
+        l
+    }
+}
+
+impl<B: Backend> Policy for CnnPolicy<B> {
+    fn name(&self) -> &'static str {
+        "cnn"
+    }
+
+    fn needs_encoding(&self) -> bool {
+        true
+    }
+
+    fn scores(&mut self, obs: &Observation) -> [f32; 8] {
+        let Some(enc) = obs.encoding else {
+            return [0.0; 8];
+        };
+        let logits = self.logits(enc);
+        let mut out = [f32::NEG_INFINITY; 8];
+        for (k, &v) in logits.iter().enumerate() {
+            out[enc.frame.world_dir(k).index()] = v;
+        }
+        out
+    }
+}

@@ -1,0 +1,280 @@
+//! The training command: expert data, then DAgger rounds on the network's own trajectories,
+//! Adam on cross-entropy, validation accuracy and success rate after each round.
+
+use crate::dataset::{collect, episode_setup, MapMix, Samples};
+use crate::encoder::CHANNELS;
+use crate::eval::{run_episode, summarise, Episode, Summary};
+use crate::generate::{generate, rng, MapKind};
+use crate::grid::CornerRule;
+use crate::model::{CnnPolicy, Cpu, GoseloNet, GoseloNetConfig};
+use crate::scenarios::random_task;
+use burn::backend::Autodiff;
+use burn::module::AutodiffModule;
+use burn::nn::loss::CrossEntropyLossConfig;
+use burn::optim::{AdamConfig, GradientsParams, Optimizer};
+use burn::tensor::{Int, Tensor, TensorData};
+use indicatif::{ProgressBar, ProgressStyle};
+use rand::seq::SliceRandom;
+use rand::Rng;
+use serde::Serialize;
+
+type Train = Autodiff<Cpu>;
+
+/// Training settings; every field is printed on the weights' card.
+#[derive(Clone, Debug, Serialize)]
+pub struct TrainConfig {
+    pub seed: u64,
+    pub expert_episodes: u64,
+    pub dagger_rounds: u32,
+    pub dagger_episodes: u64,
+    pub epochs_per_round: u32,
+    pub batch: usize,
+    pub learning_rate: f64,
+    pub validation_episodes: usize,
+}
+
+impl Default for TrainConfig {
+    fn default() -> Self {
+        TrainConfig {
+            seed: 1,
+            expert_episodes: 3000,
+            dagger_rounds: 2,
+            dagger_episodes: 1000,
+            epochs_per_round: 2,
+            batch: 128,
+            learning_rate: 2e-3,
+            validation_episodes: 100,
+        }
+    }
+}
+
+/// What training measured.
+#[derive(Clone, Debug, Serialize)]
+pub struct Report {
+    pub samples: usize,
+    pub validation_samples: usize,
+    pub rounds: Vec<RoundReport>,
+    pub seconds: f64,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct RoundReport {
+    pub round: u32,
+    pub samples: usize,
+    pub train_loss: f64,
+    pub validation_accuracy: f64,
+    /// Success on held-back generated VIN-style worlds: 16², 28², 64² (corner cutting).
+    pub validation_success: Vec<(u32, Summary)>,
+}
+
+fn batch_tensors(
+    data: &Samples,
+    idx: &[(usize, bool)],
+    device: &<Train as burn::tensor::backend::BackendTypes>::Device,
+) -> (Tensor<Train, 4>, Tensor<Train, 1, Int>) {
+    let s = data.size;
+    let per = CHANNELS * s * s;
+    let mut x = vec![0.0f32; idx.len() * per];
+    let mut y = Vec::with_capacity(idx.len());
+    for (b, &(i, m)) in idx.iter().enumerate() {
+        y.push(data.get(i, m, &mut x[b * per..(b + 1) * per]) as i64);
+    }
+    (
+        Tensor::from_data(TensorData::new(x, [idx.len(), CHANNELS, s, s]), device),
+        Tensor::from_data(TensorData::new(y, [idx.len()]), device),
+    )
+}
+
+/// Accuracy of the network on samples (no mirroring).
+pub fn accuracy(net: &GoseloNet<Cpu>, data: &Samples) -> f64 {
+    let device = Default::default();
+    let s = data.size;
+    let per = CHANNELS * s * s;
+    let mut right = 0usize;
+    for start in (0..data.len()).step_by(256) {
+        let end = (start + 256).min(data.len());
+        let mut x = vec![0.0f32; (end - start) * per];
+        let mut y = Vec::new();
+        for i in start..end {
+            y.push(data.get(i, false, &mut x[(i - start) * per..(i - start + 1) * per]));
+        }
+        let t =
+            Tensor::<Cpu, 4>::from_data(TensorData::new(x, [end - start, CHANNELS, s, s]), &device);
+        let pred: Vec<i64> = net
+            .forward(t)
+            .argmax(1)
+            .into_data()
+            .into_vec()
+            .unwrap_or_default();
+        right += pred
+            .iter()
+            .zip(&y)
+            .filter(|(p, t)| **p as usize == **t)
+            .count();
+    }
+    right as f64 / data.len().max(1) as f64
+}
+
+/// Success of the network on `count` held-back VIN-style worlds of side `n` (seeds far from
+/// the training ones), corner cutting, budget 2x.
+pub fn validation_success(
+    net: &GoseloNet<Cpu>,
+    n: u32,
+    count: usize,
+    seed: u64,
+    size: usize,
+) -> Summary {
+    let mut r = rng(seed ^ 0xA5A5_0000_0000_0000 ^ n as u64);
+    let mut outcomes = Vec::new();
+    let mut tries = 0;
+    while outcomes.len() < count && tries < count * 5 {
+        tries += 1;
+        let Ok(grid) = generate(MapKind::Vin, n, n, r.random()) else {
+            continue;
+        };
+        let Some(task) = random_task(&grid, CornerRule::Cut, 2.0, &mut r) else {
+            continue;
+        };
+        let policy = Box::new(CnnPolicy::new(net.clone(), Default::default()));
+        let ep = Episode {
+            grid: &grid,
+            start: task.start,
+            goal: task.goal,
+        };
+        if let Some(o) = run_episode(ep, CornerRule::Cut, policy, 2.0, size) {
+            outcomes.push(o);
+        }
+    }
+    summarise(&outcomes)
+}
+
+/// Trains from nothing; returns the network and what was measured.
+pub fn train(
+    cfg: &TrainConfig,
+    net_cfg: &GoseloNetConfig,
+    quiet: bool,
+) -> (GoseloNet<Cpu>, Report) {
+    let t0 = std::time::Instant::now();
+    let device = Default::default();
+    <Train as burn::tensor::backend::Backend>::seed(&device, cfg.seed);
+    let mix = MapMix::default();
+    let size = net_cfg.input;
+    let mut model: GoseloNet<Train> = net_cfg.init(&device);
+    let mut optim = AdamConfig::new().init();
+    let loss_fn = CrossEntropyLossConfig::new().init(&device);
+    let mut r = rng(cfg.seed);
+
+    let say = |m: String| {
+        if !quiet {
+            eprintln!("{m}")
+        }
+    };
+    say(format!(
+        "collecting {} expert episodes",
+        cfg.expert_episodes
+    ));
+    let mut data = collect(&mix, cfg.seed, 0, cfg.expert_episodes, size, 1.0, None);
+    // Validation samples: expert episodes from another seed.
+    let val = collect(&mix, cfg.seed ^ 0xDEAD_BEEF, 0, 150, size, 1.0, None);
+    say(format!(
+        "{} training samples, {} validation samples",
+        data.len(),
+        val.len()
+    ));
+    let mut rounds = Vec::new();
+    let mut next_episode = cfg.expert_episodes;
+    for round in 0..=cfg.dagger_rounds {
+        if round > 0 {
+            let net = model.valid();
+            let mut make = || -> Box<dyn crate::policy::Policy> {
+                Box::new(CnnPolicy::new(net.clone(), Default::default()))
+            };
+            let extra = collect(
+                &mix,
+                cfg.seed,
+                next_episode,
+                cfg.dagger_episodes,
+                size,
+                2.0,
+                Some(&mut make),
+            );
+            next_episode += cfg.dagger_episodes;
+            say(format!(
+                "round {round}: {} samples from the network's own trajectories",
+                extra.len()
+            ));
+            data.extend(extra);
+        }
+        let mut order: Vec<usize> = (0..data.len()).collect();
+        let mut loss_sum = 0.0;
+        let mut loss_n = 0usize;
+        for epoch in 0..cfg.epochs_per_round {
+            order.shuffle(&mut r);
+            let batches = order.len().div_ceil(cfg.batch);
+            let bar = if quiet {
+                ProgressBar::hidden()
+            } else {
+                ProgressBar::new(batches as u64)
+            };
+            bar.set_style(
+                ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} {msg} ({eta})")
+                    .expect("valid template")
+                    .progress_chars("=> "),
+            );
+            bar.set_prefix(format!("round {round} epoch {}", epoch + 1));
+            let lr = cfg.learning_rate * 0.5f64.powi(round as i32);
+            for chunk in order.chunks(cfg.batch) {
+                let idx: Vec<(usize, bool)> =
+                    chunk.iter().map(|&i| (i, r.random_bool(0.5))).collect();
+                let (x, y) = batch_tensors(&data, &idx, &device);
+                let loss = loss_fn.forward(model.forward(x), y);
+                let lv: f64 = loss
+                    .clone()
+                    .into_data()
+                    .into_vec::<f32>()
+                    .map(|v| v[0] as f64)
+                    .unwrap_or(f64::NAN);
+                loss_sum += lv;
+                loss_n += 1;
+                let grads = GradientsParams::from_grads(loss.backward(), &model);
+                model = optim.step(lr, model, grads);
+                bar.inc(1);
+                bar.set_message(format!("loss {:.3}", loss_sum / loss_n as f64));
+            }
+            bar.finish();
+        }
+        let net = model.valid();
+        let acc = accuracy(&net, &val);
+        let mut success = Vec::new();
+        for n in [16, 28, 64] {
+            let s = validation_success(&net, n, cfg.validation_episodes, cfg.seed, size);
+            success.push((n, s));
+        }
+        let rep = RoundReport {
+            round,
+            samples: data.len(),
+            train_loss: loss_sum / loss_n.max(1) as f64,
+            validation_accuracy: acc,
+            validation_success: success,
+        };
+        say(format!(
+            "round {round}: loss {:.3}, validation accuracy {:.3}, success {}",
+            rep.train_loss,
+            rep.validation_accuracy,
+            rep.validation_success
+                .iter()
+                .map(|(n, s)| format!("{n}²: {:.1}%", 100.0 * s.success_rate))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+        rounds.push(rep);
+    }
+    let _ = episode_setup;
+    let report = Report {
+        samples: data.len(),
+        validation_samples: val.len(),
+        rounds,
+        seconds: t0.elapsed().as_secs_f64(),
+    };
+    (model.valid(), report)
+}
