@@ -21,3 +21,20 @@ for (const n of sizes) {
   console.log(`${String(n).padStart(5)}² ${(enc * 1000).toFixed(1).padStart(11)} ${(replan * 1000).toFixed(0).padStart(11)}`);
   nav.free();
 }
+
+// One decision (encode + CNN + forced avoidance + move) with the shipped network.
+console.log('\ndecision with the GOSELO CNN (median of 300 steps)');
+for (const n of sizes) {
+  const nav = Navigator.generate('vin', n, n, 42);
+  nav.setPolicy('cnn');
+  const start = nav.state().agent;
+  const times = [];
+  for (let i = 0; i < 320; i++) {
+    const t = performance.now();
+    const r = nav.step();
+    if (i >= 20) times.push(performance.now() - t);
+    if (r.status === 'arrived' || r.status === 'boxed') nav.setRobot(start.x, start.y);
+  }
+  console.log(`${String(n).padStart(5)}²   ${median(times).toFixed(3)} ms`);
+  nav.free();
+}

@@ -1,5 +1,24 @@
 #!/usr/bin/env bash
-# Builds the wasm package into pkg/ (ES module for browsers and node, TypeScript types).
+# Builds the wasm package into pkg/ (ES module for browsers and node, TypeScript types), and
+# copies the MovingAI sample maps, when ../shared has them, to www/maps/ for the demo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-wasm-pack build --release --target web --mode no-install --out-dir pkg "$@"
+wasm-pack build --profile wasm-release --target web --mode no-install --out-dir pkg "$@"
+# wasm-opt from npm's binaryen (Debian's binaryen 108 produces modules that crash on load).
+if [ -x node_modules/.bin/wasm-opt ]; then
+  node_modules/.bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int \
+    --enable-sign-ext --enable-mutable-globals pkg/goselo_bg.wasm -o pkg/goselo_bg.opt.wasm
+  mv pkg/goselo_bg.opt.wasm pkg/goselo_bg.wasm
+else
+  echo "[build-wasm] node_modules/.bin/wasm-opt missing (run scripts/setup.sh): module not optimised" >&2
+fi
+mkdir -p www/maps
+SAMPLES="${GOSELO_MOVINGAI:-../shared/data/movingai}"
+names=()
+if [ -d "$SAMPLES" ]; then
+  for f in "$SAMPLES"/*.map; do
+    cp "$f" www/maps/
+    names+=("\"$(basename "$f")\"")
+  done
+fi
+(IFS=,; echo "[${names[*]}]") > www/maps/index.json

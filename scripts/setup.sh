@@ -31,14 +31,14 @@ if ! command -v node >/dev/null 2>&1; then
   apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q nodejs npm
 fi
 
-if [ "${GOSELO_BROWSER_TESTS:-1}" = 1 ]; then
-  if ! command -v chromium >/dev/null 2>&1; then
-    log "installing Debian's chromium (browser tests)"
-    apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium chromium-driver
-  fi
-  if [ -f package.json ] && [ ! -d node_modules/playwright-core ]; then
-    log "installing npm packages"
-    npm ci --no-audit --no-fund
-  fi
+# npm packages: binaryen (wasm-opt for the demo build), playwright-core (browser tests).
+if [ ! -x node_modules/.bin/wasm-opt ] || [ ! -d node_modules/playwright-core ]; then
+  log "installing npm packages"
+  npm ci --no-audit --no-fund
+fi
+
+if [ "${GOSELO_BROWSER_TESTS:-1}" = 1 ] && ! command -v chromium >/dev/null 2>&1; then
+  log "installing Debian's chromium (browser tests)"
+  apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium chromium-driver
 fi
 log "ready"

@@ -12,9 +12,7 @@ cargo test --release
 echo "== wasm tests under node (wasm-pack test --node --release)"
 wasm-pack test --node --release --mode no-install
 
-if [ -f tests/e2e/run.mjs ]; then
-  echo "== wasm package and browser tests"
-  bash scripts/build-wasm.sh
-  node tests/e2e/run.mjs
-fi
+echo "== npm package and browser tests (node --test, headless Chromium)"
+bash scripts/build-wasm.sh
+node --test --test-concurrency=1 tests/e2e/
 echo "== all tests passed"

@@ -141,6 +141,31 @@ pub fn episode_setup(
     Some((grid, rule, task))
 }
 
+/// The label at `at`: among the optimal moves (ties within 1e-9), the one closest to
+/// "towards the goal" (class 6) in the goal frame, so that equally good moves are labelled the
+/// same way wherever the frame points.
+pub fn label(
+    field: &CostField,
+    grid: &Grid,
+    at: crate::grid::Cell,
+    frame: &crate::encoder::Frame,
+) -> usize {
+    let costs = field.move_costs(grid, at);
+    let best = costs.iter().copied().fold(f64::INFINITY, f64::min);
+    let mut pick = (usize::MAX, 0usize);
+    for d in crate::grid::Dir::ALL {
+        if costs[d.index()] <= best + 1e-9 {
+            let k = frame.class_of(d);
+            let off = (k + 8 - 6) % 8;
+            let dist = off.min(8 - off);
+            if (dist, k) < pick {
+                pick = (dist, k);
+            }
+        }
+    }
+    pick.1
+}
+
 /// Samples of `episodes` episodes starting at `first`, following `make_policy()` (the expert
 /// when `None`) for at most `budget` times the optimal number of moves, labelled by the expert.
 pub fn collect(

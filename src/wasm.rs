@@ -13,6 +13,25 @@ use crate::scenarios::far_pair;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &str = r#"
+/** A grid cell. */
+export interface Cell { x: number; y: number }
+/** Where the robot stands: moving, arrived, no_path (walled off; it keeps acting), boxed. */
+export type Status = "moving" | "arrived" | "no_path" | "boxed";
+/** A move: E, SE, S, SW, W, NW, N, NE (image coordinates, y down). */
+export type Dir = "E" | "SE" | "S" | "SW" | "W" | "NW" | "N" | "NE";
+/** What one step did. */
+export interface StepReport { status: Status; dir: Dir | null; avoided: boolean; at: Cell }
+/** The navigator's state. `heading` is a direction index (0 = E, 2 = S, 6 = N); `scores` are
+ * the policy's last scores of the eight world directions (higher is better). */
+export interface NavState {
+  width: number; height: number; agent: Cell; goal: Cell; heading: number;
+  status: Status; message: string; steps: number; pathLength: number; scores: number[];
+  policy: "cnn" | "expert" | "greedy"; cornerRule: "cut" | "nocut"; mapVersion: number;
+}
+"#;
+
 /// The one error conversion of the binding.
 fn js_err(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
@@ -217,12 +236,14 @@ impl WasmNavigator {
     }
 
     /// One step; returns `{ status, dir, avoided, at }`.
+    #[wasm_bindgen(unchecked_return_type = "StepReport")]
     pub fn step(&mut self) -> Result<JsValue, JsError> {
         let r = self.nav.step();
         to_js(&r)
     }
 
     /// The whole state: robot, goal, heading, status, scores, counters.
+    #[wasm_bindgen(unchecked_return_type = "NavState")]
     pub fn state(&self) -> Result<JsValue, JsError> {
         let n = &self.nav;
         to_js(&State {

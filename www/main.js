@@ -1,137 +1,251 @@
-// The demo page: loads the wasm core, drives the robot, wires the controls.
-import init, { Navigator } from '../pkg/goselo.js';
-import { fitCanvas, drawWorld, drawChannels, drawRose } from './render.js';
+// The demo page: wires the controls to the decision worker and draws what it sends back.
+import { WorldView, drawChannels, drawRose } from './render.js';
 import { attachInput } from './input.js';
+import { say, showStats, Plot } from './ui.js';
+import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from './share.js';
 
 const $ = (id) => document.getElementById(id);
-const canvas = $('world');
-const ctx = canvas.getContext('2d');
-const statusEl = $('status');
-
-let nav, cell = 8, playing = true, lastStepAt = 0, prev = null, cur = null, lastDir = null;
-let lastStepMs = 0;
+const DIRS = ['E', 'SE', 'S', 'SW', 'W', 'NW', 'N', 'NE'];
+const view = new WorldView($('world'));
+const plot = new Plot($('plot'));
 const channelCanvases = [];
+const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
 
-function say(text, error = false) {
-  statusEl.textContent = text;
-  statusEl.classList.toggle('error', error);
+let seq = 0;
+const pending = new Map();
+let snap = null;          // the worker's latest view
+let cells = null;
+let prev = null, cur = null, lastStepAt = 0, lastDir = null, lastMs = 0;
+let playing = true, inFlight = false, optimal = 0, expertPath = null;
+let source = { kind: 'builtin', name: 'default' };
+let lastLoadError = '';
+
+function call(op, args) {
+  const id = ++seq;
+  worker.postMessage({ id, op, args });
+  return new Promise((ok, fail) => pending.set(id, { ok, fail }));
 }
 
-function load(make) {
-  try {
-    const next = make();
-    if (nav) nav.free();
-    nav = next;
-    applySettings();
-    cell = fitCanvas(canvas, nav.width, nav.height);
-    snapshot(true);
-    say(nav.state().message);
-  } catch (e) {
-    say(`Could not load the map: ${e.message ?? e}`, true);
-  }
-}
+worker.onmessage = ({ data }) => {
+  const p = pending.get(data.id);
+  pending.delete(data.id);
+  if (data.view) accept(data.view);
+  if (data.ok) p?.ok(data.result); else p?.fail(new Error(data.error));
+};
+worker.onerror = (e) => showError(`The decision worker failed: ${e.message}`);
 
-function applySettings() {
-  for (const [sel, set] of [[$('policy'), (v) => nav.setPolicy(v)], [$('corner'), (v) => nav.setCornerRule(v)]]) {
-    try { set(sel.value); } catch (e) {
-      say(`${e.message ?? e}; using the expert`, true);
-      if (sel.id === 'policy') { sel.value = 'expert'; nav.setPolicy('expert'); }
-    }
-  }
-}
-
-function snapshot(reset = false) {
-  const s = nav.state();
+function accept(v) {
+  snap = v;
+  if (v.cells) { cells = v.cells; view.setMap(v.state.width, v.state.height, cells); }
+  view.setPath(v.path);
+  const s = v.state;
   cur = { x: s.agent.x, y: s.agent.y, angle: (s.heading * Math.PI) / 4 };
-  if (reset || !prev) prev = { ...cur };
-  return s;
+  if (!prev) prev = { ...cur };
 }
 
-function step(now) {
-  const t0 = performance.now();
-  const r = nav.step();
-  lastStepMs = performance.now() - t0;
-  prev = { ...cur };
-  const s = snapshot();
-  lastDir = r.dir == null ? null : ['E', 'SE', 'S', 'SW', 'W', 'NW', 'N', 'NE'].indexOf(r.dir);
-  lastStepAt = now;
-  say(s.message, s.status === 'boxed');
-  if (s.status === 'arrived') playing = false, $('play').textContent = 'Play';
-  return s;
+/** A message that stays until the next successful load or a click on it. */
+function showError(text) {
+  const el = $('error');
+  el.textContent = text;
+  el.hidden = false;
 }
+
+function statusLine() {
+  const s = snap.state;
+  const looping = s.status === 'moving' && view.visitsAt(s.agent.x, s.agent.y) >= 6;
+  if (looping) return say($('status'), 'stuck? the robot keeps coming back to the same cells', 'warn');
+  say($('status'), s.message, { arrived: 'ok', no_path: 'warn', boxed: 'error' }[s.status] ?? 'info');
+}
+
+async function refreshOptimal() {
+  const p = await call('expertPath');
+  let len = 0;
+  for (let i = 2; i < p.length; i += 2) len += p[i] !== p[i - 2] && p[i + 1] !== p[i - 1] ? Math.SQRT2 : 1;
+  optimal = len;
+  expertPath = p;
+}
+
+async function load(src, extra = {}) {
+  try {
+    await call('load', { source: src, policy: $('policy').value, corner: $('corner').value, ...extra });
+    source = src;
+    prev = null;
+    accept(snap);
+    view.resetVisits();
+    view.resize();
+    await refreshOptimal();
+    $('error').hidden = true;
+    statusLine();
+    return true;
+  } catch (e) {
+    lastLoadError = e.message;
+    showError(`Could not load the map: ${e.message} (the current map is unchanged)`);
+    return false;
+  }
+}
+
+async function step(n = 1) {
+  if (inFlight || !snap) return;
+  inFlight = true;
+  try {
+    const r = await call('step', { n });
+    prev = prev ? { ...prev, ...cur } : null;
+    lastMs = r.ms;
+    lastDir = r.dir == null ? null : DIRS.indexOf(r.dir);
+    lastStepAt = performance.now();
+    plot.push(r.ms);
+    statusLine();
+    if (snap.state.status === 'arrived') setPlaying(false);
+  } catch (e) {
+    showError(e.message);
+  } finally {
+    inFlight = false;
+  }
+}
+
+function setPlaying(on) { playing = on; $('play').textContent = on ? 'Pause' : 'Play'; }
 
 function frame(now) {
-  if (nav) {
+  if (snap) {
     const rate = Number($('speed').value);
-    if (playing && now - lastStepAt >= 1000 / rate) step(now);
-    const t = Math.min(1, (now - lastStepAt) / (1000 / rate));
-    let da = cur.angle - prev.angle;
+    const period = 1000 / rate;
+    if (playing && now - lastStepAt >= period) step();
+    const t = prev ? Math.min(1, (now - lastStepAt) / period) : 1;
+    const p = prev ?? cur;
+    let da = cur.angle - p.angle;
     da = Math.atan2(Math.sin(da), Math.cos(da));
-    const pose = { x: prev.x + (cur.x - prev.x) * t, y: prev.y + (cur.y - prev.y) * t, angle: prev.angle + da * t };
-    const s = nav.state();
-    drawWorld(ctx, {
-      width: nav.width, height: nav.height, cells: nav.cells(), visits: nav.visits(),
-      path: nav.path(), goal: s.goal, pose,
-    }, cell);
-    drawChannels(channelCanvases, nav.encoding(), nav.encodingSize());
-    drawRose($('rose').getContext('2d'), s.scores, lastDir);
-    $('stats').innerHTML = `<dt>steps</dt><dd>${s.steps}</dd><dt>path length</dt><dd>${s.pathLength.toFixed(1)}</dd>` +
-      `<dt>policy</dt><dd>${s.policy}</dd><dt>ms / step</dt><dd>${lastStepMs.toFixed(2)}</dd>`;
+    const pose = { x: p.x + (cur.x - p.x) * t, y: p.y + (cur.y - p.y) * t, angle: p.angle + da * t };
+    if (t >= 1) prev = { ...cur };
+    view.draw({ pose, goal: snap.state.goal, path: snap.path, expertPath, showVisits: $('show-visits').checked, showExpert: $('show-expert').checked });
+    drawChannels(channelCanvases, snap.encoding, snap.encodingSize);
+    drawRose($('rose').getContext('2d'), snap.state.scores, lastDir);
+    showStats($('stats'), snap.state, { optimal, ms: lastMs });
   }
   requestAnimationFrame(frame);
 }
 
-function cellAt(e) {
-  const r = canvas.getBoundingClientRect();
-  const x = Math.floor(((e.clientX - r.left) / r.width) * nav.width);
-  const y = Math.floor(((e.clientY - r.top) / r.height) * nav.height);
-  return x >= 0 && y >= 0 && x < nav.width && y < nav.height ? { x, y } : null;
+function edit(op, args, after) {
+  call(op, args).then(after).catch((e) => showError(e.message));
 }
 
-function guard(f) {
-  try { f(); } catch (e) { say(e.message ?? String(e), true); }
+async function upload(file) {
+  try {
+    if (/\.png$/i.test(file.name) || file.type === 'image/png') {
+      const bmp = await createImageBitmap(file);
+      const c = document.createElement('canvas');
+      c.width = bmp.width; c.height = bmp.height;
+      const g = c.getContext('2d');
+      g.drawImage(bmp, 0, 0);
+      const rgba = new Uint8Array(g.getImageData(0, 0, c.width, c.height).data.buffer);
+      await loadOrThrow({ kind: 'rgba', width: c.width, height: c.height, rgba }, file.name);
+    } else if (/\.json$/i.test(file.name)) {
+      await importScenario(await file.text());
+    } else {
+      await loadOrThrow({ kind: 'movingai', text: await file.text() }, file.name);
+    }
+  } catch (e) {
+    showError(`${file.name}: ${e.message} (the current map is unchanged)`);
+  }
+}
+
+async function loadOrThrow(src, name) {
+  if (!(await load(src))) throw new Error(lastLoadError);
+  say($('status'), `loaded ${name}`, 'ok');
+}
+
+function currentScenario() {
+  const s = snap.state;
+  return scenarioJson({ width: s.width, height: s.height, cells, robot: s.agent, goal: s.goal, policy: $('policy').value, corner: $('corner').value });
+}
+
+async function importScenario(text) {
+  const o = parseScenario(text);
+  if (o.policy) $('policy').value = o.policy;
+  if (o.corner) $('corner').value = o.corner;
+  if (!(await load({ kind: 'movingai', text: toMovingAi(o.width, o.height, o.cells) }, { robot: o.robot, goal: o.goal }))) {
+    throw new Error(lastLoadError);
+  }
+  say($('status'), 'scenario imported', 'ok');
 }
 
 async function main() {
-  await init();
   for (let c = 0; c < 6; c++) {
     const cv = document.createElement('canvas');
-    cv.title = ['obstacles L+4', 'obstacles 4L', 'obstacles 8L', 'visits L+4', 'visits 4L', 'visits 8L'][c];
+    cv.title = ['obstacles, L+4', 'obstacles, 4L', 'obstacles, 8L', 'visits, L+4', 'visits, 4L', 'visits, 8L'][c];
     $('channels').append(cv);
     channelCanvases.push(cv);
   }
-  for (const name of Navigator.builtinNames()) $('map').append(new Option(name, name));
-  $('map').onchange = () => load(() => Navigator.fromBuiltin($('map').value));
-  $('policy').onchange = () => guard(applySettings);
-  $('corner').onchange = () => guard(applySettings);
-  $('play').onclick = () => { playing = !playing; $('play').textContent = playing ? 'Pause' : 'Play'; };
-  $('step').onclick = () => { playing = false; $('play').textContent = 'Play'; step(performance.now()); };
-  $('reset').onclick = () => load(() => Navigator.fromBuiltin($('map').value));
+  for (const name of ['default', 'vin16', 'vin28', 'vin64', 'rooms64', 'maze64', 'noise64']) $('map').append(new Option(name, `builtin:${name}`));
+  fetch('www/maps/index.json').then((r) => (r.ok ? r.json() : [])).then((names) => {
+    for (const n of names) $('map').append(new Option(`MovingAI: ${n}`, `movingai:${n}`));
+  }).catch(() => {});
+  $('map').onchange = async () => {
+    const [kind, name] = $('map').value.split(/:(.*)/s);
+    if (kind === 'builtin') await load({ kind: 'builtin', name });
+    else {
+      const r = await fetch(`www/maps/${name}`);
+      await load({ kind: 'movingai', text: await r.text() });
+    }
+    setPlaying(true);
+  };
+  $('generate').onclick = async () => {
+    const n = Number($('gen-size').value), seed = Number($('gen-seed').value);
+    if (await load({ kind: 'generate', map: $('gen-kind').value, width: n, height: n, seed })) setPlaying(true);
+  };
+  $('clear').onclick = () => {
+    const s = snap.state;
+    load({ kind: 'movingai', text: toMovingAi(s.width, s.height, new Uint8Array(s.width * s.height)) }, { robot: s.agent, goal: s.goal });
+  };
+  $('upload').onchange = (e) => { const f = e.target.files[0]; if (f) upload(f); e.target.value = ''; };
+  $('policy').onchange = () => edit('policy', { name: $('policy').value });
+  $('corner').onchange = () => edit('corner', { name: $('corner').value }, refreshOptimal);
+  $('play').onclick = () => setPlaying(!playing);
+  $('step').onclick = () => { setPlaying(false); step(); };
+  $('reset').onclick = () => edit('reset', {}, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
   $('speed').oninput = () => { $('speed-v').textContent = $('speed').value; };
+  $('export').onclick = () => {
+    const blob = new Blob([currentScenario()], { type: 'application/json' });
+    const a = Object.assign(document.createElement('a'), { href: URL.createObjectURL(blob), download: 'goselo-scenario.json' });
+    a.click();
+  };
+  $('share').onclick = async () => {
+    const url = location.href.split('#')[0] + toUrlHash(currentScenario());
+    history.replaceState(null, '', url);
+    try { await navigator.clipboard.writeText(url); say($('status'), 'link copied', 'ok'); } catch { say($('status'), 'link in the address bar', 'ok'); }
+  };
   window.addEventListener('keydown', (e) => {
-    if (e.target.tagName === 'INPUT' || e.target.tagName === 'SELECT') return;
+    if (['INPUT', 'SELECT', 'TEXTAREA'].includes(e.target.tagName)) return;
     if (e.key === ' ') { $('play').click(); e.preventDefault(); }
-    if (e.key === 's') $('step').click();
-    if (e.key === 'r') $('reset').click();
+    else if (e.key === 's') $('step').click();
+    else if (e.key === 'r') $('reset').click();
+    else if (e.key === 'e') document.querySelector('input[value=erase]').click();
+    else if (e.key === 'w') document.querySelector('input[value=wall]').click();
   });
-  window.addEventListener('resize', () => { if (nav) cell = fitCanvas(canvas, nav.width, nav.height); });
-  attachInput(canvas, {
-    cellAt,
+  window.addEventListener('resize', () => view.resize());
+  $('error').onclick = () => { $('error').hidden = true; };
+  attachInput($('world'), {
+    cellAt: (e) => view.cellAt(e),
     hit: (c) => {
-      const s = nav.state();
-      if (Math.max(Math.abs(c.x - s.goal.x), Math.abs(c.y - s.goal.y)) <= 1) return 'goal';
-      if (Math.max(Math.abs(c.x - s.agent.x), Math.abs(c.y - s.agent.y)) <= 1) return 'robot';
-      return null;
+      const s = snap?.state;
+      if (!s) return null;
+      const near = (p) => Math.max(Math.abs(c.x - p.x), Math.abs(c.y - p.y)) <= Math.max(1, Math.round(s.width / 64));
+      return near(s.goal) ? 'goal' : near(s.agent) ? 'robot' : null;
     },
-    paint: (c, r, wall) => guard(() => nav.paint(c.x, c.y, r, wall)),
-    moveGoal: (c) => { try { nav.setGoal(c.x, c.y); } catch { /* obstacle under the pointer */ } },
-    moveRobot: (c) => { try { nav.setRobot(c.x, c.y); snapshot(true); } catch { /* obstacle */ } },
+    paint: (c, r, wall) => edit('paint', { x: c.x, y: c.y, radius: r, wall }),
+    moveGoal: (c) => call('goal', c).then(() => { view.resetVisits(); refreshOptimal(); setPlaying(true); }).catch(() => {}),
+    moveRobot: (c) => call('robot', c).then(() => { prev = null; view.resetVisits(); refreshOptimal(); }).catch(() => {}),
     brush: () => Number($('brush').value),
     tool: () => document.querySelector('input[name=tool]:checked').value,
   });
-  load(() => Navigator.fromBuiltin('default'));
-  window.goselo = { get nav() { return nav; } };
+  const shared = fromUrlHash(location.hash);
+  if (shared) {
+    try { await importScenario(shared); } catch (e) { await load(source); showError(`The link's scenario: ${e.message}`); }
+  } else {
+    await load(source);
+  }
+  document.body.dataset.ready = '1';
+  window.goselo = { call, get snap() { return snap; }, view, setPlaying };
   requestAnimationFrame(frame);
 }
 
-main().catch((e) => say(`Failed to start: ${e.message ?? e}`, true));
+main().catch((e) => showError(`Failed to start: ${e.message ?? e}`));

@@ -1,48 +1,92 @@
-// Drawing the world: map, visits, path, robot, goal. Crisp at any size and pixel ratio.
+// Drawing the world: a cached 1-pixel-per-cell map layer scaled without smoothing (crisp at any
+// size and pixel ratio), the visit heat map, paths, the robot and the goal.
 
-export function fitCanvas(canvas, width, height) {
-  const dpr = window.devicePixelRatio || 1;
-  const cssW = canvas.clientWidth || 600;
-  const cell = (cssW * dpr) / Math.max(width, height);
-  canvas.width = Math.round(cell * width);
-  canvas.height = Math.round(cell * height);
-  canvas.style.aspectRatio = `${width} / ${height}`;
-  return cell;
-}
+export class WorldView {
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.ctx = canvas.getContext('2d');
+    this.mapLayer = document.createElement('canvas');
+    this.visitLayer = document.createElement('canvas');
+    this.width = 1; this.height = 1; this.cell = 1;
+    this.counts = new Uint32Array(1);
+    this.pathSeen = 0;
+  }
 
-/** Draws one frame. `view` = { width, height, cells, visits, path, agent, goal, heading, pose, expertPath }. */
-export function drawWorld(ctx, view, cell) {
-  const { width, height } = view;
-  ctx.fillStyle = '#fff';
-  ctx.fillRect(0, 0, ctx.canvas.width, ctx.canvas.height);
-  // Visits as a heat map under the walls.
-  if (view.visits) {
-    for (let i = 0; i < view.visits.length; i++) {
-      const v = view.visits[i];
-      if (!v) continue;
-      ctx.fillStyle = `rgba(230, 80, 40, ${Math.min(0.15 + 0.12 * v, 0.8)})`;
-      ctx.fillRect((i % width) * cell, Math.floor(i / width) * cell, cell, cell);
+  /** New map contents (row-major 0/1). */
+  setMap(width, height, cells) {
+    if (width !== this.width || height !== this.height) {
+      this.width = width; this.height = height;
+      this.resetVisits();
+      this.resize();
     }
-  }
-  ctx.fillStyle = '#222';
-  for (let y = 0; y < height; y++) {
-    let run = -1;
-    for (let x = 0; x <= width; x++) {
-      const blocked = x < width && view.cells[y * width + x];
-      if (blocked && run < 0) run = x;
-      if (!blocked && run >= 0) { ctx.fillRect(run * cell, y * cell, (x - run) * cell, cell); run = -1; }
+    const m = this.mapLayer;
+    m.width = width; m.height = height;
+    const img = new ImageData(width, height);
+    for (let i = 0; i < cells.length; i++) {
+      const v = cells[i] ? 34 : 255;
+      img.data[i * 4] = v; img.data[i * 4 + 1] = v; img.data[i * 4 + 2] = v; img.data[i * 4 + 3] = 255;
     }
+    m.getContext('2d').putImageData(img, 0, 0);
   }
-  if (view.expertPath && view.expertPath.length > 2) polyline(ctx, view.expertPath, cell, '#2a9d8f', [cell * 0.6, cell * 0.4]);
-  if (view.path && view.path.length > 2) polyline(ctx, view.path, cell, '#1d4ed8');
-  drawGoal(ctx, view.goal, cell);
-  drawRobot(ctx, view.pose, cell);
+
+  resetVisits() {
+    this.counts = new Uint32Array(this.width * this.height);
+    this.pathSeen = 0;
+    this.visitLayer.width = this.width; this.visitLayer.height = this.height;
+  }
+
+  /** Counts visits from the path (flat x, y pairs); only the new part is drawn. */
+  setPath(path) {
+    const n = path.length / 2;
+    if (n < this.pathSeen) this.resetVisits();
+    const ctx = this.visitLayer.getContext('2d');
+    // The path's last cell is where the robot stands: it is counted when it leaves.
+    for (let k = this.pathSeen; k < n - 1; k++) {
+      const i = path[2 * k + 1] * this.width + path[2 * k];
+      const v = ++this.counts[i];
+      ctx.clearRect(path[2 * k], path[2 * k + 1], 1, 1);
+      ctx.fillStyle = `rgba(230, 80, 40, ${Math.min(0.2 + 0.15 * v, 0.85)})`;
+      ctx.fillRect(path[2 * k], path[2 * k + 1], 1, 1);
+    }
+    this.pathSeen = Math.max(n - 1, 0);
+  }
+
+  visitsAt(x, y) { return this.counts[y * this.width + x] ?? 0; }
+
+  resize() {
+    const dpr = window.devicePixelRatio || 1;
+    const css = this.canvas.clientWidth || 600;
+    this.canvas.style.aspectRatio = `${this.width} / ${this.height}`;
+    const cssH = (css * this.height) / this.width;
+    this.canvas.width = Math.round(css * dpr);
+    this.canvas.height = Math.round(cssH * dpr);
+    this.cell = this.canvas.width / this.width;
+  }
+
+  /** Map cell under a pointer event, or null. */
+  cellAt(e) {
+    const r = this.canvas.getBoundingClientRect();
+    const x = Math.floor(((e.clientX - r.left) / r.width) * this.width);
+    const y = Math.floor(((e.clientY - r.top) / r.height) * this.height);
+    return x >= 0 && y >= 0 && x < this.width && y < this.height ? { x, y } : null;
+  }
+
+  draw({ pose, goal, path, expertPath, showVisits, showExpert }) {
+    const { ctx, cell } = this;
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(this.mapLayer, 0, 0, this.width * cell, this.height * cell);
+    if (showVisits) ctx.drawImage(this.visitLayer, 0, 0, this.width * cell, this.height * cell);
+    if (showExpert && expertPath?.length > 2) polyline(ctx, expertPath, cell, '#2a9d8f', [cell * 0.8, cell * 0.5]);
+    if (path?.length > 2) polyline(ctx, path, cell, '#1d4ed8');
+    if (goal) drawGoal(ctx, goal, cell);
+    if (pose) drawRobot(ctx, pose, cell);
+  }
 }
 
 function polyline(ctx, flat, cell, color, dash = []) {
   ctx.save();
   ctx.strokeStyle = color;
-  ctx.lineWidth = Math.max(1, cell * 0.25);
+  ctx.lineWidth = Math.max(1.5, cell * 0.25);
   ctx.setLineDash(dash);
   ctx.lineJoin = 'round';
   ctx.beginPath();
@@ -55,7 +99,7 @@ function polyline(ctx, flat, cell, color, dash = []) {
 }
 
 function drawGoal(ctx, goal, cell) {
-  const x = (goal.x + 0.5) * cell, y = (goal.y + 0.5) * cell, r = Math.max(cell * 0.9, 5);
+  const x = (goal.x + 0.5) * cell, y = (goal.y + 0.5) * cell, r = Math.max(cell * 0.9, 6);
   ctx.save();
   ctx.strokeStyle = '#16a34a';
   ctx.fillStyle = 'rgba(22, 163, 74, 0.25)';
@@ -65,7 +109,7 @@ function drawGoal(ctx, goal, cell) {
   ctx.restore();
 }
 
-/** A Pioneer-style robot: a rounded body, two wheels, a heading wedge. pose = {x, y, angle} in cells. */
+/** A Pioneer-style robot: rounded red body, two wheels, a heading wedge. pose = {x, y, angle} in cells. */
 export function drawRobot(ctx, pose, cell) {
   const r = Math.max(cell * 0.8, 6);
   ctx.save();
@@ -84,7 +128,7 @@ export function drawRobot(ctx, pose, cell) {
   ctx.restore();
 }
 
-/** Draws the six GOSELO channels (channel-planar Float32Array) into six small canvases. */
+/** The six GOSELO channels (channel-planar Float32Array) into six small canvases. */
 export function drawChannels(canvases, data, size) {
   for (let c = 0; c < 6; c++) {
     const cv = canvases[c];
@@ -111,8 +155,8 @@ export function drawRose(ctx, scores, chosen) {
   const lo = Math.min(...finite), hi = Math.max(...finite);
   for (let k = 0; k < 8; k++) {
     const s = scores[k];
-    const t = Number.isFinite(s) && hi > lo ? (s - lo) / (hi - lo) : (Number.isFinite(s) ? 1 : 0);
-    const a = (k * Math.PI) / 4, len = 8 + t * (c - 12);
+    const t = Number.isFinite(s) ? (hi > lo ? (s - lo) / (hi - lo) : 1) : 0;
+    const a = (k * Math.PI) / 4, len = 6 + t * (c - 10);
     ctx.strokeStyle = k === chosen ? '#d62828' : '#555';
     ctx.lineWidth = k === chosen ? 5 : 3;
     ctx.beginPath(); ctx.moveTo(c, c); ctx.lineTo(c + Math.cos(a) * len, c + Math.sin(a) * len); ctx.stroke();

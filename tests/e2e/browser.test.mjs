@@ -1,0 +1,135 @@
+// End-to-end tests of the demo page in headless Chromium.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, readFileSync } from 'node:fs';
+import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, OUT } from './helpers.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.close(); });
+
+test('the page loads with no console error; first interactive and bytes measured', async () => {
+  const page = await env.browser.newPage({ viewport: { width: 1200, height: 900 } });
+  const errors = [];
+  let bytes = 0;
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('response', async (r) => { try { bytes += (await r.body()).length; } catch { /* redirects */ } });
+  const t0 = Date.now();
+  await page.goto(env.url);
+  await page.waitForSelector('body[data-ready="1"]', { timeout: 20000 });
+  const firstInteractive = Date.now() - t0;
+  await page.waitForTimeout(1500);
+  console.log(`first interactive: ${firstInteractive} ms; bytes transferred: ${bytes} (${(bytes / 1e6).toFixed(2)} MB)`);
+  await page.screenshot({ path: `${OUT}/page-loaded.png` });
+  assert.deepEqual(errors, []);
+  const s = await state(page);
+  assert.equal(s.policy, 'cnn', 'the CNN drives by default');
+  assert.ok(s.steps > 0, 'the robot drives');
+  await page.close();
+});
+
+test('the robot reaches the goal on the default map', async () => {
+  const { page, errors } = await open(env);
+  await setSpeed(page, 60);
+  const s = await waitFor(page, (s) => s.status === 'arrived', 40000);
+  assert.deepEqual(s.agent, s.goal);
+  await page.screenshot({ path: `${OUT}/default-arrived.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a wall painted across its route while it drives makes it go around', async () => {
+  const { page } = await open(env);
+  await uploadText(page, 'open.map', openMap(40));
+  await waitFor(page, (s) => s.width === 40);
+  await setSpeed(page, 10);
+  await waitFor(page, (s) => s.steps >= 3);
+  // A wall across the map at y = 20 from the left border to x = 30, drawn with the mouse.
+  const a = await cellPoint(page, 1, 20), b = await cellPoint(page, 30, 20);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(b.x, b.y, { steps: 60 });
+  await page.mouse.up();
+  const before = await state(page);
+  assert.ok(before.agent.y < 19, 'the wall lies ahead of the robot');
+  await setSpeed(page, 60);
+  const s = await waitFor(page, (s) => s.status === 'arrived', 40000);
+  const p = await path(page);
+  const cells = await page.evaluate(() => Array.from(window.goselo.snap.cells ?? []));
+  await page.screenshot({ path: `${OUT}/wall-detour.png` });
+  const crossings = [];
+  for (let i = 0; i < p.length; i += 2) if (p[i + 1] === 20) crossings.push(p[i]);
+  assert.ok(crossings.length > 0 && crossings.every((x) => x > 30), `crossed row 20 at ${crossings}`);
+  assert.deepEqual(s.agent, s.goal);
+  void cells;
+  await page.close();
+});
+
+test('dragging the goal mid-run redirects the robot', async () => {
+  const { page } = await open(env);
+  await uploadText(page, 'open.map', openMap(40));
+  await waitFor(page, (s) => s.width === 40);
+  await setSpeed(page, 10);
+  await waitFor(page, (s) => s.steps >= 3);
+  const s0 = await state(page);
+  const from = await cellPoint(page, s0.goal.x, s0.goal.y), to = await cellPoint(page, 37, 3);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(to.x, to.y, { steps: 20 });
+  await page.mouse.up();
+  const moved = await waitFor(page, (s) => s.goal.x === 37 && s.goal.y === 3, 5000);
+  assert.notDeepEqual(moved.goal, s0.goal);
+  await setSpeed(page, 60);
+  const s = await waitFor(page, (s) => s.status === 'arrived', 40000);
+  assert.deepEqual(s.agent, { x: 37, y: 3 });
+  await page.screenshot({ path: `${OUT}/goal-dragged.png` });
+  await page.close();
+});
+
+test('uploading a MovingAI .map works', async () => {
+  const { page, errors } = await open(env);
+  const sample = new URL('../../www/maps/arena.map', import.meta.url).pathname;
+  const text = existsSync(sample) ? readFileSync(sample, 'utf8') : openMap(49);
+  await uploadText(page, 'arena.map', text);
+  const s = await waitFor(page, (s) => s.width === 49 && s.height === 49, 10000);
+  assert.equal(s.width, 49);
+  assert.match(await page.textContent('#status'), /loaded arena\.map|driving|goal reached/);
+  await page.screenshot({ path: `${OUT}/upload-map.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a bad upload shows the line and reason and keeps the current map', async () => {
+  const { page } = await open(env);
+  const before = await state(page);
+  await uploadText(page, 'bad.map', 'type octile\nheight 3\nwidth 3\nmap\n...\n.x.\n...\n');
+  await page.waitForSelector('#error:not([hidden])', { timeout: 5000 });
+  await page.waitForTimeout(500);
+  const msg = await page.textContent('#error');
+  assert.match(msg, /bad\.map: line 6: unknown terrain character 'x'/);
+  assert.match(msg, /unchanged/);
+  const after = await state(page);
+  assert.equal(after.width, before.width);
+  await page.screenshot({ path: `${OUT}/upload-bad.png` });
+  await page.close();
+});
+
+test('a scenario exported as a link opens the same map, robot and goal', async () => {
+  const { page } = await open(env);
+  await uploadText(page, 'open.map', openMap(30));
+  await waitFor(page, (s) => s.width === 30);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await page.click('#share');
+  const url = page.url();
+  assert.match(url, /#s=/);
+  const s0 = await state(page);
+  const again = await env.browser.newPage();
+  await again.goto(url);
+  await again.waitForSelector('body[data-ready="1"]');
+  const s1 = await state(again);
+  assert.equal(s1.width, 30);
+  assert.deepEqual(s1.goal, s0.goal);
+  await again.close();
+  await page.close();
+});

@@ -1,0 +1,31 @@
+// The npm package: `npm pack`, install the tarball into a fresh folder, drive a robot on a
+// MovingAI map from node.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, copyFileSync, writeFileSync, existsSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+const root = new URL('../../', import.meta.url).pathname;
+
+test('npm pack, install into a fresh folder, drive to the goal on a MovingAI map', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'goselo-npm-'));
+  const out = execFileSync('npm', ['pack', '--pack-destination', dir, '--json'], { cwd: join(root, 'pkg') }).toString();
+  const tarball = join(dir, JSON.parse(out)[0].filename);
+  const pkg = JSON.parse(readFileSync(join(root, 'pkg/package.json'), 'utf8'));
+  assert.equal(pkg.name, 'goselo');
+  assert.ok(pkg.types, 'TypeScript types are declared');
+  assert.match(readFileSync(join(root, 'pkg', pkg.types), 'utf8'), /interface NavState/);
+  writeFileSync(join(dir, 'package.json'), '{"name":"t","private":true,"type":"module"}');
+  execFileSync('npm', ['install', '--no-audit', '--no-fund', '--offline', tarball], { cwd: dir });
+  copyFileSync(join(root, 'examples/node/drive.mjs'), join(dir, 'drive.mjs'));
+  const sample = join(root, 'www/maps/arena.map');
+  const map = existsSync(sample) ? sample : join(dir, 'open.map');
+  if (!existsSync(sample)) {
+    writeFileSync(map, `type octile\nheight 20\nwidth 20\nmap\n${'....................\n'.repeat(20)}`);
+  }
+  const res = JSON.parse(execFileSync('node', ['drive.mjs', map, 'cnn'], { cwd: dir }).toString());
+  console.log(JSON.stringify(res));
+  assert.equal(res.status, 'arrived');
+});

@@ -1,0 +1,66 @@
+// Export and import a scenario (map, robot, goal, settings) as JSON and as a URL.
+
+const FORMAT = 'goselo-scenario';
+
+/** Run-length encoding of row-major 0/1 cells: base-36 run lengths, free run first. */
+export function encodeCells(cells) {
+  const runs = [];
+  let cur = 0, n = 0;
+  for (const c of cells) {
+    const v = c ? 1 : 0;
+    if (v === cur) n++; else { runs.push(n.toString(36)); cur = v; n = 1; }
+  }
+  runs.push(n.toString(36));
+  return runs.join(',');
+}
+
+export function decodeCells(text, count) {
+  const out = new Uint8Array(count);
+  let i = 0, v = 0;
+  for (const part of String(text).split(',')) {
+    const n = parseInt(part, 36);
+    if (!Number.isFinite(n) || n < 0 || i + n > count) throw new Error('the map data is damaged');
+    out.fill(v, i, i + n);
+    i += n; v ^= 1;
+  }
+  if (i !== count) throw new Error('the map data has the wrong number of cells');
+  return out;
+}
+
+export function toMovingAi(width, height, cells) {
+  let s = `type octile\nheight ${height}\nwidth ${width}\nmap\n`;
+  for (let y = 0; y < height; y++) {
+    let row = '';
+    for (let x = 0; x < width; x++) row += cells[y * width + x] ? '@' : '.';
+    s += row + '\n';
+  }
+  return s;
+}
+
+export function scenarioJson({ width, height, cells, robot, goal, policy, corner }) {
+  return JSON.stringify({ format: FORMAT, version: 1, width, height, cells: encodeCells(cells), robot, goal, policy, corner });
+}
+
+/** Parses scenario JSON; throws an Error that says what is wrong. */
+export function parseScenario(text) {
+  let o;
+  try { o = JSON.parse(text); } catch (e) { throw new Error(`not JSON: ${e.message}`); }
+  if (o?.format !== FORMAT) throw new Error(`not a GOSELO scenario (format must be '${FORMAT}')`);
+  const whole = (v, name) => { if (!Number.isInteger(v) || v < 0) throw new Error(`${name} must be a whole number`); return v; };
+  whole(o.width, 'width'); whole(o.height, 'height');
+  for (const k of ['robot', 'goal']) { whole(o[k]?.x, `${k}.x`); whole(o[k]?.y, `${k}.y`); }
+  const cells = decodeCells(o.cells, o.width * o.height);
+  return { ...o, cells };
+}
+
+export function toUrlHash(json) {
+  const b64 = btoa(json).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+  return `#s=${b64}`;
+}
+
+export function fromUrlHash(hash) {
+  const m = /^#s=([A-Za-z0-9_-]+)$/.exec(hash);
+  if (!m) return null;
+  const b64 = m[1].replace(/-/g, '+').replace(/_/g, '/');
+  return atob(b64 + '='.repeat((4 - (b64.length % 4)) % 4));
+}

@@ -1,0 +1,38 @@
+// Small UI helpers: status line, stats, the ms-per-decision plot.
+
+export function say(el, text, kind = 'info') {
+  el.textContent = text;
+  el.dataset.kind = kind;
+}
+
+export function showStats(el, s, extra) {
+  const ratio = extra.optimal > 0 && s.status === 'arrived' ? (s.pathLength / extra.optimal).toFixed(3) : '–';
+  const rows = [
+    ['steps', s.steps], ['path length', s.pathLength.toFixed(1)],
+    ['optimal', extra.optimal > 0 ? extra.optimal.toFixed(1) : '–'], ['ratio to optimal', ratio],
+    ['ms / decision', extra.ms.toFixed(2)], ['policy', s.policy], ['map', `${s.width}×${s.height}`],
+  ];
+  el.innerHTML = rows.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join('');
+}
+
+export class Plot {
+  constructor(canvas, n = 120) { this.canvas = canvas; this.values = []; this.n = n; }
+  push(v) { this.values.push(v); if (this.values.length > this.n) this.values.shift(); this.draw(); }
+  draw() {
+    const { canvas: c, values } = this;
+    const ctx = c.getContext('2d');
+    ctx.clearRect(0, 0, c.width, c.height);
+    if (!values.length) return;
+    const hi = Math.max(1, ...values);
+    ctx.strokeStyle = '#1d4ed8';
+    ctx.beginPath();
+    values.forEach((v, i) => {
+      const x = (i / (this.n - 1)) * c.width, y = c.height - (v / hi) * (c.height - 4) - 2;
+      if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
+    });
+    ctx.stroke();
+    ctx.fillStyle = '#555';
+    ctx.font = '10px sans-serif';
+    ctx.fillText(`${hi.toFixed(1)} ms`, 2, 10);
+  }
+}

@@ -1,0 +1,69 @@
+// The decision worker: owns the wasm Navigator, applies edits, steps, and posts snapshots.
+import init, { Navigator } from '../pkg/goselo.js';
+
+let nav = null;
+let cellsVersion = -1;
+const ready = init();
+
+function make(source) {
+  switch (source.kind) {
+    case 'builtin': return Navigator.fromBuiltin(source.name);
+    case 'movingai': return Navigator.fromMovingAi(source.text);
+    case 'rgba': return Navigator.fromRgba(source.width, source.height, source.rgba);
+    case 'generate': return Navigator.generate(source.map, source.width, source.height, source.seed);
+    default: throw new Error(`unknown map source '${source.kind}'`);
+  }
+}
+
+const ops = {
+  load({ source, robot, goal, policy, corner }) {
+    const next = make(source);
+    try {
+      if (policy) next.setPolicy(policy);
+      if (corner) next.setCornerRule(corner);
+      if (goal) next.setGoal(goal.x, goal.y);
+      if (robot) next.setRobot(robot.x, robot.y);
+    } catch (e) { next.free(); throw e; }
+    if (nav) nav.free();
+    nav = next;
+    cellsVersion = -1;
+  },
+  step({ n = 1 }) {
+    const t = performance.now();
+    let last = null;
+    for (let i = 0; i < n; i++) {
+      last = nav.step();
+      if (last.status === 'arrived') break;
+    }
+    return { ms: (performance.now() - t) / n, dir: last?.dir ?? null, avoided: last?.avoided ?? false };
+  },
+  paint({ x, y, radius, wall }) { return nav.paint(x, y, radius, wall); },
+  goal({ x, y }) { nav.setGoal(x, y); },
+  robot({ x, y }) { nav.setRobot(x, y); },
+  policy({ name }) { nav.setPolicy(name); },
+  corner({ name }) { nav.setCornerRule(name); },
+  reset() { nav.newEpisode(); },
+  expertPath() { return nav.expertPath(); },
+  movingai() { return nav.toMovingAi(); },
+};
+
+function snapshot() {
+  if (!nav) return null;
+  const state = nav.state();
+  const view = { state, path: nav.path(), encoding: nav.encoding(), encodingSize: nav.encodingSize() };
+  if (state.mapVersion !== cellsVersion) {
+    view.cells = nav.cells();
+    cellsVersion = state.mapVersion;
+  }
+  return view;
+}
+
+self.onmessage = async ({ data: { id, op, args } }) => {
+  try {
+    await ready;
+    const result = ops[op](args ?? {});
+    self.postMessage({ id, ok: true, result, view: snapshot() });
+  } catch (e) {
+    self.postMessage({ id, ok: false, error: String(e?.message ?? e), view: snapshot() });
+  }
+};
