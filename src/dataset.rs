@@ -218,3 +218,41 @@ pub fn collect(
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::encoder::Frame;
+    use crate::grid::{Cell, Dir};
+
+    #[test]
+    fn ties_are_labelled_towards_the_goal() {
+        let g = Grid::new(10, 10).unwrap();
+        let (a, t) = (Cell::new(0, 0), Cell::new(5, 3));
+        let f = CostField::new(&g, t, CornerRule::Cut);
+        let costs = f.move_costs(&g, a);
+        assert!(
+            (costs[Dir::E.index()] - costs[Dir::SE.index()]).abs() < 1e-9,
+            "E and SE tie"
+        );
+        let frame = Frame::new(a, t, Dir::E);
+        let k = label(&f, &g, a, &frame);
+        assert_eq!(k, 6);
+        assert_eq!(frame.world_dir(k), Dir::SE);
+    }
+
+    #[test]
+    fn samples_round_trip_through_bytes() {
+        let mut s = Samples::new(4);
+        let mut data = vec![0.0; 6 * 16];
+        data[3] = 1.0;
+        data[3 * 16 + 5] = 2.5;
+        s.push(&data, 3);
+        let mut out = vec![0.0; 6 * 16];
+        assert_eq!(s.get(0, false, &mut out), 3);
+        assert_eq!(out[3], 1.0);
+        assert!((out[3 * 16 + 5] - 2.5).abs() < 0.01);
+        assert_eq!(s.get(0, true, &mut out), mirror_class(3));
+        assert_eq!(out[0], 1.0, "column 3 mirrored to column 0");
+    }
+}

@@ -7,17 +7,20 @@
 //! 3. Three squares centred at M, of side `L + 4`, `4L` and `8L`, are resized to `S x S` by area
 //!    averaging. Channels: obstacles at the three sides, then visits at the three sides.
 //!
-//! Area averaging: output pixel `(i, j)` of a crop of side `C` covers a square of side
-//! `s = C / S` map cells around its sample point. Its value is the mean of the map over the
-//! square of side `s` centred on that point and aligned with the map axes; for `θ` a multiple
-//! of 90° this is exactly the rotated pixel's footprint, otherwise the footprint with the same
-//! centre and area turned back to the map axes. The map is piecewise constant, so for
-//! `s < 16` the integral is exact (a summed-area table, [`crate::sat`]); wider pixels read a
-//! coarser level of a [`Pyramid`] of block sums (exact over whole blocks, proportional within
-//! the blocks the pixel's edges cut). One encoding reads O(6·S²) table entries whatever `L` and
+//! Area averaging: output pixel `(i, j)` of a crop of side `C` covers a turned square of side
+//! `C / S` map cells around its sample point. Its value is the mean of the map over that
+//! square's axis-aligned bounding box (side `C / S · (|cos θ| + |sin θ|)`): exactly the pixel's
+//! footprint for `θ` a multiple of 90°, and otherwise a box that covers it, so that no cell
+//! falls between the footprints of neighbouring pixels (boxes of the pixel's own area would
+//! leave diamond-shaped gaps at 45°). The map is piecewise constant, so for boxes narrower
+//! than 16 cells the integral is exact (a summed-area table, [`crate::sat`]); wider boxes read
+//! a coarser level of a [`Pyramid`] of block sums (exact over whole blocks, proportional within
+//! the blocks the box's edges cut). One encoding reads O(6·S²) table entries whatever `L` and
 //! the map size are; changing a cell costs O(T² + W + H + WH/T²).
 //!
-//! Cells outside the map read as 0 (free, unvisited), as in the released code.
+//! Cells outside the map read as obstacles (and unvisited). The released code reads them as
+//! free; on the bordered maps it was trained on this changes nothing inside the border, and on
+//! maps without a border it keeps the network from planning a way round through the outside.
 //!
 //! Edge cases the released code leaves open:
 //! * P == G: `L = 0` and the "up" direction is the agent's heading;
@@ -232,25 +235,40 @@ impl Encoder {
         assert_eq!(out.len(), CHANNELS * n * n);
         let right = DVec2::from(frame.right);
         let down = DVec2::from(frame.down);
+        // The footprint: the axis-aligned bounding box of the turned pixel square, side
+        // s (|cos θ| + |sin θ|), so that the footprints of neighbouring pixels leave no gaps.
+        let spread = right.x.abs() + right.y.abs();
         for crop in 0..3 {
-            let s = frame.sides[crop] / n as f64;
+            let step = frame.sides[crop] / n as f64;
+            let s = step * spread;
             let half = s / 2.0;
             let level = self.maps.level_for(s);
             let inv_area = 1.0 / (s * s);
+            let (w, h) = (self.maps.width() as f64, self.maps.height() as f64);
             let origin = frame.to_map(crop, n, 0.5, 0.5);
             let (obst, rest) = out[crop * n * n..].split_at_mut(n * n);
             let vis = &mut rest[(2 * n * n)..(3 * n * n)];
             for i in 0..n {
-                let row = origin + down * (i as f64 * s);
+                let row = origin + down * (i as f64 * step);
                 for j in 0..n {
-                    let p = row + right * (j as f64 * s);
-                    let [o, v] = self.maps.box_integral(p.x - half, p.y - half, s, level);
-                    obst[i * n + j] = (o * inv_area) as f32;
-                    vis[i * n + j] = (v * inv_area * 0.5) as f32;
+                    let p = row + right * (j as f64 * step);
+                    let (x0, y0) = (p.x - half, p.y - half);
+                    let [o, v] = self.maps.box_integral(x0, y0, s, level);
+                    // Outside the map counts as obstacle: the robot cannot leave it.
+                    let outside = s * s - overlap(x0, s, w) * overlap(y0, s, h);
+                    // Clamped: float rounding of the box sums is ~1e-12 either way.
+                    obst[i * n + j] = ((o + outside) * inv_area).clamp(0.0, 1.0) as f32;
+                    vis[i * n + j] = (v * inv_area * 0.5).clamp(0.0, VISIT_CAP as f64) as f32;
                 }
             }
         }
     }
+}
+
+/// Length of `[a, a + len]` inside `[0, n]`.
+#[inline]
+fn overlap(a: f64, len: f64, n: f64) -> f64 {
+    ((a + len).min(n) - a.max(0.0)).max(0.0)
 }
 
 #[cfg(test)]

@@ -31,7 +31,7 @@ mod cli {
             seed: u64,
             #[arg(long, default_value_t = 3000)]
             expert_episodes: u64,
-            #[arg(long, default_value_t = 2)]
+            #[arg(long, default_value_t = 3)]
             dagger_rounds: u32,
             #[arg(long, default_value_t = 1000)]
             dagger_episodes: u64,

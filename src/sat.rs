@@ -115,13 +115,13 @@ impl BoxSum {
                 let mut col_tot = vec![0u64; t];
                 let mut total = 0u64;
                 for ly in 0..t {
-                    for lx in 0..t {
+                    for (lx, &p) in prev.iter().enumerate() {
                         let up = if ly > 0 {
                             self.blocks[local + (ly - 1) * t + lx]
                         } else {
                             0
                         };
-                        self.blocks[local + ly * t + lx] = up.wrapping_add(prev[lx]);
+                        self.blocks[local + ly * t + lx] = up.wrapping_add(p);
                     }
                     row_part[ti * t + ly] = total;
                     let mut acc = 0u64;

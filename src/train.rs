@@ -38,7 +38,7 @@ impl Default for TrainConfig {
         TrainConfig {
             seed: 1,
             expert_episodes: 3000,
-            dagger_rounds: 2,
+            dagger_rounds: 3,
             dagger_episodes: 1000,
             epochs_per_round: 2,
             batch: 128,

@@ -151,15 +151,23 @@ fn edits_keep_the_tables_exact() {
 }
 
 #[test]
-fn outside_the_map_reads_zero() {
-    let grid = Grid::from_cells(5, 5, vec![true; 25]).unwrap();
-    let e = encoder(&grid, &[0; 25], 16);
-    // Agent and goal at the corners: the 8L crop reaches far outside the map.
+fn outside_the_map_reads_as_obstacle() {
+    let grid = Grid::new(5, 5).unwrap();
+    let mut visits = vec![0; 25];
+    visits[12] = 3;
+    let e = encoder(&grid, &visits, 16);
+    // Agent and goal at the corners: the 8L crop reaches far outside the free map.
     let enc = e.encode(Cell::new(0, 0), Cell::new(4, 4), Dir::E);
     assert_eq!(enc.data.len(), CHANNELS * 256);
-    let ch2 = &enc.data[2 * 256..3 * 256];
-    assert!(ch2.iter().any(|&v| v == 0.0) && ch2.iter().any(|&v| v > 0.5));
+    let ch0 = &enc.data[..256];
+    assert!(ch0.contains(&0.0), "the map itself is free");
+    assert!(
+        enc.data[2 * 256..3 * 256].contains(&1.0),
+        "the outside is blocked"
+    );
     assert!(enc.data.iter().all(|&v| (0.0..=4.0).contains(&v)));
+    // Visits outside stay 0; the one visited cell shows up.
+    assert!(enc.data[5 * 256..].iter().any(|&v| v > 0.0));
 }
 
 #[test]
