@@ -57,6 +57,16 @@ function statusLine() {
   say($('status'), s.message, { arrived: 'ok', no_path: 'warn', boxed: 'error' }[s.status] ?? 'info');
 }
 
+/** Redraws the expert's path after edits (at most every 200 ms) without changing `optimal`. */
+let expertTimer = null;
+function refreshExpertPath() {
+  if (!$('show-expert').checked || expertTimer) return;
+  expertTimer = setTimeout(async () => {
+    expertTimer = null;
+    try { expertPath = await call('expertPath'); } catch { /* map replaced meanwhile */ }
+  }, 200);
+}
+
 async function refreshOptimal() {
   const p = await call('expertPath');
   let len = 0;
@@ -198,6 +208,7 @@ async function main() {
   };
   $('upload').onchange = (e) => { const f = e.target.files[0]; if (f) upload(f); e.target.value = ''; };
   $('policy').onchange = () => edit('policy', { name: $('policy').value });
+  $('show-expert').onchange = refreshExpertPath;
   $('corner').onchange = () => edit('corner', { name: $('corner').value }, refreshOptimal);
   $('play').onclick = () => setPlaying(!playing);
   $('step').onclick = () => { setPlaying(false); step(); };
@@ -231,7 +242,7 @@ async function main() {
       const near = (p) => Math.max(Math.abs(c.x - p.x), Math.abs(c.y - p.y)) <= Math.max(1, Math.round(s.width / 64));
       return near(s.goal) ? 'goal' : near(s.agent) ? 'robot' : null;
     },
-    paint: (c, r, wall) => edit('paint', { x: c.x, y: c.y, radius: r, wall }),
+    paint: (c, r, wall) => edit('paint', { x: c.x, y: c.y, radius: r, wall }, refreshExpertPath),
     moveGoal: (c) => call('goal', c).then(() => { view.resetVisits(); refreshOptimal(); setPlaying(true); }).catch(() => {}),
     moveRobot: (c) => call('robot', c).then(() => { prev = null; view.resetVisits(); refreshOptimal(); }).catch(() => {}),
     brush: () => Number($('brush').value),
