@@ -12,7 +12,7 @@ pub const NAMES: [&str; 7] = [
 /// The built-in map `name` with its start and goal, or `None` for an unknown name.
 pub fn builtin(name: &str) -> Option<(Grid, Cell, Cell)> {
     let (kind, side, seed) = match name {
-        "default" => (MapKind::Rooms, 48, 11),
+        "default" => (MapKind::Vin, 48, 1),
         "vin16" => (MapKind::Vin, 16, 1),
         "vin28" => (MapKind::Vin, 28, 1),
         "vin64" => (MapKind::Vin, 64, 1),

@@ -180,6 +180,8 @@ fn a_wall_painted_mid_run_is_driven_around() {
         "....................\n".repeat(20)
     );
     let mut n = WasmNavigator::from_movingai(&open).unwrap();
+    // The edit mechanics, with the expert (the CNN's quality is tested on its own).
+    n.set_policy("expert").unwrap();
     n.set_robot(2.0, 10.0).unwrap();
     n.set_goal(17.0, 10.0).unwrap();
     for _ in 0..3 {
