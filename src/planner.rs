@@ -6,7 +6,7 @@
 //!
 //! The whole-grid Dijkstra runs on flat arrays; A* uses the `pathfinding` crate. The benchmark
 //! (`goselo bench`) times both this Dijkstra and `pathfinding::dijkstra_all` on the same maps:
-//! the crate's hash-map version is several times slower on 512² and 1024² maps, which is why
+//! the crate's hash-map version measured 3.5–6.6× slower on 32² to 1024² maps, which is why
 //! the whole-grid field is hand-written.
 
 use crate::grid::{Cell, CornerRule, Dir, Grid};
