@@ -1,0 +1,164 @@
+//! Tests of the navigator.
+use super::*;
+use crate::policy::{ExpertPolicy, GreedyPolicy};
+
+fn open(w: u32, h: u32) -> Grid {
+    Grid::new(w, h).unwrap()
+}
+
+#[test]
+fn expert_drives_optimally() {
+    let g = crate::generate::generate(crate::generate::MapKind::Rooms, 40, 40, 2).unwrap();
+    let (s, t) = crate::scenarios::far_pair(&g, CornerRule::NoCut).unwrap();
+    let opt = planner::CostField::new(&g, t, CornerRule::NoCut).distance(s);
+    let mut nav = Navigator::new(
+        g,
+        s,
+        t,
+        CornerRule::NoCut,
+        Box::new(ExpertPolicy::new()),
+        16,
+    )
+    .unwrap();
+    assert_eq!(nav.run(10_000), Status::Arrived);
+    assert!((nav.path_length() - opt).abs() < 1e-9);
+}
+
+#[test]
+fn a_wall_painted_mid_run_is_driven_around() {
+    let g = open(20, 20);
+    let mut nav = Navigator::new(
+        g,
+        Cell::new(2, 10),
+        Cell::new(17, 10),
+        CornerRule::NoCut,
+        Box::new(ExpertPolicy::new()),
+        16,
+    )
+    .unwrap();
+    for _ in 0..3 {
+        nav.step();
+    }
+    // A wall across the straight route, open at the bottom.
+    for y in 0..18 {
+        nav.set_cell(Cell::new(10, y), true).unwrap();
+    }
+    assert_eq!(nav.run(200), Status::Arrived);
+    assert!(nav.path().iter().any(|c| c.y >= 18), "went round the wall");
+    assert!(nav.path().iter().all(|&c| nav.grid().is_free(c)));
+}
+
+#[test]
+fn walled_off_goal_reports_no_path_and_keeps_acting() {
+    let mut g = open(12, 12);
+    for y in 0..12 {
+        g.set_blocked(Cell::new(6, y), true);
+    }
+    let mut nav = Navigator::new(
+        g,
+        Cell::new(1, 5),
+        Cell::new(10, 5),
+        CornerRule::Cut,
+        Box::new(ExpertPolicy::new()),
+        16,
+    )
+    .unwrap();
+    let r = nav.step();
+    assert_eq!(r.status, Status::NoPath);
+    assert!(r.dir.is_some(), "still acts");
+    nav.run(50);
+    assert_eq!(nav.status(), Status::NoPath);
+    // Opening the wall lets it arrive.
+    nav.set_cell(Cell::new(6, 5), false).unwrap();
+    assert_eq!(nav.run(100), Status::Arrived);
+}
+
+#[test]
+fn boxed_in_robot_stays_put() {
+    let mut g = open(3, 3);
+    for c in g.clone().free_cells() {
+        if c != Cell::new(1, 1) && c != Cell::new(2, 2) {
+            g.set_blocked(c, true);
+        }
+    }
+    let mut nav = Navigator::new(
+        g,
+        Cell::new(1, 1),
+        Cell::new(2, 2),
+        CornerRule::NoCut,
+        Box::new(GreedyPolicy),
+        8,
+    )
+    .unwrap();
+    let r = nav.step();
+    assert_eq!(r.status, Status::Boxed);
+    assert_eq!(r.dir, None);
+    assert_eq!(nav.agent(), Cell::new(1, 1));
+}
+
+#[test]
+fn greedy_uses_forced_avoidance() {
+    let mut g = open(10, 5);
+    g.set_blocked(Cell::new(4, 2), true);
+    let mut nav = Navigator::new(
+        g,
+        Cell::new(3, 2),
+        Cell::new(8, 2),
+        CornerRule::Cut,
+        Box::new(GreedyPolicy),
+        8,
+    )
+    .unwrap();
+    let r = nav.step();
+    assert!(r.avoided);
+    assert!(matches!(r.dir, Some(Dir::SE) | Some(Dir::NE)));
+    assert_eq!(nav.run(50), Status::Arrived);
+}
+
+#[test]
+fn edits_are_validated() {
+    let mut nav = Navigator::new(
+        open(5, 5),
+        Cell::new(0, 0),
+        Cell::new(4, 4),
+        CornerRule::Cut,
+        Box::new(GreedyPolicy),
+        8,
+    )
+    .unwrap();
+    assert!(nav.set_cell(Cell::new(5, 0), true).is_err());
+    assert_eq!(nav.set_cell(Cell::new(0, 0), true), Ok(false), "robot cell");
+    assert_eq!(nav.set_cell(Cell::new(4, 4), true), Ok(false), "goal cell");
+    nav.set_cell(Cell::new(2, 2), true).unwrap();
+    assert!(matches!(
+        nav.set_goal(Cell::new(2, 2)),
+        Err(EditError::Blocked(2, 2))
+    ));
+    assert!(nav.set_robot(Cell::new(9, 9)).is_err());
+    assert_eq!(nav.paint(Cell::new(2, 2), 1, true).unwrap(), 4);
+    assert!(Navigator::new(
+        open(5, 5),
+        Cell::new(0, 0),
+        Cell::new(9, 4),
+        CornerRule::Cut,
+        Box::new(GreedyPolicy),
+        8
+    )
+    .is_err());
+}
+
+#[test]
+fn visit_counts_saturate() {
+    let mut nav = Navigator::new(
+        open(3, 3),
+        Cell::new(1, 1),
+        Cell::new(2, 2),
+        CornerRule::Cut,
+        Box::new(GreedyPolicy),
+        8,
+    )
+    .unwrap();
+    nav.visits[4] = u32::MAX;
+    nav.step();
+    assert_eq!(nav.visits()[4], u32::MAX);
+}
