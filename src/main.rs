@@ -208,9 +208,10 @@ mod cli {
                 with_crate,
                 json,
             } => {
-                if let Err(e) = goselo::grid::Grid::new(*sizes.iter().max().unwrap_or(&1), 1) {
-                    eprintln!("error: {e}");
-                    std::process::exit(2);
+                for &n in &sizes {
+                    if let Err(e) = goselo::grid::Grid::check_size(n, n) {
+                        fail(e);
+                    }
                 }
                 if !(4..=goselo::encoder::MAX_SIZE).contains(&encoding_size) {
                     eprintln!(

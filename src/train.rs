@@ -1,7 +1,7 @@
 //! The training command: expert data, then DAgger rounds on the network's own trajectories,
 //! Adam on cross-entropy, validation accuracy and success rate after each round.
 
-use crate::dataset::{collect, episode_setup, MapMix, Samples};
+use crate::dataset::{collect, MapMix, Samples};
 use crate::encoder::CHANNELS;
 use crate::eval::{run_episode, summarise, Episode, Summary};
 use crate::generate::{generate, rng, MapKind};
@@ -269,7 +269,6 @@ pub fn train(
         ));
         rounds.push(rep);
     }
-    let _ = episode_setup;
     let report = Report {
         samples: data.len(),
         validation_samples: val.len(),

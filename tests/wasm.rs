@@ -5,7 +5,7 @@
 mod common;
 
 use goselo::wasm::{encode_state, WasmNavigator};
-use goselo::{Cell, CornerRule, Dir};
+use goselo::{CornerRule, Dir};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
@@ -225,7 +225,6 @@ fn state_exposes_path_visits_encoding_and_expert_path() {
     let st = state(&n);
     assert_eq!(st["scores"].as_array().unwrap().len(), 8);
     assert!(n.to_movingai().starts_with("type octile"));
-    let _ = (Cell::new(0, 0), CornerRule::Cut);
 }
 
 #[wasm_bindgen_test]

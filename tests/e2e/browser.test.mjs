@@ -59,13 +59,11 @@ test('a wall painted across its route while it drives makes it go around', async
   await setSpeed(page, 60);
   const s = await waitFor(page, (s) => s.status === 'arrived', 40000);
   const p = await path(page);
-  const cells = await page.evaluate(() => Array.from(window.goselo.snap.cells ?? []));
   await page.screenshot({ path: `${OUT}/wall-detour.png` });
   const crossings = [];
   for (let i = 0; i < p.length; i += 2) if (p[i + 1] === 20) crossings.push(p[i]);
   assert.ok(crossings.length > 0 && crossings.every((x) => x > 30), `crossed row 20 at ${crossings}`);
   assert.deepEqual(s.agent, s.goal);
-  void cells;
   await page.close();
 });
 
