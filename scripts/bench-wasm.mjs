@@ -6,9 +6,53 @@ import { initSync, Navigator } from '../pkg/goselo.js';
 
 initSync({ module: await readFile(new URL('../pkg/goselo_bg.wasm', import.meta.url)) });
 
-const sizes = (process.argv[2] ?? '32,128,512,1024').split(',').map(Number);
+const decisionsOnly = process.argv.includes('--decisions');
+const sizes = (process.argv.slice(2).find((a) => !a.startsWith('--')) ?? '32,128,512,1024').split(',').map(Number);
 const median = (xs) => xs.sort((a, b) => a - b)[xs.length >> 1];
 const time = (f) => { const t = performance.now(); f(); return performance.now() - t; };
+
+if (decisionsOnly) {
+  // The scalability table: one decision of GOSELO (over 200 steps), and of VIN and the
+  // expert right after a map edit (which makes them plan again), on VIN-style maps.
+  console.log('wasm in node', process.version, ': one decision, median ms (VIN and expert: right after a map edit)');
+  console.log('   map     GOSELO        VIN      K     expert');
+  for (const n of sizes) {
+    const nav = Navigator.generate('vin', n, n, 42);
+    nav.setCornerRule('cut');
+    const start = nav.state().agent;
+    const goselo = [];
+    for (let i = 0; i < 210; i++) {
+      const t = performance.now();
+      const r = nav.step();
+      if (i >= 10) goselo.push(performance.now() - t);
+      if (r.status === 'arrived' || r.status === 'boxed') nav.setRobot(start.x, start.y);
+    }
+    nav.setRobot(start.x, start.y);
+    // A free cell far from the robot and the goal, toggled before each timed decision.
+    const cells = nav.cells(), goal = nav.state().goal;
+    let spare = null, best = -1;
+    for (let i = 0; i < cells.length; i++) {
+      if (cells[i]) continue;
+      const x = i % n, y = Math.floor(i / n);
+      const d = Math.min(Math.max(Math.abs(x - start.x), Math.abs(y - start.y)), Math.max(Math.abs(x - goal.x), Math.abs(y - goal.y)));
+      if (d > best) { best = d; spare = { x, y }; }
+    }
+    const afterEdit = (policy, reps) => {
+      nav.setPolicy(policy);
+      return median(Array.from({ length: reps }, (_, k) => {
+        nav.setCell(spare.x, spare.y, k % 2 === 0);
+        return time(() => nav.step());
+      }));
+    };
+    const [vinReps, expertReps] = n <= 128 ? [5, 30] : n <= 512 ? [2, 5] : [1, 3];
+    const vin = afterEdit('vin', vinReps);
+    const expert = afterEdit('expert', expertReps);
+    const k = Math.max(10, Math.ceil((5 * n) / 4));
+    console.log(`${String(n).padStart(5)}² ${median(goselo).toFixed(3).padStart(10)} ${vin.toFixed(1).padStart(10)} ${String(k).padStart(6)} ${expert.toFixed(2).padStart(10)}`);
+    nav.free();
+  }
+  process.exit(0);
+}
 
 console.log('wasm in node', process.version, '(encoding side', Navigator.fromBuiltin('vin16').encodingSize() + ')');
 console.log('   map   encode µs   replan µs');

@@ -102,3 +102,84 @@ pub fn run(sizes: &[u32], encoding_size: usize, reps: usize, with_crate: bool) -
     }
     rows
 }
+
+/// One row of the scalability table: the median time of one decision (milliseconds).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct DecisionRow {
+    pub size: u32,
+    /// Encode + CNN + forced avoidance + move.
+    pub goselo_ms: f64,
+    /// After a map edit: value iteration over the whole map + the move.
+    pub vin_ms: f64,
+    pub vin_iterations: usize,
+    /// After a map edit: Dijkstra over the whole map + the move.
+    pub expert_ms: f64,
+}
+
+/// A free cell far from `a` and `b`, to toggle between decisions.
+fn spare_cell(grid: &crate::grid::Grid, a: Cell, b: Cell) -> Option<Cell> {
+    grid.free_cells()
+        .filter(|&c| c != a && c != b)
+        .max_by(|x, y| {
+            let d = |c: &Cell| c.octile(a).min(c.octile(b));
+            d(x).total_cmp(&d(y))
+        })
+}
+
+/// Decision times on a VIN-style map of each side: GOSELO over `steps` steps; VIN and the
+/// expert after an edit of a far cell (which forces them to plan again), fewer runs on big maps.
+pub fn decisions(sizes: &[u32], steps: usize) -> Result<Vec<DecisionRow>, String> {
+    use crate::navigator::{Navigator, Status};
+    use crate::policy::{ExpertPolicy, Policy};
+    let mut rows = Vec::new();
+    for &n in sizes {
+        let grid = generate(MapKind::Vin, n, n, 42).map_err(|e| e.to_string())?;
+        let (start, goal) = crate::scenarios::far_pair(&grid, CornerRule::Cut)
+            .ok_or("the generated map has no connected pair")?;
+        let spare = spare_cell(&grid, start, goal).ok_or("no spare cell")?;
+        let nav = |p: Box<dyn Policy>| {
+            Navigator::new(grid.clone(), start, goal, CornerRule::Cut, p, 32)
+                .map_err(|e| e.to_string())
+        };
+        let mut g = nav(Box::new(crate::model::CnnPolicy::shipped()?))?;
+        let mut goselo = Vec::new();
+        for i in 0..steps + 10 {
+            let t = time_us(|| {
+                g.step();
+            });
+            if i >= 10 {
+                goselo.push(t / 1e3);
+            }
+            if matches!(g.status(), Status::Arrived | Status::Boxed) {
+                g.set_robot(start).map_err(|e| e.to_string())?;
+            }
+        }
+        let after_edit = |nav: &mut Navigator, reps: usize| -> Vec<f64> {
+            (0..reps)
+                .map(|k| {
+                    let _ = nav.set_cell(spare, k % 2 == 0);
+                    time_us(|| {
+                        nav.step();
+                    }) / 1e3
+                })
+                .collect()
+        };
+        let (vin_reps, expert_reps) = match n {
+            0..=128 => (5, 30),
+            129..=512 => (2, 5),
+            _ => (1, 3),
+        };
+        let mut v = nav(Box::new(crate::vin::VinPolicy::shipped()?))?;
+        let vin = after_edit(&mut v, vin_reps);
+        let mut e = nav(Box::new(ExpertPolicy::new()))?;
+        let expert = after_edit(&mut e, expert_reps);
+        rows.push(DecisionRow {
+            size: n,
+            goselo_ms: median(goselo),
+            vin_ms: median(vin),
+            vin_iterations: crate::vin::iterations(n, n),
+            expert_ms: median(expert),
+        });
+    }
+    Ok(rows)
+}

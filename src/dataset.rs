@@ -5,7 +5,7 @@
 //! step (the paper's self-training, DAgger-style), so that the network learns to recover from
 //! its own mistakes. Every episode is reproducible from `(seed, index)`.
 
-use crate::encoder::CHANNELS;
+use crate::encoder::{InputKind, CHANNELS};
 use crate::generate::{generate, rng, MapKind};
 use crate::grid::{CornerRule, Grid};
 use crate::navigator::Navigator;
@@ -174,6 +174,7 @@ pub fn collect(
     first: u64,
     episodes: u64,
     size: usize,
+    input: InputKind,
     budget: f64,
     mut make_policy: Option<&mut dyn FnMut() -> Box<dyn Policy>>,
 ) -> Samples {
@@ -195,7 +196,7 @@ pub fn collect(
         else {
             continue;
         };
-        nav.keep_encoding(true);
+        nav.keep_encoding_as(input);
         let max_steps = ((path.len() - 1) as f64 * budget).ceil() as u64;
         for _ in 0..max_steps {
             let at = nav.agent();

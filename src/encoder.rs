@@ -35,6 +35,39 @@ use serde::{Deserialize, Serialize};
 /// Channels of a GOSELO map.
 pub const CHANNELS: usize = 6;
 
+/// What the network is shown. All three are `CHANNELS x S x S`, so that the same network (and
+/// the same compute budget) runs on each; only the main model is GOSELO proper.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InputKind {
+    /// The GOSELO map: goal-aligned obstacle and visit crops.
+    #[default]
+    Goselo,
+    /// The ablation: the GOSELO map with the three visit channels left at zero.
+    NoVisits,
+    /// The reactive-CNN baseline: agent-centred, un-rotated (north up) obstacle crops of
+    /// [`REACTIVE_SIDES`] cells and, in the other three channels, the goal: its pixel when it
+    /// lies inside the crop, else the border pixel on the way to it.
+    Reactive,
+}
+
+impl std::str::FromStr for InputKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "goselo" => Ok(InputKind::Goselo),
+            "novisits" => Ok(InputKind::NoVisits),
+            "reactive" => Ok(InputKind::Reactive),
+            _ => Err(format!(
+                "unknown input '{s}' (expected goselo, novisits or reactive)"
+            )),
+        }
+    }
+}
+
+/// Crop sides (cells) of the reactive baseline's three scales.
+pub const REACTIVE_SIDES: [f64; 3] = [32.0, 128.0, 512.0];
+
 /// Default input side (pixels).
 pub const DEFAULT_SIZE: usize = 32;
 
@@ -104,6 +137,25 @@ impl Frame {
             right: right.to_array(),
             down: down.to_array(),
             sides: [l as f64 + 4.0, 4.0 * lm, 8.0 * lm],
+        }
+    }
+
+    /// The un-rotated frame of the reactive baseline: centred on the agent, north up (so that
+    /// class `k` is world direction `k`), crops of [`REACTIVE_SIDES`] cells.
+    pub fn agent_centred(agent: Cell, goal: Cell) -> Frame {
+        let dx = goal.x as i64 - agent.x as i64;
+        let dy = goal.y as i64 - agent.y as i64;
+        Frame {
+            agent,
+            goal,
+            // The agent cell's lower-right corner, so that at one cell per pixel the pixels
+            // are the cells (the agent on pixel (S/2 - 1, S/2 - 1)).
+            centre: [agent.x as f64 + 1.0, agent.y as f64 + 1.0],
+            l: ((dx * dx + dy * dy) as u64).isqrt() as u32,
+            theta_deg: -90.0,
+            right: [1.0, 0.0],
+            down: [0.0, 1.0],
+            sides: REACTIVE_SIDES,
         }
     }
 
@@ -229,6 +281,45 @@ impl Encoder {
         }
     }
 
+    /// Encodes the state for the network input `kind`.
+    pub fn encode_as(&self, kind: InputKind, agent: Cell, goal: Cell, heading: Dir) -> Encoding {
+        let n = self.size;
+        let plane = n * n;
+        match kind {
+            InputKind::Goselo => self.encode(agent, goal, heading),
+            InputKind::NoVisits => {
+                let mut e = self.encode(agent, goal, heading);
+                e.data[3 * plane..].fill(0.0);
+                e
+            }
+            InputKind::Reactive => {
+                let frame = Frame::agent_centred(agent, goal);
+                let mut data = vec![0.0; CHANNELS * plane];
+                self.encode_into(&frame, &mut data);
+                data[3 * plane..].fill(0.0);
+                let half = n as f64 / 2.0;
+                for crop in 0..3 {
+                    let p = frame.to_pixel(crop, n, goal.centre()) - DVec2::splat(half);
+                    // Pulled back onto the crop's border along the ray from the agent.
+                    let m = p.x.abs().max(p.y.abs());
+                    let p = if m > half - 0.5 {
+                        p * ((half - 0.5) / m)
+                    } else {
+                        p
+                    };
+                    let (j, i) = ((p.x + half).floor(), (p.y + half).floor());
+                    let (i, j) = (i.clamp(0.0, n as f64 - 1.0), j.clamp(0.0, n as f64 - 1.0));
+                    data[(3 + crop) * plane + i as usize * n + j as usize] = 1.0;
+                }
+                Encoding {
+                    size: n,
+                    frame,
+                    data,
+                }
+            }
+        }
+    }
+
     /// Writes the encoding for `frame` into `out` (`CHANNELS * size * size` values).
     pub fn encode_into(&self, frame: &Frame, out: &mut [f32]) {
         let n = self.size;
@@ -301,6 +392,43 @@ mod tests {
         assert_eq!(f.l, 1);
         assert_eq!(f.sides, [5.0, 4.0, 8.0]);
         assert_eq!(f.world_dir(6), Dir::SE);
+    }
+
+    #[test]
+    fn reactive_input_is_north_up_with_the_goal_marked() {
+        let mut g = Grid::new(100, 100).unwrap();
+        g.set_blocked(Cell::new(50, 40), true);
+        let e = Encoder::new(&g, &[0; 10000], 32).unwrap();
+        let enc = e.encode_as(
+            InputKind::Reactive,
+            Cell::new(50, 50),
+            Cell::new(52, 50),
+            Dir::E,
+        );
+        for k in 0..8 {
+            assert_eq!(enc.frame.world_dir(k), Dir::from_index(k));
+        }
+        // Scale 0 is one cell per pixel, the agent on pixel (15, 15): the obstacle 10 cells
+        // north of it.
+        assert_eq!(enc.at(0, 5, 15), 1.0);
+        assert_eq!(enc.data[..1024].iter().sum::<f32>(), 1.0);
+        assert_eq!(enc.at(3, 15, 17), 1.0, "goal two cells east");
+        // A goal far away is drawn on the border of the smallest crop.
+        let enc = e.encode_as(
+            InputKind::Reactive,
+            Cell::new(50, 50),
+            Cell::new(99, 50),
+            Dir::E,
+        );
+        assert_eq!(enc.at(3, 15, 31), 1.0);
+        assert_eq!(enc.data[3 * 1024..4 * 1024].iter().sum::<f32>(), 1.0);
+        let nv = e.encode_as(
+            InputKind::NoVisits,
+            Cell::new(50, 50),
+            Cell::new(99, 50),
+            Dir::E,
+        );
+        assert!(nv.data[3 * 1024..].iter().all(|&v| v == 0.0));
     }
 
     #[test]

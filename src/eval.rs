@@ -14,6 +14,8 @@ pub struct Episode<'a> {
     pub grid: &'a Grid,
     pub start: Cell,
     pub goal: Cell,
+    /// Unknown terrain: the robot starts knowing nothing and sees with its laser.
+    pub unknown: bool,
 }
 
 /// What one episode did.
@@ -50,6 +52,7 @@ pub fn run_episode(
         encoding_size,
     )
     .ok()?;
+    nav.set_unknown_terrain(ep.unknown);
     let mut decision_ms = Vec::with_capacity(max_steps as usize);
     for _ in 0..max_steps {
         let t = Instant::now();

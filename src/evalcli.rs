@@ -1,5 +1,6 @@
 //! The scenario sets behind `goselo eval`: MovingAI files and generated worlds.
 
+use crate::encoder::InputKind;
 use crate::eval::{run_episode, summarise, Episode, Summary};
 use crate::formats::{parse_movingai_map, parse_movingai_scen, Scenario};
 use crate::generate::{generate, rng, MapKind};
@@ -7,6 +8,7 @@ use crate::grid::CornerRule;
 use crate::model::{CnnPolicy, GoseloNet};
 use crate::policy::{ExpertPolicy, GreedyPolicy, Policy, PolicyKind};
 use crate::scenarios::random_task;
+use crate::vin::{Vin, VinConfig, VinPolicy};
 use std::path::Path;
 
 /// Makes a fresh policy per episode.
@@ -17,11 +19,35 @@ pub fn policy_maker(kind: PolicyKind, weights: Option<&[u8]>) -> Result<PolicyMa
     Ok(match kind {
         PolicyKind::Expert => Box::new(|| Box::new(ExpertPolicy::new())),
         PolicyKind::Greedy => Box::new(|| Box::new(GreedyPolicy)),
-        PolicyKind::Cnn => {
+        PolicyKind::Cnn | PolicyKind::NoVisits | PolicyKind::Reactive => {
+            let input = match kind {
+                PolicyKind::NoVisits => InputKind::NoVisits,
+                PolicyKind::Reactive => InputKind::Reactive,
+                _ => InputKind::Goselo,
+            };
             let cfg = crate::model::shipped_config();
-            let bytes = weights.unwrap_or(crate::model::SHIPPED_WEIGHTS);
-            let net = GoseloNet::<crate::model::Cpu>::from_bytes(&cfg, bytes, &Default::default())?;
-            Box::new(move || Box::new(CnnPolicy::new(net.clone(), Default::default())))
+            let bytes = match weights {
+                Some(b) => b.to_vec(),
+                None => crate::model::load_weights(input)?,
+            };
+            let net =
+                GoseloNet::<crate::model::Cpu>::from_bytes(&cfg, &bytes, &Default::default())?;
+            Box::new(move || {
+                Box::new(CnnPolicy::with_input(
+                    net.clone(),
+                    Default::default(),
+                    input,
+                ))
+            })
+        }
+        PolicyKind::Vin => {
+            let bytes = weights.unwrap_or(crate::vin::SHIPPED_VIN_WEIGHTS);
+            let net = Vin::<crate::model::Cpu>::from_bytes(
+                &VinConfig::new(),
+                bytes,
+                &Default::default(),
+            )?;
+            Box::new(move || Box::new(VinPolicy::new(net.clone(), Default::default())))
         }
     })
 }
@@ -37,6 +63,7 @@ pub fn generated(
     seed: u64,
     rule: CornerRule,
     budget: f64,
+    unknown: bool,
     make: &dyn Fn() -> Box<dyn Policy>,
 ) -> Result<Summary, String> {
     crate::grid::Grid::check_size(n, n).map_err(|e| e.to_string())?;
@@ -54,6 +81,7 @@ pub fn generated(
             grid: &grid,
             start: task.start,
             goal: task.goal,
+            unknown,
         };
         if let Some(o) = run_episode(ep, rule, make(), budget, encoding_size()) {
             outcomes.push(o);
@@ -80,6 +108,7 @@ pub fn movingai(
     per_map: usize,
     rule: CornerRule,
     budget: f64,
+    unknown: bool,
     make: &dyn Fn() -> Box<dyn Policy>,
 ) -> Result<Summary, String> {
     let read = |p: &Path| {
@@ -138,6 +167,7 @@ pub fn movingai(
                     grid,
                     start: sc.start,
                     goal: sc.goal,
+                    unknown,
                 };
                 if let Some(o) = run_episode(ep, rule, make(), budget, encoding_size()) {
                     outcomes.push(o);

@@ -24,10 +24,16 @@ pub mod navigator;
 pub mod planner;
 pub mod policy;
 pub mod pyramid;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod results;
 pub mod sat;
 pub mod scenarios;
+pub mod sensor;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod train;
+pub mod vin;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod vintrain;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

@@ -39,8 +39,25 @@ mod cli {
             epochs: u32,
             #[arg(long, default_value_t = 100)]
             validation_episodes: usize,
-            /// Where to write the weights (the card goes beside them, `.json`).
-            #[arg(long, default_value = "weights/goselo.bin")]
+            /// The network's input: goselo, or a baseline's (novisits, reactive).
+            #[arg(long, default_value = "goselo")]
+            input: goselo::encoder::InputKind,
+            /// Where to write the weights (the card goes beside them, `.json`); default
+            /// `weights/<input>.bin`.
+            #[arg(long)]
+            out: Option<std::path::PathBuf>,
+        },
+        /// Train the VIN baseline from nothing and write `weights/vin.bin` and its card.
+        TrainVin {
+            #[arg(long, default_value_t = 1)]
+            seed: u64,
+            #[arg(long, default_value_t = 2000)]
+            steps: usize,
+            #[arg(long, default_value_t = 3e-3)]
+            learning_rate: f64,
+            #[arg(long, default_value_t = 100)]
+            validation_episodes: usize,
+            #[arg(long, default_value = "weights/vin.bin")]
             out: std::path::PathBuf,
         },
         /// Run a policy on MovingAI scenarios or generated worlds and print the figures.
@@ -69,11 +86,36 @@ mod cli {
             /// Step budget, in multiples of the optimal number of moves.
             #[arg(long, default_value_t = 2.0)]
             budget: f64,
+            /// Unknown terrain: the robot starts knowing nothing and sees with its laser
+            /// (±50°, 100 cells); every policy plans on what it has seen.
+            #[arg(long)]
+            unknown: bool,
             /// Weights to load instead of the shipped ones.
             #[arg(long)]
             weights: Option<std::path::PathBuf>,
             #[arg(long)]
             json: bool,
+        },
+        /// Every policy (GOSELO, VIN, reactive CNN, GOSELO without visits, expert) on the same
+        /// scenarios, known and unknown terrain; writes a Markdown table.
+        Results {
+            #[arg(long, default_value_t = 200)]
+            count: usize,
+            #[arg(long, default_value_t = 20)]
+            per_map: usize,
+            #[arg(long, default_value_t = 2)]
+            vin_per_map: usize,
+            #[arg(long, default_value_t = 4)]
+            unknown_per_map: usize,
+            #[arg(long, default_value_t = 50)]
+            vin_unknown_count: usize,
+            #[arg(long, default_value_t = 9000)]
+            seed: u64,
+            /// MovingAI maps folder (default ../shared/data/movingai).
+            #[arg(long)]
+            maps: Option<std::path::PathBuf>,
+            #[arg(long, default_value = "docs/results.md")]
+            out: std::path::PathBuf,
         },
         /// Median time of one encoding and one expert replan on generated maps.
         Bench {
@@ -92,12 +134,29 @@ mod cli {
             /// Print JSON instead of a table.
             #[arg(long)]
             json: bool,
+            /// Time one decision instead: GOSELO, VIN and expert replanning.
+            #[arg(long)]
+            decisions: bool,
         },
     }
 
     fn fail(msg: impl std::fmt::Display) -> ! {
         eprintln!("error: {msg}");
         std::process::exit(2)
+    }
+
+    fn write_weights(out: &std::path::Path, bytes: &[u8], card: &serde_json::Value) {
+        if let Some(dir) = out.parent() {
+            let _ = std::fs::create_dir_all(dir);
+        }
+        std::fs::write(out, bytes)
+            .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", out.display())));
+        let card_path = out.with_extension("json");
+        std::fs::write(
+            &card_path,
+            serde_json::to_string_pretty(card).expect("serialisable"),
+        )
+        .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", card_path.display())));
     }
 
     pub fn main() {
@@ -110,10 +169,13 @@ mod cli {
                 dagger_episodes,
                 epochs,
                 validation_episodes,
+                input,
                 out,
             } => {
+                let out = out.unwrap_or_else(|| goselo::model::weights_path(input));
                 let cfg = goselo::train::TrainConfig {
                     seed,
+                    input,
                     expert_episodes,
                     dagger_rounds,
                     dagger_episodes,
@@ -124,11 +186,6 @@ mod cli {
                 let net_cfg = goselo::model::shipped_config();
                 let (net, report) = goselo::train::train(&cfg, &net_cfg, false);
                 let bytes = net.to_bytes();
-                if let Some(dir) = out.parent() {
-                    let _ = std::fs::create_dir_all(dir);
-                }
-                std::fs::write(&out, &bytes)
-                    .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", out.display())));
                 let card = serde_json::json!({
                     "command": std::env::args().collect::<Vec<_>>().join(" "),
                     "config": cfg,
@@ -136,17 +193,43 @@ mod cli {
                     "bytes": bytes.len(),
                     "report": report,
                 });
-                let card_path = out.with_extension("json");
-                std::fs::write(
-                    &card_path,
-                    serde_json::to_string_pretty(&card).expect("serialisable"),
-                )
-                .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", card_path.display())));
+                write_weights(&out, &bytes, &card);
                 println!(
-                    "wrote {} ({} bytes) and {} in {:.0} s",
+                    "wrote {} ({} bytes) and its card in {:.0} s",
                     out.display(),
                     bytes.len(),
-                    card_path.display(),
+                    report.seconds
+                );
+            }
+            Command::TrainVin {
+                seed,
+                steps,
+                learning_rate,
+                validation_episodes,
+                out,
+            } => {
+                let cfg = goselo::vintrain::VinTrainConfig {
+                    seed,
+                    steps,
+                    learning_rate,
+                    validation_episodes,
+                    ..Default::default()
+                };
+                let net_cfg = goselo::vin::VinConfig::new();
+                let (net, report) = goselo::vintrain::train(&cfg, &net_cfg, false);
+                let bytes = net.to_bytes();
+                let card = serde_json::json!({
+                    "command": std::env::args().collect::<Vec<_>>().join(" "),
+                    "config": cfg,
+                    "network": net_cfg,
+                    "bytes": bytes.len(),
+                    "report": report,
+                });
+                write_weights(&out, &bytes, &card);
+                println!(
+                    "wrote {} ({} bytes) in {:.0} s",
+                    out.display(),
+                    bytes.len(),
                     report.seconds
                 );
             }
@@ -160,6 +243,7 @@ mod cli {
                 seed,
                 corner,
                 budget,
+                unknown,
                 weights,
                 json,
             } => {
@@ -170,7 +254,7 @@ mod cli {
                 let make = goselo::evalcli::policy_maker(policy, weights.as_deref())
                     .unwrap_or_else(|e| fail(e));
                 let summary = if let Some(n) = size {
-                    goselo::evalcli::generated(n, count, seed, corner, budget, &*make)
+                    goselo::evalcli::generated(n, count, seed, corner, budget, unknown, &*make)
                         .unwrap_or_else(|e| fail(e))
                 } else {
                     let maps = maps
@@ -181,6 +265,7 @@ mod cli {
                         per_map,
                         corner,
                         budget,
+                        unknown,
                         &*make,
                     )
                     .unwrap_or_else(|e| fail(e))
@@ -201,12 +286,52 @@ mod cli {
                     );
                 }
             }
+            Command::Results {
+                count,
+                per_map,
+                vin_per_map,
+                unknown_per_map,
+                vin_unknown_count,
+                seed,
+                maps,
+                out,
+            } => {
+                let maps = maps.or_else(goselo::results::default_maps);
+                let cfg = goselo::results::ResultsConfig {
+                    count,
+                    per_map,
+                    vin_per_map,
+                    unknown_per_map,
+                    vin_unknown_count,
+                    seed,
+                    maps,
+                    ..Default::default()
+                };
+                let t = std::time::Instant::now();
+                let rows = goselo::results::run(&cfg);
+                let command = std::env::args()
+                    .skip(1)
+                    .fold("goselo".to_string(), |a, b| a + " " + &b);
+                let md = goselo::results::markdown(&rows, &cfg, &command);
+                if let Some(dir) = out.parent() {
+                    let _ = std::fs::create_dir_all(dir);
+                }
+                std::fs::write(&out, &md)
+                    .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", out.display())));
+                print!("{md}");
+                eprintln!(
+                    "wrote {} in {:.0} s",
+                    out.display(),
+                    t.elapsed().as_secs_f64()
+                );
+            }
             Command::Bench {
                 sizes,
                 encoding_size,
                 reps,
                 with_crate,
                 json,
+                decisions,
             } => {
                 for &n in &sizes {
                     if let Err(e) = goselo::grid::Grid::check_size(n, n) {
@@ -219,6 +344,27 @@ mod cli {
                         goselo::encoder::MAX_SIZE
                     );
                     std::process::exit(2);
+                }
+                if decisions {
+                    let rows = goselo::bench::decisions(&sizes, reps).unwrap_or_else(|e| fail(e));
+                    if json {
+                        println!("{}", serde_json::to_string(&rows).expect("serialisable"));
+                        return;
+                    }
+                    println!(
+                        "native: one decision, median ms (VIN and expert: right after a map edit)"
+                    );
+                    println!(
+                        "{:>6} {:>10} {:>10} {:>6} {:>10}",
+                        "map", "GOSELO", "VIN", "K", "expert"
+                    );
+                    for r in rows {
+                        println!(
+                            "{:>5}² {:>10.3} {:>10.1} {:>6} {:>10.2}",
+                            r.size, r.goselo_ms, r.vin_ms, r.vin_iterations, r.expert_ms
+                        );
+                    }
+                    return;
                 }
                 let rows = goselo::bench::run(&sizes, encoding_size, reps, with_crate);
                 if json {

@@ -5,7 +5,7 @@
 //! layer and 8 outputs, one per direction class in the goal-aligned frame (class 6 = towards
 //! the goal). The authors used AlexNet (58 M parameters at 224²); this one has under 0.1 M.
 
-use crate::encoder::{Encoding, CHANNELS};
+use crate::encoder::{Encoding, InputKind, CHANNELS};
 use crate::policy::{Observation, Policy};
 use burn::config::Config;
 use burn::module::Module;
@@ -98,6 +98,30 @@ impl<B: Backend> GoseloNet<B> {
     }
 }
 
+/// Where the training command writes, and `goselo eval` reads, the weights for `input`
+/// (relative to the repository root).
+pub fn weights_path(input: InputKind) -> std::path::PathBuf {
+    let name = match input {
+        InputKind::Goselo => "goselo",
+        InputKind::NoVisits => "novisits",
+        InputKind::Reactive => "reactive",
+    };
+    std::path::PathBuf::from(format!("weights/{name}.bin"))
+}
+
+/// The weights for `input`: the embedded ones for GOSELO, else read from `weights/` in the
+/// current folder or in this crate's (the baselines are not embedded in the web build).
+pub fn load_weights(input: InputKind) -> Result<Vec<u8>, String> {
+    if input == InputKind::Goselo {
+        return Ok(SHIPPED_WEIGHTS.to_vec());
+    }
+    let rel = weights_path(input);
+    let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(&rel);
+    std::fs::read(&rel)
+        .or_else(|_| std::fs::read(&here))
+        .map_err(|e| format!("cannot read {}: {e}", here.display()))
+}
+
 /// The shape of the shipped network.
 pub fn shipped_config() -> GoseloNetConfig {
     GoseloNetConfig::new()
@@ -121,6 +145,7 @@ pub fn input_tensor<B: Backend>(enc: &Encoding, device: &B::Device) -> Tensor<B,
 pub struct CnnPolicy<B: Backend = Cpu> {
     net: GoseloNet<B>,
     device: B::Device,
+    input: InputKind,
 }
 
 impl CnnPolicy<Cpu> {
@@ -129,13 +154,20 @@ impl CnnPolicy<Cpu> {
         Ok(CnnPolicy {
             net: shipped()?,
             device: Default::default(),
+            input: InputKind::Goselo,
         })
     }
 }
 
 impl<B: Backend> CnnPolicy<B> {
+    /// A GOSELO policy with `net`.
     pub fn new(net: GoseloNet<B>, device: B::Device) -> Self {
-        CnnPolicy { net, device }
+        Self::with_input(net, device, InputKind::Goselo)
+    }
+
+    /// A policy that shows `net` the input `input` (a baseline's, for the ablations).
+    pub fn with_input(net: GoseloNet<B>, device: B::Device, input: InputKind) -> Self {
+        CnnPolicy { net, device, input }
     }
 
     /// Logits of the 8 classes (goal-aligned frame) for one encoding.
@@ -150,11 +182,15 @@ impl<B: Backend> CnnPolicy<B> {
 
 impl<B: Backend> Policy for CnnPolicy<B> {
     fn name(&self) -> &'static str {
-        "cnn"
+        match self.input {
+            InputKind::Goselo => "cnn",
+            InputKind::NoVisits => "novisits",
+            InputKind::Reactive => "reactive",
+        }
     }
 
-    fn needs_encoding(&self) -> bool {
-        true
+    fn input(&self) -> Option<InputKind> {
+        Some(self.input)
     }
 
     fn scores(&mut self, obs: &Observation) -> [f32; 8] {

@@ -7,10 +7,11 @@
 //!
 //! [`step`]: Navigator::step
 
-use crate::encoder::{Encoder, Encoding, SizeError};
+use crate::encoder::{Encoder, Encoding, InputKind, SizeError};
 use crate::grid::{Cell, CornerRule, Dir, Grid};
 use crate::planner;
 use crate::policy::{Observation, Policy};
+use crate::sensor::Unknown;
 use serde::{Deserialize, Serialize};
 
 /// Where the navigator stands after a step.
@@ -47,6 +48,9 @@ pub struct StepReport {
     pub dir: Option<Dir>,
     /// Whether forced avoidance replaced the policy's choice.
     pub avoided: bool,
+    /// Unknown terrain: the move ran into an obstacle the robot had not seen (it stays, now
+    /// knowing the cell).
+    pub bumped: bool,
     /// The robot's cell after the step.
     pub at: Cell,
 }
@@ -84,10 +88,14 @@ pub struct Navigator {
     map_version: u64,
     last_scores: [f32; 8],
     last_encoding: Option<Encoding>,
-    keep_encoding: bool,
+    keep_encoding: Option<InputKind>,
     status: Status,
-    /// `(map_version, goal, rule, cells connected to the goal)`.
-    reach: Option<(u64, Cell, CornerRule, Vec<bool>)>,
+    /// `(map_version, truth_version, goal, rule, cells connected to the goal)`.
+    reach: Option<(u64, u64, Cell, CornerRule, Vec<bool>)>,
+    /// Unknown terrain: the true map (`grid` is then the known map).
+    unknown: Option<Unknown>,
+    /// Changes whenever a cell of the true map changes in unknown terrain.
+    truth_version: u64,
 }
 
 impl Navigator {
@@ -120,9 +128,11 @@ impl Navigator {
             map_version: 0,
             last_scores: [0.0; 8],
             last_encoding: None,
-            keep_encoding: false,
+            keep_encoding: None,
             status: Status::Moving,
             reach: None,
+            unknown: None,
+            truth_version: 0,
         };
         nav.heading = nav.initial_heading();
         nav.status = nav.current_status();
@@ -137,8 +147,21 @@ impl Navigator {
         Dir::from_degrees(d.y.atan2(d.x).to_degrees())
     }
 
+    /// The map the robot plans on: the true map, or in unknown terrain what it knows.
     pub fn grid(&self) -> &Grid {
         &self.grid
+    }
+    /// The true map (the same as [`Navigator::grid`] unless the terrain is unknown).
+    pub fn truth(&self) -> &Grid {
+        self.unknown.as_ref().map_or(&self.grid, |u| &u.truth)
+    }
+    /// Whether the robot explores unknown terrain with its laser.
+    pub fn unknown_terrain(&self) -> bool {
+        self.unknown.is_some()
+    }
+    /// In unknown terrain, which cells the robot has seen (row-major).
+    pub fn seen(&self) -> Option<&[bool]> {
+        self.unknown.as_ref().map(|u| u.seen.as_slice())
     }
     pub fn visits(&self) -> &[u32] {
         &self.visits
@@ -168,8 +191,13 @@ impl Navigator {
     pub fn steps(&self) -> u64 {
         self.steps
     }
+    /// Changes whenever a cell of the map the robot plans on changes.
     pub fn map_version(&self) -> u64 {
         self.map_version
+    }
+    /// Changes whenever a cell of the true map changes in unknown terrain.
+    pub fn truth_version(&self) -> u64 {
+        self.truth_version
     }
     /// The policy's scores at the last step (world directions).
     pub fn last_scores(&self) -> [f32; 8] {
@@ -189,7 +217,12 @@ impl Navigator {
 
     /// Keep the encoding of every step for display even when the policy does not need it.
     pub fn keep_encoding(&mut self, keep: bool) {
-        self.keep_encoding = keep;
+        self.keep_encoding = keep.then_some(InputKind::Goselo);
+    }
+
+    /// Keep the encoding of input `kind` of every step (unless the policy asks for its own).
+    pub fn keep_encoding_as(&mut self, kind: InputKind) {
+        self.keep_encoding = Some(kind);
     }
 
     /// The encoding of the current state (computed now).
@@ -206,12 +239,74 @@ impl Navigator {
         self.status = self.current_status();
     }
 
+    /// Switches unknown terrain on (the robot forgets the map and starts seeing it with its
+    /// laser; a new episode) or off (it knows the true map again).
+    pub fn set_unknown_terrain(&mut self, on: bool) {
+        if on == self.unknown.is_some() {
+            return;
+        }
+        let size = self.encoder.size();
+        if on {
+            let u = Unknown::new(self.grid.clone());
+            self.grid = u.blank();
+            self.unknown = Some(u);
+        } else if let Some(u) = self.unknown.take() {
+            self.grid = u.truth;
+        }
+        self.visits.fill(0);
+        self.encoder = Encoder::new(&self.grid, &self.visits, size).expect("size already valid");
+        self.map_version += 1;
+        self.truth_version += 1;
+        self.new_episode();
+        self.sense();
+        self.status = self.current_status();
+    }
+
+    /// Unknown terrain: one laser scan from the robot; what it reveals goes into the known map.
+    fn sense(&mut self) {
+        let Some(u) = self.unknown.as_mut() else {
+            return;
+        };
+        let hits = u.laser.scan(&u.truth, self.agent, self.heading.degrees());
+        let here = self.grid.index(self.agent);
+        u.seen[here] = true;
+        for (c, blocked) in hits {
+            u.seen[self.grid.index(c)] = true;
+            if self.grid.set_blocked(c, blocked) {
+                self.encoder.set_blocked(c, blocked);
+                self.map_version += 1;
+            }
+        }
+    }
+
+    /// Unknown terrain: the robot learns cell `c` (it bumped into it).
+    fn learn(&mut self, c: Cell) {
+        let Some(u) = self.unknown.as_mut() else {
+            return;
+        };
+        let i = self.grid.index(c);
+        u.seen[i] = true;
+        let blocked = u.truth.is_blocked(c);
+        if self.grid.set_blocked(c, blocked) {
+            self.encoder.set_blocked(c, blocked);
+            self.map_version += 1;
+        }
+    }
+
     /// Blocks or frees one cell. The robot's and the goal's cells cannot be blocked (returns
     /// `Ok(false)` for them); returns whether the map changed.
     pub fn set_cell(&mut self, c: Cell, blocked: bool) -> Result<bool, EditError> {
         self.check_inside(c.x as i64, c.y as i64)?;
         if blocked && (c == self.agent || c == self.goal) {
             return Ok(false);
+        }
+        if let Some(u) = self.unknown.as_mut() {
+            // The robot learns of it when its laser (or a bump) reaches the cell.
+            let changed = u.truth.set_blocked(c, blocked);
+            if changed {
+                self.truth_version += 1;
+            }
+            return Ok(changed);
         }
         if self.grid.set_blocked(c, blocked) {
             self.encoder.set_blocked(c, blocked);
@@ -248,7 +343,7 @@ impl Navigator {
     /// Moves the goal (a free cell). Starts a new episode: visits and the path so far reset.
     pub fn set_goal(&mut self, c: Cell) -> Result<(), EditError> {
         self.check_inside(c.x as i64, c.y as i64)?;
-        if self.grid.is_blocked(c) {
+        if self.truth().is_blocked(c) {
             return Err(EditError::Blocked(c.x, c.y));
         }
         self.goal = c;
@@ -259,7 +354,7 @@ impl Navigator {
     /// Moves the robot (to a free cell). Starts a new episode.
     pub fn set_robot(&mut self, c: Cell) -> Result<(), EditError> {
         self.check_inside(c.x as i64, c.y as i64)?;
-        if self.grid.is_blocked(c) {
+        if self.truth().is_blocked(c) {
             return Err(EditError::Blocked(c.x, c.y));
         }
         self.agent = c;
@@ -300,20 +395,27 @@ impl Navigator {
     /// Whether the goal can be reached from the robot's cell on the current map (a flood fill
     /// from the goal, recomputed only after the map, goal or rule changed).
     pub fn goal_reachable(&mut self) -> bool {
-        let fresh = matches!(&self.reach, Some((v, g, r, _))
-            if *v == self.map_version && *g == self.goal && *r == self.rule);
+        let fresh = matches!(&self.reach, Some((v, t, g, r, _))
+            if *v == self.map_version && *t == self.truth_version && *g == self.goal
+                && *r == self.rule);
         if !fresh {
-            let set = planner::flood(&self.grid, self.goal, self.rule);
-            self.reach = Some((self.map_version, self.goal, self.rule, set));
+            let set = planner::flood(self.truth(), self.goal, self.rule);
+            self.reach = Some((
+                self.map_version,
+                self.truth_version,
+                self.goal,
+                self.rule,
+                set,
+            ));
         }
-        let set = &self.reach.as_ref().expect("just set").3;
+        let set = &self.reach.as_ref().expect("just set").4;
         set[self.grid.index(self.agent)]
     }
 
     fn current_status(&mut self) -> Status {
         if self.agent == self.goal {
             Status::Arrived
-        } else if self.grid.moves(self.agent, self.rule).next().is_none() {
+        } else if self.truth().moves(self.agent, self.rule).next().is_none() {
             Status::Boxed
         } else if !self.goal_reachable() {
             Status::NoPath
@@ -330,15 +432,19 @@ impl Navigator {
                 status: self.status,
                 dir: None,
                 avoided: false,
+                bumped: false,
                 at: self.agent,
             };
         }
+        self.sense();
         let ai = self.grid.index(self.agent);
         self.visits[ai] = self.visits[ai].saturating_add(1);
         self.encoder.set_visits(self.agent, self.visits[ai]);
 
-        let encoding = (self.policy.needs_encoding() || self.keep_encoding)
-            .then(|| self.encoder.encode(self.agent, self.goal, self.heading));
+        let encoding = self.policy.input().or(self.keep_encoding).map(|kind| {
+            self.encoder
+                .encode_as(kind, self.agent, self.goal, self.heading)
+        });
         let obs = Observation {
             grid: &self.grid,
             visits: &self.visits,
@@ -354,15 +460,26 @@ impl Navigator {
         self.last_encoding = encoding;
 
         let (choice, avoided) = self.decide(&scores);
+        let mut bumped = false;
         if let Some(d) = choice {
-            let next = self
-                .grid
-                .step(self.agent, d, self.rule)
-                .expect("decide returns legal moves only");
-            self.agent = next;
+            // Legal on the known map; in unknown terrain the true map may still say no.
+            match self.truth().step(self.agent, d, self.rule) {
+                Some(next) => {
+                    self.agent = next;
+                    self.path.push(next);
+                    self.path_length += d.cost();
+                }
+                None => {
+                    bumped = true;
+                    if let Some(n) = self.grid.neighbour(self.agent, d) {
+                        let at = self.agent;
+                        for c in [n, Cell::new(n.x, at.y), Cell::new(at.x, n.y)] {
+                            self.learn(c);
+                        }
+                    }
+                }
+            }
             self.heading = d;
-            self.path.push(next);
-            self.path_length += d.cost();
             self.steps += 1;
         }
         self.status = self.current_status();
@@ -370,6 +487,7 @@ impl Navigator {
             status: self.status,
             dir: choice,
             avoided,
+            bumped,
             at: self.agent,
         }
     }

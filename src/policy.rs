@@ -4,7 +4,7 @@
 //! Here: the expert (Dijkstra from the goal, replanned when the map, goal or corner rule
 //! changes) and a greedy straight-to-goal policy. The CNN policy lives in `model`.
 
-use crate::encoder::Encoding;
+use crate::encoder::{Encoding, InputKind};
 use crate::grid::{Cell, CornerRule, Dir, Grid};
 use crate::planner::CostField;
 use serde::{Deserialize, Serialize};
@@ -30,9 +30,9 @@ pub trait Policy {
     /// Short name (`expert`, `greedy`, `cnn`, ...).
     fn name(&self) -> &'static str;
 
-    /// Whether [`Observation::encoding`] must be filled in.
-    fn needs_encoding(&self) -> bool {
-        false
+    /// Which network input [`Observation::encoding`] must hold (`None`: no encoding needed).
+    fn input(&self) -> Option<InputKind> {
+        None
     }
 
     /// Scores of the eight world moves; higher is better. Illegal moves may score anything:
@@ -46,7 +46,14 @@ pub trait Policy {
 pub enum PolicyKind {
     Expert,
     Greedy,
+    /// GOSELO: the encoder + the CNN.
     Cnn,
+    /// The ablation: GOSELO without the visit channels.
+    NoVisits,
+    /// The reactive-CNN baseline on agent-centred, un-rotated crops.
+    Reactive,
+    /// Value Iteration Networks (the paper's baseline).
+    Vin,
 }
 
 impl std::str::FromStr for PolicyKind {
@@ -56,8 +63,11 @@ impl std::str::FromStr for PolicyKind {
             "expert" => Ok(PolicyKind::Expert),
             "greedy" => Ok(PolicyKind::Greedy),
             "cnn" | "goselo" => Ok(PolicyKind::Cnn),
+            "novisits" => Ok(PolicyKind::NoVisits),
+            "reactive" => Ok(PolicyKind::Reactive),
+            "vin" => Ok(PolicyKind::Vin),
             _ => Err(format!(
-                "unknown policy '{s}' (expected cnn, expert or greedy)"
+                "unknown policy '{s}' (expected cnn, vin, reactive, novisits, expert or greedy)"
             )),
         }
     }

@@ -2,7 +2,7 @@
 //! Adam on cross-entropy, validation accuracy and success rate after each round.
 
 use crate::dataset::{collect, MapMix, Samples};
-use crate::encoder::CHANNELS;
+use crate::encoder::{InputKind, CHANNELS};
 use crate::eval::{run_episode, summarise, Episode, Summary};
 use crate::generate::{generate, rng, MapKind};
 use crate::grid::CornerRule;
@@ -24,6 +24,8 @@ type Train = Autodiff<Cpu>;
 #[derive(Clone, Debug, Serialize)]
 pub struct TrainConfig {
     pub seed: u64,
+    /// What the network is shown (GOSELO, or a baseline's input).
+    pub input: InputKind,
     pub expert_episodes: u64,
     pub dagger_rounds: u32,
     pub dagger_episodes: u64,
@@ -37,6 +39,7 @@ impl Default for TrainConfig {
     fn default() -> Self {
         TrainConfig {
             seed: 1,
+            input: InputKind::Goselo,
             expert_episodes: 3000,
             dagger_rounds: 3,
             dagger_episodes: 1000,
@@ -123,6 +126,7 @@ pub fn validation_success(
     count: usize,
     seed: u64,
     size: usize,
+    input: InputKind,
 ) -> Summary {
     let mut r = rng(seed ^ 0xA5A5_0000_0000_0000 ^ n as u64);
     let mut outcomes = Vec::new();
@@ -135,11 +139,16 @@ pub fn validation_success(
         let Some(task) = random_task(&grid, CornerRule::Cut, 2.0, &mut r) else {
             continue;
         };
-        let policy = Box::new(CnnPolicy::new(net.clone(), Default::default()));
+        let policy = Box::new(CnnPolicy::with_input(
+            net.clone(),
+            Default::default(),
+            input,
+        ));
         let ep = Episode {
             grid: &grid,
             start: task.start,
             goal: task.goal,
+            unknown: false,
         };
         if let Some(o) = run_episode(ep, CornerRule::Cut, policy, 2.0, size) {
             outcomes.push(o);
@@ -173,9 +182,27 @@ pub fn train(
         "collecting {} expert episodes",
         cfg.expert_episodes
     ));
-    let mut data = collect(&mix, cfg.seed, 0, cfg.expert_episodes, size, 1.0, None);
+    let mut data = collect(
+        &mix,
+        cfg.seed,
+        0,
+        cfg.expert_episodes,
+        size,
+        cfg.input,
+        1.0,
+        None,
+    );
     // Validation samples: expert episodes from another seed.
-    let val = collect(&mix, cfg.seed ^ 0xDEAD_BEEF, 0, 150, size, 1.0, None);
+    let val = collect(
+        &mix,
+        cfg.seed ^ 0xDEAD_BEEF,
+        0,
+        150,
+        size,
+        cfg.input,
+        1.0,
+        None,
+    );
     say(format!(
         "{} training samples, {} validation samples",
         data.len(),
@@ -187,7 +214,11 @@ pub fn train(
         if round > 0 {
             let net = model.valid();
             let mut make = || -> Box<dyn crate::policy::Policy> {
-                Box::new(CnnPolicy::new(net.clone(), Default::default()))
+                Box::new(CnnPolicy::with_input(
+                    net.clone(),
+                    Default::default(),
+                    cfg.input,
+                ))
             };
             let extra = collect(
                 &mix,
@@ -195,6 +226,7 @@ pub fn train(
                 next_episode,
                 cfg.dagger_episodes,
                 size,
+                cfg.input,
                 2.0,
                 Some(&mut make),
             );
@@ -247,7 +279,7 @@ pub fn train(
         let acc = accuracy(&net, &val);
         let mut success = Vec::new();
         for n in [16, 28, 64] {
-            let s = validation_success(&net, n, cfg.validation_episodes, cfg.seed, size);
+            let s = validation_success(&net, n, cfg.validation_episodes, cfg.seed, size, cfg.input);
             success.push((n, s));
         }
         let rep = RoundReport {

@@ -22,13 +22,15 @@ export type Status = "moving" | "arrived" | "no_path" | "boxed";
 /** A move: E, SE, S, SW, W, NW, N, NE (image coordinates, y down). */
 export type Dir = "E" | "SE" | "S" | "SW" | "W" | "NW" | "N" | "NE";
 /** What one step did. */
-export interface StepReport { status: Status; dir: Dir | null; avoided: boolean; at: Cell }
+export interface StepReport { status: Status; dir: Dir | null; avoided: boolean; bumped: boolean; at: Cell }
 /** The navigator's state. `heading` is a direction index (0 = E, 2 = S, 6 = N); `scores` are
  * the policy's last scores of the eight world directions (higher is better). */
 export interface NavState {
   width: number; height: number; agent: Cell; goal: Cell; heading: number;
   status: Status; message: string; steps: number; pathLength: number; scores: number[];
-  policy: "cnn" | "expert" | "greedy"; cornerRule: "cut" | "nocut"; mapVersion: number;
+  policy: "cnn" | "vin" | "expert" | "greedy"; cornerRule: "cut" | "nocut"; mapVersion: number;
+  /** Unknown terrain: the robot sees with its laser and plans on what it has seen. */
+  unknownTerrain: boolean;
 }
 "#;
 
@@ -64,6 +66,11 @@ fn make_policy(kind: PolicyKind) -> Result<Box<dyn Policy>, JsError> {
         PolicyKind::Greedy => Ok(Box::new(GreedyPolicy)),
         PolicyKind::Cnn => Ok(Box::new(
             crate::model::CnnPolicy::shipped().map_err(js_err)?,
+        )),
+        PolicyKind::Vin => Ok(Box::new(crate::vin::VinPolicy::shipped().map_err(js_err)?)),
+        PolicyKind::NoVisits | PolicyKind::Reactive => Err(JsError::new(
+            "the baselines 'novisits' and 'reactive' run in `goselo eval`, not in the web build \
+             (policies here: cnn, vin, expert, greedy)",
         )),
     }
 }
@@ -103,6 +110,7 @@ struct State {
     policy: PolicyKind,
     corner_rule: CornerRule,
     map_version: u64,
+    unknown_terrain: bool,
 }
 
 impl WasmNavigator {
@@ -213,7 +221,30 @@ impl WasmNavigator {
         self.nav.set_robot(cell(x, y)?).map_err(js_err)
     }
 
-    /// Chooses the policy: `cnn`, `expert` or `greedy`.
+    /// Unknown terrain on (the robot forgets the map and sees it with its laser: ±50°, 100
+    /// cells) or off (it knows the true map). Starts a new episode.
+    #[wasm_bindgen(js_name = setUnknownTerrain)]
+    pub fn set_unknown_terrain(&mut self, on: bool) {
+        self.nav.set_unknown_terrain(on);
+    }
+
+    /// In unknown terrain, what the robot knows of each cell, row-major: 0 unseen, 1 seen
+    /// free, 2 seen obstacle; empty when the terrain is known.
+    pub fn known(&self) -> Vec<u8> {
+        let Some(seen) = self.nav.seen() else {
+            return Vec::new();
+        };
+        seen.iter()
+            .zip(self.nav.grid().cells())
+            .map(|(&s, &b)| match (s, b) {
+                (false, _) => 0,
+                (true, false) => 1,
+                (true, true) => 2,
+            })
+            .collect()
+    }
+
+    /// Chooses the policy: `cnn` (GOSELO), `vin`, `expert` or `greedy`.
     #[wasm_bindgen(js_name = setPolicy)]
     pub fn set_policy(&mut self, name: &str) -> Result<(), JsError> {
         let kind: PolicyKind = name.parse().map_err(js_err)?;
@@ -235,7 +266,7 @@ impl WasmNavigator {
         self.nav.new_episode();
     }
 
-    /// One step; returns `{ status, dir, avoided, at }`.
+    /// One step; returns `{ status, dir, avoided, bumped, at }`.
     #[wasm_bindgen(unchecked_return_type = "StepReport")]
     pub fn step(&mut self) -> Result<JsValue, JsError> {
         let r = self.nav.step();
@@ -259,7 +290,9 @@ impl WasmNavigator {
             scores: n.last_scores(),
             policy: self.policy,
             corner_rule: n.rule(),
-            map_version: n.map_version(),
+            // Changes when either the true or the known map does.
+            map_version: n.map_version() + n.truth_version(),
+            unknown_terrain: n.unknown_terrain(),
         })
     }
 
@@ -273,9 +306,9 @@ impl WasmNavigator {
         self.nav.visits().to_vec()
     }
 
-    /// Obstacles, row-major (1 blocked, 0 free).
+    /// Obstacles of the true map, row-major (1 blocked, 0 free).
     pub fn cells(&self) -> Vec<u8> {
-        self.nav.grid().cells().iter().map(|&b| b as u8).collect()
+        self.nav.truth().cells().iter().map(|&b| b as u8).collect()
     }
 
     /// Side of the encoding.
@@ -289,12 +322,13 @@ impl WasmNavigator {
         self.nav.encode_now().data
     }
 
-    /// The optimal path from the robot to the goal under the current rule, `[x0, y0, ...]`,
+    /// The optimal path on the true map from the robot to the goal under the current rule, `[x0, y0, ...]`,
     /// empty when there is none.
     #[wasm_bindgen(js_name = expertPath)]
     pub fn expert_path(&self) -> Vec<u32> {
-        let f = CostField::new(self.nav.grid(), self.nav.goal(), self.nav.rule());
-        f.path(self.nav.grid(), self.nav.agent())
+        let truth = self.nav.truth();
+        let f = CostField::new(truth, self.nav.goal(), self.nav.rule());
+        f.path(truth, self.nav.agent())
             .unwrap_or_default()
             .iter()
             .flat_map(|c| [c.x, c.y])
@@ -304,7 +338,7 @@ impl WasmNavigator {
     /// The map as MovingAI `.map` text.
     #[wasm_bindgen(js_name = toMovingAi)]
     pub fn to_movingai(&self) -> String {
-        formats::write_movingai_map(self.nav.grid())
+        formats::write_movingai_map(self.nav.truth())
     }
 }
 

@@ -2,6 +2,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use goselo::dataset::{collect, mirror_class, MapMix};
+use goselo::encoder::InputKind;
 use goselo::evalcli::{generated, policy_maker};
 use goselo::model::{shipped, shipped_config};
 use goselo::{CornerRule, PolicyKind};
@@ -25,7 +26,7 @@ fn shipped_weights_load_and_round_trip() {
 #[test]
 fn cnn_reaches_the_floor_on_fixed_worlds() {
     let make = policy_maker(PolicyKind::Cnn, None).unwrap();
-    let s = generated(16, 40, 777, CornerRule::Cut, 2.0, &*make).unwrap();
+    let s = generated(16, 40, 777, CornerRule::Cut, 2.0, false, &*make).unwrap();
     assert_eq!(s.episodes, 40);
     assert!(
         s.success_rate >= FLOOR_16,
@@ -34,7 +35,7 @@ fn cnn_reaches_the_floor_on_fixed_worlds() {
     );
     // The greedy policy is a much weaker baseline on the same worlds.
     let greedy = policy_maker(PolicyKind::Greedy, None).unwrap();
-    let g = generated(16, 40, 777, CornerRule::Cut, 2.0, &*greedy).unwrap();
+    let g = generated(16, 40, 777, CornerRule::Cut, 2.0, false, &*greedy).unwrap();
     assert!(g.success_rate <= s.success_rate);
 }
 
@@ -42,7 +43,7 @@ fn cnn_reaches_the_floor_on_fixed_worlds() {
 fn expert_labels_replay_the_optimal_moves() {
     // Samples from expert episodes: every label is a class whose world move is the expert's.
     let mix = MapMix::default();
-    let data = collect(&mix, 5, 0, 20, 16, 1.0, None);
+    let data = collect(&mix, 5, 0, 20, 16, InputKind::Goselo, 1.0, None);
     assert!(data.len() > 50);
     // Mirroring twice is the identity, and mirrored labels stay in range.
     let mut a = vec![0.0; 6 * 16 * 16];
@@ -73,4 +74,62 @@ fn expert_labels_replay_the_optimal_moves() {
             .0,
         6
     );
+}
+
+/// The baselines' floors on the same 40 worlds (below their measured figures, above broken
+/// weights): `(policy, floor)`.
+const BASELINE_FLOORS: [(PolicyKind, f64); 3] = [
+    (PolicyKind::Vin, 0.75),
+    (PolicyKind::Reactive, 0.75),
+    (PolicyKind::NoVisits, 0.75),
+];
+
+#[test]
+fn baselines_load_and_reach_their_floors() {
+    for (kind, floor) in BASELINE_FLOORS {
+        let make = policy_maker(kind, None).unwrap_or_else(|e| panic!("{kind:?}: {e}"));
+        let s = generated(16, 40, 777, CornerRule::Cut, 2.0, false, &*make).unwrap();
+        assert_eq!(s.episodes, 40);
+        assert!(
+            s.success_rate >= floor,
+            "{kind:?} success {:.3} < {floor}",
+            s.success_rate
+        );
+    }
+}
+
+#[test]
+fn unknown_terrain_eval_runs_every_policy_on_what_it_has_seen() {
+    // The expert on the known map cannot beat the expert on the true map.
+    let make = policy_maker(PolicyKind::Expert, None).unwrap();
+    let known = generated(28, 20, 31, CornerRule::Cut, 4.0, false, &*make).unwrap();
+    let unknown = generated(28, 20, 31, CornerRule::Cut, 4.0, true, &*make).unwrap();
+    assert_eq!(known.success_rate, 1.0);
+    assert!((known.mean_path_ratio - 1.0).abs() < 1e-9);
+    assert!(unknown.success_rate > 0.5);
+    assert!(unknown.mean_path_ratio >= 1.0);
+}
+
+#[test]
+fn results_table_has_every_row_and_both_terrains() {
+    let cfg = goselo::results::ResultsConfig {
+        count: 3,
+        vin_unknown_count: 2,
+        maps: None,
+        ..Default::default()
+    };
+    let rows = goselo::results::run(&cfg);
+    let md = goselo::results::markdown(&rows, &cfg, "goselo results --count 3");
+    for (_, name) in goselo::results::ROWS {
+        assert_eq!(
+            md.matches(&format!("| {name} |")).count(),
+            2,
+            "{name}\n{md}"
+        );
+    }
+    assert!(md.contains("## Known terrain") && md.contains("## Unknown terrain"));
+    assert!(md.contains("MovingAI maps not found"));
+    // Every generated cell ran: three worlds each (VIN unknown: two).
+    assert_eq!(md.matches("<sub>(3)</sub>").count(), 5 * 3 * 2 - 3);
+    assert_eq!(md.matches("<sub>(2)</sub>").count(), 3);
 }

@@ -262,3 +262,62 @@ fn cnn_floor_in_wasm() {
     }
     assert!(wins >= 8, "CNN reached the goal in {wins}/10 worlds");
 }
+
+#[wasm_bindgen_test]
+fn vin_is_a_web_policy_and_the_other_baselines_say_where_they_run() {
+    let mut n = WasmNavigator::from_builtin("vin16").unwrap();
+    n.set_policy("vin").unwrap();
+    n.set_corner_rule("cut").unwrap(); // VIN's rule, as it was trained
+    assert_eq!(state(&n)["policy"], "vin");
+    for _ in 0..100 {
+        n.step().unwrap();
+        if state(&n)["status"] == "arrived" {
+            break;
+        }
+    }
+    assert_eq!(
+        state(&n)["status"],
+        "arrived",
+        "VIN drives vin16 to its goal"
+    );
+    let m = message(n.set_policy("reactive").err().unwrap());
+    assert!(m.contains("goselo eval"), "{m}");
+    assert_eq!(
+        state(&n)["policy"],
+        "vin",
+        "a refused policy changes nothing"
+    );
+}
+
+#[wasm_bindgen_test]
+fn unknown_terrain_shows_the_known_map_against_the_true_one() {
+    let mut n = WasmNavigator::from_builtin("default").unwrap();
+    let truth = n.cells();
+    assert!(n.known().is_empty(), "known terrain: nothing to show");
+    n.set_unknown_terrain(true);
+    assert_eq!(state(&n)["unknownTerrain"], true);
+    assert_eq!(n.cells(), truth, "cells() is still the true map");
+    let known = n.known();
+    assert_eq!(known.len(), truth.len());
+    assert!(
+        known.contains(&0) && known.contains(&2),
+        "some unseen, some seen walls"
+    );
+    for (k, t) in known.iter().zip(&truth) {
+        if *k == 2 {
+            assert_eq!(*t, 1, "a known wall is a true wall");
+        }
+    }
+    n.set_policy("expert").unwrap();
+    for _ in 0..2000 {
+        n.step().unwrap();
+        if state(&n)["status"] == "arrived" {
+            break;
+        }
+    }
+    assert_eq!(state(&n)["status"], "arrived");
+    let seen_later = n.known().iter().filter(|&&k| k != 0).count();
+    assert!(seen_later > known.iter().filter(|&&k| k != 0).count());
+    n.set_unknown_terrain(false);
+    assert!(n.known().is_empty());
+}

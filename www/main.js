@@ -14,7 +14,7 @@ const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'modu
 let seq = 0;
 const pending = new Map();
 let snap = null;          // the worker's latest view
-let cells = null;
+let cells = null, known = null;
 let prev = null, cur = null, lastStepAt = 0, lastDir = null, lastMs = 0;
 let playing = true, inFlight = false, optimal = 0, expertPath = null;
 let source = { kind: 'builtin', name: 'default' };
@@ -36,7 +36,7 @@ worker.onerror = (e) => showError(`The decision worker failed: ${e.message}`);
 
 function accept(v) {
   snap = v;
-  if (v.cells) { cells = v.cells; view.setMap(v.state.width, v.state.height, cells); }
+  if (v.cells) { cells = v.cells; known = v.known; view.setMap(v.state.width, v.state.height, cells, known); }
   view.setPath(v.path);
   const s = v.state;
   cur = { x: s.agent.x, y: s.agent.y, angle: (s.heading * Math.PI) / 4 };
@@ -77,7 +77,7 @@ async function refreshOptimal() {
 
 async function load(src, extra = {}) {
   try {
-    await call('load', { source: src, policy: $('policy').value, corner: $('corner').value, ...extra });
+    await call('load', { source: src, policy: $('policy').value, corner: $('corner').value, unknown: $('unknown').checked, ...extra });
     source = src;
     prev = null;
     accept(snap);
@@ -209,6 +209,7 @@ async function main() {
   $('upload').onchange = (e) => { const f = e.target.files[0]; if (f) upload(f); e.target.value = ''; };
   $('policy').onchange = () => edit('policy', { name: $('policy').value });
   $('show-expert').onchange = refreshExpertPath;
+  $('unknown').onchange = () => edit('unknown', { on: $('unknown').checked }, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
   $('corner').onchange = () => edit('corner', { name: $('corner').value }, refreshOptimal);
   $('play').onclick = () => setPlaying(!playing);
   $('step').onclick = () => { setPlaying(false); step(); };
@@ -255,7 +256,7 @@ async function main() {
     await load(source);
   }
   document.body.dataset.ready = '1';
-  window.goselo = { call, get snap() { return snap; }, view, setPlaying };
+  window.goselo = { call, get snap() { return snap; }, get known() { return known; }, view, setPlaying };
   requestAnimationFrame(frame);
 }
 

@@ -12,8 +12,10 @@ export class WorldView {
     this.pathSeen = 0;
   }
 
-  /** New map contents (row-major 0/1). */
-  setMap(width, height, cells) {
+  /** New map contents (row-major 0/1); in unknown terrain `known` (0 unseen, 1 seen free,
+   * 2 seen obstacle) shows what the robot knows against the true map: unseen cells are tinted
+   * and unseen walls faint. */
+  setMap(width, height, cells, known) {
     if (width !== this.width || height !== this.height) {
       this.width = width; this.height = height;
       this.resetVisits();
@@ -22,9 +24,11 @@ export class WorldView {
     const m = this.mapLayer;
     m.width = width; m.height = height;
     const img = new ImageData(width, height);
+    const partial = known?.length === cells.length;
     for (let i = 0; i < cells.length; i++) {
-      const v = cells[i] ? 34 : 255;
-      img.data[i * 4] = v; img.data[i * 4 + 1] = v; img.data[i * 4 + 2] = v; img.data[i * 4 + 3] = 255;
+      let [r, g, b] = cells[i] ? [34, 34, 34] : [255, 255, 255];
+      if (partial && known[i] === 0) [r, g, b] = cells[i] ? [150, 150, 165] : [214, 222, 236];
+      img.data[i * 4] = r; img.data[i * 4 + 1] = g; img.data[i * 4 + 2] = b; img.data[i * 4 + 3] = 255;
     }
     m.getContext('2d').putImageData(img, 0, 0);
   }

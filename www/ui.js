@@ -11,6 +11,7 @@ export function showStats(el, s, extra) {
     ['steps', s.steps], ['path length', s.pathLength.toFixed(1)],
     ['optimal', extra.optimal > 0 ? extra.optimal.toFixed(1) : '–'], ['ratio to optimal', ratio],
     ['ms / decision', extra.ms.toFixed(2)], ['policy', s.policy], ['map', `${s.width}×${s.height}`],
+    ['terrain', s.unknownTerrain ? 'unknown (laser)' : 'known'],
   ];
   el.innerHTML = rows.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join('');
 }

@@ -16,13 +16,14 @@ function make(source) {
 }
 
 const ops = {
-  load({ source, robot, goal, policy, corner }) {
+  load({ source, robot, goal, policy, corner, unknown }) {
     const next = make(source);
     try {
       if (policy) next.setPolicy(policy);
       if (corner) next.setCornerRule(corner);
       if (goal) next.setGoal(goal.x, goal.y);
       if (robot) next.setRobot(robot.x, robot.y);
+      if (unknown) next.setUnknownTerrain(true);
     } catch (e) { next.free(); throw e; }
     if (nav) nav.free();
     nav = next;
@@ -35,13 +36,14 @@ const ops = {
       last = nav.step();
       if (last.status === 'arrived') break;
     }
-    return { ms: (performance.now() - t) / n, dir: last?.dir ?? null, avoided: last?.avoided ?? false };
+    return { ms: (performance.now() - t) / n, dir: last?.dir ?? null, avoided: last?.avoided ?? false, bumped: last?.bumped ?? false };
   },
   paint({ x, y, radius, wall }) { return nav.paint(x, y, radius, wall); },
   goal({ x, y }) { nav.setGoal(x, y); },
   robot({ x, y }) { nav.setRobot(x, y); },
   policy({ name }) { nav.setPolicy(name); },
   corner({ name }) { nav.setCornerRule(name); },
+  unknown({ on }) { nav.setUnknownTerrain(on); },
   reset() { nav.newEpisode(); },
   expertPath() { return nav.expertPath(); },
   movingai() { return nav.toMovingAi(); },
@@ -53,6 +55,7 @@ function snapshot() {
   const view = { state, path: nav.path(), encoding: nav.encoding(), encodingSize: nav.encodingSize() };
   if (state.mapVersion !== cellsVersion) {
     view.cells = nav.cells();
+    view.known = nav.known();
     cellsVersion = state.mapVersion;
   }
   return view;

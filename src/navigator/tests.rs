@@ -162,3 +162,72 @@ fn visit_counts_saturate() {
     nav.step();
     assert_eq!(nav.visits()[4], u32::MAX);
 }
+
+#[test]
+fn unknown_terrain_starts_blank_and_reveals_with_the_laser() {
+    let mut g = open(40, 20);
+    for y in 0..15 {
+        g.set_blocked(Cell::new(20, y), true);
+    }
+    let truth = g.clone();
+    let mut nav = Navigator::new(
+        g,
+        Cell::new(5, 5),
+        Cell::new(35, 5),
+        CornerRule::NoCut,
+        Box::new(ExpertPolicy::new()),
+        16,
+    )
+    .unwrap();
+    nav.set_unknown_terrain(true);
+    assert!(nav.unknown_terrain());
+    assert_eq!(nav.truth(), &truth);
+    // Facing east: the first scan sees the wall ahead, not the cells behind the robot.
+    assert!(nav.grid().is_blocked(Cell::new(20, 5)));
+    let seen = nav.seen().unwrap();
+    assert!(!seen[nav.grid().index(Cell::new(0, 5))]);
+    assert!(
+        !seen[nav.grid().index(Cell::new(25, 5))],
+        "nothing behind the wall"
+    );
+    // The expert on the known map reaches the goal round the wall.
+    assert_eq!(nav.run(1_000), Status::Arrived);
+    assert!(nav.path_length() > 30.0);
+    for c in nav.path() {
+        assert!(!truth.is_blocked(*c), "never inside an obstacle");
+    }
+    // Switching back gives the true map again.
+    nav.set_unknown_terrain(false);
+    assert_eq!(nav.grid(), &truth);
+    assert!(nav.seen().is_none());
+}
+
+#[test]
+fn an_unseen_obstacle_is_bumped_into_and_learned() {
+    let mut g = open(10, 10);
+    // Straight west of the robot, which faces east: unseen.
+    g.set_blocked(Cell::new(4, 5), true);
+    let mut nav = Navigator::new(
+        g,
+        Cell::new(5, 5),
+        Cell::new(9, 5),
+        CornerRule::NoCut,
+        Box::new(GreedyPolicy),
+        16,
+    )
+    .unwrap();
+    nav.set_unknown_terrain(true);
+    assert!(!nav.grid().is_blocked(Cell::new(4, 5)));
+    nav.set_goal(Cell::new(0, 5)).unwrap();
+    let r = nav.step();
+    assert!(r.bumped, "{r:?}");
+    assert_eq!(r.at, Cell::new(5, 5));
+    assert!(
+        nav.grid().is_blocked(Cell::new(4, 5)),
+        "learned by the bump"
+    );
+    // Painting changes the truth; the robot learns it when its laser reaches the cell.
+    assert!(nav.set_cell(Cell::new(7, 5), true).unwrap());
+    assert!(!nav.grid().is_blocked(Cell::new(7, 5)));
+    assert!(nav.truth().is_blocked(Cell::new(7, 5)));
+}

@@ -134,3 +134,28 @@ test('a scenario exported as a link opens the same map, robot and goal', async (
   await again.close();
   await page.close();
 });
+
+test('VIN drives in the page and unknown terrain shows the known map against the true one', async () => {
+  const { page, errors } = await open(env);
+  await page.selectOption('#map', 'builtin:vin16');
+  await waitFor(page, (s) => s.width === 16);
+  await page.selectOption('#policy', 'vin');
+  await page.selectOption('#corner', 'cut'); // VIN's rule, as it was trained
+  await setSpeed(page, 60);
+  let s = await waitFor(page, (s) => s.policy === 'vin');
+  await page.click('#reset');
+  s = await waitFor(page, (s) => s.policy === 'vin' && s.status === 'arrived', 30000);
+  assert.deepEqual(s.agent, s.goal, 'VIN reaches the goal');
+  // Unknown terrain on the default map, driven by GOSELO.
+  await page.selectOption('#map', 'builtin:default');
+  await waitFor(page, (s) => s.width === 48);
+  await page.selectOption('#policy', 'cnn');
+  await page.check('#unknown');
+  s = await waitFor(page, (s) => s.unknownTerrain === true && s.policy === 'cnn');
+  const shown = await page.evaluate(() => window.goselo.known?.length ?? 0);
+  assert.equal(shown, 48 * 48, 'the page has the known map to draw');
+  await page.screenshot({ path: `${OUT}/unknown-terrain.png` });
+  await waitFor(page, (s) => s.steps >= 10, 20000);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

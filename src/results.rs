@@ -1,0 +1,249 @@
+//! The results table (`goselo results`, written to docs/results.md): every policy on the same
+//! scenarios — generated VIN-style worlds of 16², 28², 64² (corner cutting, VIN's rule) and
+//! the MovingAI sample maps (no corner cutting) — in known and in unknown terrain.
+
+use crate::eval::Summary;
+use crate::evalcli::{generated, movingai, policy_maker};
+use crate::grid::CornerRule;
+use crate::policy::PolicyKind;
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// What to run.
+#[derive(Clone, Debug, Serialize)]
+pub struct ResultsConfig {
+    /// Generated worlds per size.
+    pub count: usize,
+    /// MovingAI scenarios per map, spread across the buckets.
+    pub per_map: usize,
+    /// VIN's MovingAI scenarios per map in known terrain (one value iteration over a 512² map
+    /// per episode).
+    pub vin_per_map: usize,
+    /// MovingAI scenarios per map in unknown terrain (the expert plans again over the whole
+    /// 512² map at almost every step).
+    pub unknown_per_map: usize,
+    /// VIN's generated worlds per size in unknown terrain (a value iteration at almost every
+    /// step).
+    pub vin_unknown_count: usize,
+    pub seed: u64,
+    pub budget: f64,
+    pub maps: Option<PathBuf>,
+}
+
+impl Default for ResultsConfig {
+    fn default() -> Self {
+        ResultsConfig {
+            count: 200,
+            per_map: 20,
+            vin_per_map: 2,
+            unknown_per_map: 4,
+            vin_unknown_count: 50,
+            seed: 9000,
+            budget: 2.0,
+            maps: None,
+        }
+    }
+}
+
+/// The rows, in order.
+pub const ROWS: [(PolicyKind, &str); 5] = [
+    (PolicyKind::Cnn, "GOSELO"),
+    (PolicyKind::Vin, "VIN"),
+    (PolicyKind::Reactive, "Reactive CNN"),
+    (PolicyKind::NoVisits, "GOSELO without visits"),
+    (PolicyKind::Expert, "Expert (Dijkstra)"),
+];
+
+/// The generated sizes (the columns before MovingAI).
+pub const SIZES: [u32; 3] = [16, 28, 64];
+
+/// One cell of the table.
+#[derive(Clone, Debug, Serialize)]
+#[serde(untagged)]
+pub enum Entry {
+    Ran(Summary),
+    Skipped(String),
+}
+
+/// One policy's figures: `[known, unknown]` x `[16², 28², 64², MovingAI]`.
+#[derive(Clone, Debug, Serialize)]
+pub struct Row {
+    pub policy: PolicyKind,
+    pub name: &'static str,
+    pub cells: [[Entry; 4]; 2],
+}
+
+fn run_row(kind: PolicyKind, name: &'static str, cfg: &ResultsConfig) -> Row {
+    let make = policy_maker(kind, None);
+    let mut cells: [[Entry; 4]; 2] = Default::default();
+    for (t, unknown) in [false, true].into_iter().enumerate() {
+        for (s, &n) in SIZES.iter().enumerate() {
+            cells[t][s] = match &make {
+                Err(e) => Entry::Skipped(e.clone()),
+                Ok(make) => {
+                    let count = if kind == PolicyKind::Vin && unknown {
+                        cfg.vin_unknown_count.min(cfg.count)
+                    } else {
+                        cfg.count
+                    };
+                    match generated(
+                        n,
+                        count,
+                        cfg.seed,
+                        CornerRule::Cut,
+                        cfg.budget,
+                        unknown,
+                        &**make,
+                    ) {
+                        Ok(s) => Entry::Ran(s),
+                        Err(e) => Entry::Skipped(e),
+                    }
+                }
+            };
+            eprintln!(
+                "{name}: {n}² {} done",
+                if unknown { "unknown" } else { "known" }
+            );
+        }
+        cells[t][3] = match (&make, &cfg.maps) {
+            (Err(e), _) => Entry::Skipped(e.clone()),
+            (_, None) => Entry::Skipped("MovingAI maps not found".into()),
+            (Ok(_), Some(_)) if kind == PolicyKind::Vin && unknown => Entry::Skipped(
+                "not run: the value iteration over the whole map runs again at almost every \
+                 step (see the scalability bench)"
+                    .into(),
+            ),
+            (Ok(make), Some(dir)) => {
+                let per_map = if unknown {
+                    cfg.unknown_per_map
+                } else if kind == PolicyKind::Vin {
+                    cfg.vin_per_map
+                } else {
+                    cfg.per_map
+                };
+                match movingai(
+                    dir,
+                    None,
+                    per_map,
+                    CornerRule::NoCut,
+                    cfg.budget,
+                    unknown,
+                    &**make,
+                ) {
+                    Ok(s) => Entry::Ran(s),
+                    Err(e) => Entry::Skipped(e),
+                }
+            }
+        };
+        eprintln!(
+            "{name}: MovingAI {} done",
+            if unknown { "unknown" } else { "known" }
+        );
+    }
+    Row {
+        policy: kind,
+        name,
+        cells,
+    }
+}
+
+impl Default for Entry {
+    fn default() -> Self {
+        Entry::Skipped(String::new())
+    }
+}
+
+/// Runs every row (one thread per row).
+pub fn run(cfg: &ResultsConfig) -> Vec<Row> {
+    std::thread::scope(|s| {
+        let handles: Vec<_> = ROWS
+            .iter()
+            .map(|&(kind, name)| s.spawn(move || run_row(kind, name, cfg)))
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("a results row panicked"))
+            .collect()
+    })
+}
+
+/// The table as Markdown.
+pub fn markdown(rows: &[Row], cfg: &ResultsConfig, command: &str) -> String {
+    let mut notes: Vec<String> = Vec::new();
+    let mut cell = |e: &Entry| -> String {
+        match e {
+            Entry::Ran(s) if s.episodes == 0 => "–".into(),
+            Entry::Ran(s) => {
+                let ratio = if s.mean_path_ratio.is_nan() {
+                    "–".into()
+                } else {
+                    format!("{:.3}", s.mean_path_ratio)
+                };
+                format!(
+                    "{:.1} % · {ratio} <sub>({})</sub>",
+                    100.0 * s.success_rate,
+                    s.episodes
+                )
+            }
+            Entry::Skipped(why) => {
+                let k = match notes.iter().position(|n| n == why) {
+                    Some(k) => k,
+                    None => {
+                        notes.push(why.clone());
+                        notes.len() - 1
+                    }
+                };
+                format!("– <sup>{}</sup>", k + 1)
+            }
+        }
+    };
+    let mut out = String::new();
+    out.push_str("# Results\n\n");
+    out.push_str(&format!(
+        "Written by `{command}`. Each cell: success rate · mean path-length ratio to the \
+         optimum over the successful episodes <sub>(episodes)</sub>. Step budget {}× the \
+         optimal number of moves. Generated worlds: VIN-style, seed {} (not used in \
+         training), {} per size, corner cutting (VIN's rule). MovingAI: the sample maps of \
+         `../shared/data/movingai`, {} scenarios per map spread across the buckets, no corner \
+         cutting. Unknown terrain: the robot starts knowing nothing (unknown = free), a laser \
+         (±50° around the heading, 100 cells) reveals the map, every policy plans on what it \
+         has seen; a move into an unseen obstacle is a bump (the step is spent, the cell \
+         learned); there every policy runs {} scenarios per MovingAI map (the expert plans \
+         again over the whole map at almost every step). VIN, whose value iteration covers the \
+         whole map, runs {} scenarios per MovingAI map and {} worlds per size in unknown \
+         terrain.\n\n",
+        cfg.budget,
+        cfg.seed,
+        cfg.count,
+        cfg.per_map,
+        cfg.unknown_per_map,
+        cfg.vin_per_map,
+        cfg.vin_unknown_count
+    ));
+    for (t, title) in ["Known terrain", "Unknown terrain"].iter().enumerate() {
+        out.push_str(&format!("## {title}\n\n"));
+        out.push_str("| policy | 16² | 28² | 64² | MovingAI |\n|---|---|---|---|---|\n");
+        for r in rows {
+            let cells: Vec<String> = r.cells[t].iter().map(&mut cell).collect();
+            out.push_str(&format!("| {} | {} |\n", r.name, cells.join(" | ")));
+        }
+        out.push('\n');
+    }
+    if !notes.is_empty() {
+        out.push_str("Notes:\n\n");
+        for (k, n) in notes.iter().enumerate() {
+            out.push_str(&format!("{}. {n}\n", k + 1));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The MovingAI folder: `$GOSELO_MOVINGAI`, else `../shared/data/movingai` from the current
+/// folder or from this crate.
+pub fn default_maps() -> Option<PathBuf> {
+    let rel = PathBuf::from("../shared/data/movingai");
+    let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(&rel);
+    let env = std::env::var_os("GOSELO_MOVINGAI").map(PathBuf::from);
+    env.into_iter().chain([rel, here]).find(|p| p.is_dir())
+}
