@@ -167,7 +167,9 @@ pub fn label(
 }
 
 /// Samples of `episodes` episodes starting at `first`, following `make_policy()` (the expert
-/// when `None`) for at most `budget` times the optimal number of moves, labelled by the expert.
+/// when `None`) for at most `budget` times the optimal number of moves, labelled by the expert;
+/// the encodings are those of `input` at side `size`.
+#[allow(clippy::too_many_arguments)]
 pub fn collect(
     mix: &MapMix,
     seed: u64,

@@ -51,7 +51,7 @@ mod cli {
         TrainVin {
             #[arg(long, default_value_t = 1)]
             seed: u64,
-            #[arg(long, default_value_t = 2000)]
+            #[arg(long, default_value_t = 5000)]
             steps: usize,
             #[arg(long, default_value_t = 3e-3)]
             learning_rate: f64,
@@ -346,23 +346,28 @@ mod cli {
                     std::process::exit(2);
                 }
                 if decisions {
-                    let rows = goselo::bench::decisions(&sizes, reps).unwrap_or_else(|e| fail(e));
-                    if json {
-                        println!("{}", serde_json::to_string(&rows).expect("serialisable"));
-                        return;
-                    }
-                    println!(
-                        "native: one decision, median ms (VIN and expert: right after a map edit)"
-                    );
-                    println!(
-                        "{:>6} {:>10} {:>10} {:>6} {:>10}",
-                        "map", "GOSELO", "VIN", "K", "expert"
-                    );
-                    for r in rows {
+                    if !json {
                         println!(
-                            "{:>5}² {:>10.3} {:>10.1} {:>6} {:>10.2}",
-                            r.size, r.goselo_ms, r.vin_ms, r.vin_iterations, r.expert_ms
+                            "native: one decision, median ms (VIN and expert: right after a map edit)"
                         );
+                        println!(
+                            "{:>6} {:>10} {:>10} {:>6} {:>10}",
+                            "map", "GOSELO", "VIN", "K", "expert"
+                        );
+                    }
+                    // One size at a time, printed as it completes (VIN takes minutes at 1024²).
+                    for &n in &sizes {
+                        let rows = goselo::bench::decisions(&[n], reps).unwrap_or_else(|e| fail(e));
+                        for r in rows {
+                            if json {
+                                println!("{}", serde_json::to_string(&r).expect("serialisable"));
+                            } else {
+                                println!(
+                                    "{:>5}² {:>10.3} {:>10.1} {:>6} {:>10.2}",
+                                    r.size, r.goselo_ms, r.vin_ms, r.vin_iterations, r.expert_ms
+                                );
+                            }
+                        }
                     }
                     return;
                 }

@@ -38,7 +38,7 @@ impl Default for VinTrainConfig {
     fn default() -> Self {
         VinTrainConfig {
             seed: 1,
-            steps: 2000,
+            steps: 5000,
             // 64² is left to evaluation with K scaled: mixing K = 80 into training made the
             // loss jump at every learning rate tried (5e-3 to 2e-2, and 2e-3 with clipping).
             sizes: vec![(8, 32), (16, 32), (28, 16)],

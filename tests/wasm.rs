@@ -269,17 +269,31 @@ fn vin_is_a_web_policy_and_the_other_baselines_say_where_they_run() {
     n.set_policy("vin").unwrap();
     n.set_corner_rule("cut").unwrap(); // VIN's rule, as it was trained
     assert_eq!(state(&n)["policy"], "vin");
-    for _ in 0..100 {
-        n.step().unwrap();
-        if state(&n)["status"] == "arrived" {
-            break;
+    n.step().unwrap();
+    assert_eq!(state(&n)["steps"], 1);
+    // The shipped VIN in wasm on fixed 16² worlds (validation measured 92 % natively).
+    use goselo::generate::{generate, rng, MapKind};
+    use goselo::navigator::{Navigator, Status};
+    let mut r = rng(777);
+    let (mut wins, mut runs) = (0, 0);
+    while runs < 10 {
+        let grid = generate(MapKind::Vin, 16, 16, rand::Rng::random(&mut r)).unwrap();
+        let Some(task) = goselo::scenarios::random_task(&grid, CornerRule::Cut, 2.0, &mut r) else {
+            continue;
+        };
+        let field = goselo::planner::CostField::new(&grid, task.goal, CornerRule::Cut);
+        let Some(path) = field.path(&grid, task.start) else {
+            continue;
+        };
+        runs += 1;
+        let policy = Box::new(goselo::vin::VinPolicy::shipped().unwrap());
+        let mut nav =
+            Navigator::new(grid, task.start, task.goal, CornerRule::Cut, policy, 8).unwrap();
+        if nav.run(2 * (path.len() as u64 - 1)) == Status::Arrived {
+            wins += 1;
         }
     }
-    assert_eq!(
-        state(&n)["status"],
-        "arrived",
-        "VIN drives vin16 to its goal"
-    );
+    assert!(wins >= 6, "VIN reached the goal in {wins}/10 worlds");
     let m = message(n.set_policy("reactive").err().unwrap());
     assert!(m.contains("goselo eval"), "{m}");
     assert_eq!(
