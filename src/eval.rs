@@ -115,3 +115,38 @@ pub fn summarise(outcomes: &[Outcome]) -> Summary {
         median_ms_per_decision: ms.get(ms.len() / 2).copied().unwrap_or(f64::NAN),
     }
 }
+
+/// Closed-loop success on `count` VIN-style worlds of side `n` drawn from `seed` (corner
+/// cutting, budget 2x), a fresh policy from `make` per episode: the trainers' validation.
+pub fn vin_worlds_success(
+    n: u32,
+    count: usize,
+    seed: u64,
+    encoding_size: usize,
+    make: &dyn Fn() -> Box<dyn Policy>,
+) -> Summary {
+    use crate::generate::{generate, rng, MapKind};
+    use rand::Rng;
+    let mut r = rng(seed);
+    let mut outcomes = Vec::new();
+    let mut tries = 0;
+    while outcomes.len() < count && tries < count * 5 {
+        tries += 1;
+        let Ok(grid) = generate(MapKind::Vin, n, n, r.random()) else {
+            continue;
+        };
+        let Some(task) = crate::scenarios::random_task(&grid, CornerRule::Cut, 2.0, &mut r) else {
+            continue;
+        };
+        let ep = Episode {
+            grid: &grid,
+            start: task.start,
+            goal: task.goal,
+            unknown: false,
+        };
+        if let Some(o) = run_episode(ep, CornerRule::Cut, make(), 2.0, encoding_size) {
+            outcomes.push(o);
+        }
+    }
+    summarise(&outcomes)
+}

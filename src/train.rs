@@ -3,11 +3,9 @@
 
 use crate::dataset::{collect, MapMix, Samples};
 use crate::encoder::{InputKind, CHANNELS};
-use crate::eval::{run_episode, summarise, Episode, Summary};
-use crate::generate::{generate, rng, MapKind};
-use crate::grid::CornerRule;
+use crate::eval::{vin_worlds_success, Summary};
+use crate::generate::rng;
 use crate::model::{CnnPolicy, Cpu, GoseloNet, GoseloNetConfig};
-use crate::scenarios::random_task;
 use burn::backend::Autodiff;
 use burn::module::AutodiffModule;
 use burn::nn::loss::CrossEntropyLossConfig;
@@ -128,33 +126,20 @@ pub fn validation_success(
     size: usize,
     input: InputKind,
 ) -> Summary {
-    let mut r = rng(seed ^ 0xA5A5_0000_0000_0000 ^ n as u64);
-    let mut outcomes = Vec::new();
-    let mut tries = 0;
-    while outcomes.len() < count && tries < count * 5 {
-        tries += 1;
-        let Ok(grid) = generate(MapKind::Vin, n, n, r.random()) else {
-            continue;
-        };
-        let Some(task) = random_task(&grid, CornerRule::Cut, 2.0, &mut r) else {
-            continue;
-        };
-        let policy = Box::new(CnnPolicy::with_input(
+    let make = || -> Box<dyn crate::policy::Policy> {
+        Box::new(CnnPolicy::with_input(
             net.clone(),
             Default::default(),
             input,
-        ));
-        let ep = Episode {
-            grid: &grid,
-            start: task.start,
-            goal: task.goal,
-            unknown: false,
-        };
-        if let Some(o) = run_episode(ep, CornerRule::Cut, policy, 2.0, size) {
-            outcomes.push(o);
-        }
-    }
-    summarise(&outcomes)
+        ))
+    };
+    vin_worlds_success(
+        n,
+        count,
+        seed ^ 0xA5A5_0000_0000_0000 ^ n as u64,
+        size,
+        &make,
+    )
 }
 
 /// Trains from nothing; returns the network and what was measured.

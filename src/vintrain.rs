@@ -3,7 +3,7 @@
 //! map, VIN's corner-cutting rule), Adam on the log of the probability the network gives to
 //! the set of optimal moves. Validation: closed-loop success on held-back worlds.
 
-use crate::eval::{run_episode, summarise, Episode, Summary};
+use crate::eval::{vin_worlds_success, Summary};
 use crate::generate::{generate, rng, MapKind};
 use crate::grid::{CornerRule, Dir};
 use crate::model::Cpu;
@@ -129,29 +129,10 @@ fn loss(logits: Tensor<Train, 2>, b: &Batch) -> Tensor<Train, 1> {
 
 /// Closed-loop success of `net` on `count` held-back VIN-style worlds of side `n`.
 pub fn validation_success(net: &Vin<Cpu>, n: u32, count: usize, seed: u64) -> Summary {
-    let mut r = rng(seed ^ 0x5A5A_0000_0000_0000 ^ n as u64);
-    let mut outcomes = Vec::new();
-    let mut tries = 0;
-    while outcomes.len() < count && tries < count * 5 {
-        tries += 1;
-        let Ok(grid) = generate(MapKind::Vin, n, n, r.random()) else {
-            continue;
-        };
-        let Some(task) = random_task(&grid, CornerRule::Cut, 2.0, &mut r) else {
-            continue;
-        };
-        let ep = Episode {
-            grid: &grid,
-            start: task.start,
-            goal: task.goal,
-            unknown: false,
-        };
-        let policy = Box::new(VinPolicy::new(net.clone(), Default::default()));
-        if let Some(o) = run_episode(ep, CornerRule::Cut, policy, 2.0, 8) {
-            outcomes.push(o);
-        }
-    }
-    summarise(&outcomes)
+    let make = || -> Box<dyn crate::policy::Policy> {
+        Box::new(VinPolicy::new(net.clone(), Default::default()))
+    };
+    vin_worlds_success(n, count, seed ^ 0x5A5A_0000_0000_0000 ^ n as u64, 8, &make)
 }
 
 /// Trains VIN from nothing.

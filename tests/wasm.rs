@@ -238,28 +238,9 @@ fn shipped_weights_load_in_wasm_and_drive_by_default() {
 #[wasm_bindgen_test]
 fn cnn_floor_in_wasm() {
     // The same fixed worlds as the native floor test, fewer of them (wasm is slower).
-    use goselo::generate::{generate, rng, MapKind};
-    use goselo::navigator::{Navigator, Status};
-    let mut r = rng(777);
-    let mut wins = 0;
-    let mut runs = 0;
-    while runs < 10 {
-        let grid = generate(MapKind::Vin, 16, 16, rand::Rng::random(&mut r)).unwrap();
-        let Some(task) = goselo::scenarios::random_task(&grid, CornerRule::Cut, 2.0, &mut r) else {
-            continue;
-        };
-        let field = goselo::planner::CostField::new(&grid, task.goal, CornerRule::Cut);
-        let Some(path) = field.path(&grid, task.start) else {
-            continue;
-        };
-        runs += 1;
-        let policy = Box::new(goselo::model::CnnPolicy::shipped().unwrap());
-        let mut nav =
-            Navigator::new(grid, task.start, task.goal, CornerRule::Cut, policy, 32).unwrap();
-        if nav.run(2 * (path.len() as u64 - 1)) == Status::Arrived {
-            wins += 1;
-        }
-    }
+    let wins = wins_on_fixed_worlds(32, || {
+        Box::new(goselo::model::CnnPolicy::shipped().unwrap())
+    });
     assert!(wins >= 8, "CNN reached the goal in {wins}/10 worlds");
 }
 
@@ -272,27 +253,7 @@ fn vin_is_a_web_policy_and_the_other_baselines_say_where_they_run() {
     n.step().unwrap();
     assert_eq!(state(&n)["steps"], 1);
     // The shipped VIN in wasm on fixed 16² worlds (validation measured 92 % natively).
-    use goselo::generate::{generate, rng, MapKind};
-    use goselo::navigator::{Navigator, Status};
-    let mut r = rng(777);
-    let (mut wins, mut runs) = (0, 0);
-    while runs < 10 {
-        let grid = generate(MapKind::Vin, 16, 16, rand::Rng::random(&mut r)).unwrap();
-        let Some(task) = goselo::scenarios::random_task(&grid, CornerRule::Cut, 2.0, &mut r) else {
-            continue;
-        };
-        let field = goselo::planner::CostField::new(&grid, task.goal, CornerRule::Cut);
-        let Some(path) = field.path(&grid, task.start) else {
-            continue;
-        };
-        runs += 1;
-        let policy = Box::new(goselo::vin::VinPolicy::shipped().unwrap());
-        let mut nav =
-            Navigator::new(grid, task.start, task.goal, CornerRule::Cut, policy, 8).unwrap();
-        if nav.run(2 * (path.len() as u64 - 1)) == Status::Arrived {
-            wins += 1;
-        }
-    }
+    let wins = wins_on_fixed_worlds(8, || Box::new(goselo::vin::VinPolicy::shipped().unwrap()));
     assert!(wins >= 6, "VIN reached the goal in {wins}/10 worlds");
     let m = message(n.set_policy("reactive").err().unwrap());
     assert!(m.contains("goselo eval"), "{m}");
@@ -334,4 +295,30 @@ fn unknown_terrain_shows_the_known_map_against_the_true_one() {
     assert!(seen_later > known.iter().filter(|&&k| k != 0).count());
     n.set_unknown_terrain(false);
     assert!(n.known().is_empty());
+}
+
+/// Episodes won out of 10 fixed 16² VIN-style worlds (seed 777, corner cutting, budget 2x), a
+/// fresh policy from `make` each, encoding side `size`.
+fn wins_on_fixed_worlds(size: usize, make: impl Fn() -> Box<dyn goselo::Policy>) -> u32 {
+    use goselo::generate::{generate, rng, MapKind};
+    use goselo::navigator::{Navigator, Status};
+    let mut r = rng(777);
+    let (mut wins, mut runs) = (0, 0);
+    while runs < 10 {
+        let grid = generate(MapKind::Vin, 16, 16, rand::Rng::random(&mut r)).unwrap();
+        let Some(task) = goselo::scenarios::random_task(&grid, CornerRule::Cut, 2.0, &mut r) else {
+            continue;
+        };
+        let field = goselo::planner::CostField::new(&grid, task.goal, CornerRule::Cut);
+        let Some(path) = field.path(&grid, task.start) else {
+            continue;
+        };
+        runs += 1;
+        let mut nav =
+            Navigator::new(grid, task.start, task.goal, CornerRule::Cut, make(), size).unwrap();
+        if nav.run(2 * (path.len() as u64 - 1)) == Status::Arrived {
+            wins += 1;
+        }
+    }
+    wins
 }
