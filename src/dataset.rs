@@ -98,10 +98,38 @@ pub fn mirror_class(k: usize) -> usize {
 #[derive(Clone, Debug)]
 pub struct MapMix {
     pub maps: Vec<(MapKind, u32)>,
+    /// Keep about this many samples per optimal path (every k-th step of a long episode, twice
+    /// as many when the learner takes twice as long); `None` keeps every step.
+    pub samples_per_path: Option<usize>,
 }
 
-impl Default for MapMix {
-    fn default() -> Self {
+/// The named training mixes (`goselo train --mix`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MixKind {
+    /// VIN-style worlds 8²–128², rooms and noise 24²–128², mazes 32² and 64²: the shipped
+    /// weights' mix.
+    #[default]
+    Standard,
+    /// Standard plus mazes of 128², caves of 48²–384² and rooms and noise of 256² and 512²
+    /// (MovingAI-sized maps), long episodes kept at about 100 samples per path. Measured in
+    /// weights/README.md: no better on the MovingAI maps, slightly worse on VIN-style worlds.
+    Large,
+}
+
+impl std::str::FromStr for MixKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "standard" => Ok(MixKind::Standard),
+            "large" => Ok(MixKind::Large),
+            _ => Err(format!("unknown mix '{s}' (expected standard or large)")),
+        }
+    }
+}
+
+impl MapMix {
+    pub fn of(kind: MixKind) -> Self {
         let mut maps = Vec::new();
         for n in [8, 12, 16, 20, 28, 32, 48, 64, 96, 128] {
             maps.push((MapKind::Vin, n));
@@ -113,7 +141,30 @@ impl Default for MapMix {
         for n in [32, 64] {
             maps.push((MapKind::Maze, n));
         }
-        MapMix { maps }
+        if kind == MixKind::Standard {
+            return MapMix {
+                maps,
+                samples_per_path: None,
+            };
+        }
+        maps.push((MapKind::Maze, 128));
+        for n in [48, 96, 192, 384] {
+            maps.push((MapKind::Caves, n));
+        }
+        for n in [256, 512] {
+            maps.push((MapKind::Rooms, n));
+            maps.push((MapKind::Noise, n));
+        }
+        MapMix {
+            maps,
+            samples_per_path: Some(100),
+        }
+    }
+}
+
+impl Default for MapMix {
+    fn default() -> Self {
+        MapMix::of(MixKind::Standard)
     }
 }
 
@@ -200,7 +251,11 @@ pub fn collect(
         };
         nav.keep_encoding_as(input);
         let max_steps = ((path.len() - 1) as f64 * budget).ceil() as u64;
-        for _ in 0..max_steps {
+        // Long episodes keep every `stride`-th step, so that big maps do not crowd out the rest.
+        let stride = mix
+            .samples_per_path
+            .map_or(1, |k| (path.len() - 1).div_ceil(k.max(1)).max(1)) as u64;
+        for step in 0..max_steps {
             let at = nav.agent();
             if at == task.goal {
                 break;
@@ -213,7 +268,9 @@ pub fn collect(
             let Some(enc) = nav.last_encoding() else {
                 break;
             };
-            out.push(&enc.data, enc.frame.class_of(best));
+            if step % stride == 0 {
+                out.push(&enc.data, enc.frame.class_of(best));
+            }
             if !learner && nav.agent() != grid.neighbour(at, best).unwrap_or(at) {
                 break;
             }
@@ -242,6 +299,26 @@ mod tests {
         let k = label(&f, &g, a, &frame);
         assert_eq!(k, 6);
         assert_eq!(frame.world_dir(k), Dir::SE);
+    }
+
+    #[test]
+    fn long_episodes_are_thinned_to_about_samples_per_path() {
+        let every = MapMix {
+            maps: vec![(MapKind::Noise, 200)],
+            samples_per_path: None,
+        };
+        let thin = MapMix {
+            samples_per_path: Some(10),
+            ..every.clone()
+        };
+        let n = |mix: &MapMix| collect(mix, 3, 0, 4, 16, InputKind::Goselo, 1.0, None).len();
+        let (all, kept) = (n(&every), n(&thin));
+        // Four expert episodes of at least 50 moves each: every step, against ~10 per path.
+        assert!(all >= 4 * 50, "{all}");
+        assert!((4 * 5..=4 * 11).contains(&kept), "{kept} of {all}");
+        assert!(MapMix::of(MixKind::Standard).samples_per_path.is_none());
+        assert_eq!("large".parse::<MixKind>(), Ok(MixKind::Large));
+        assert!("huge".parse::<MixKind>().is_err());
     }
 
     #[test]

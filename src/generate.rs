@@ -20,10 +20,19 @@ pub enum MapKind {
     Maze,
     /// Independent random obstacle cells inside a border.
     Noise,
+    /// Cellular-automaton caverns inside a border (blobs, narrow passages, open halls), like the
+    /// game maps of the MovingAI benchmark.
+    Caves,
 }
 
 impl MapKind {
-    pub const ALL: [MapKind; 4] = [MapKind::Vin, MapKind::Rooms, MapKind::Maze, MapKind::Noise];
+    pub const ALL: [MapKind; 5] = [
+        MapKind::Vin,
+        MapKind::Rooms,
+        MapKind::Maze,
+        MapKind::Noise,
+        MapKind::Caves,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -31,6 +40,7 @@ impl MapKind {
             MapKind::Rooms => "rooms",
             MapKind::Maze => "maze",
             MapKind::Noise => "noise",
+            MapKind::Caves => "caves",
         }
     }
 }
@@ -41,7 +51,9 @@ impl std::str::FromStr for MapKind {
         MapKind::ALL
             .into_iter()
             .find(|k| k.name() == s)
-            .ok_or_else(|| format!("unknown map kind '{s}' (expected vin, rooms, maze or noise)"))
+            .ok_or_else(|| {
+                format!("unknown map kind '{s}' (expected vin, rooms, maze, noise or caves)")
+            })
     }
 }
 
@@ -58,6 +70,7 @@ pub fn generate(kind: MapKind, width: u32, height: u32, seed: u64) -> Result<Gri
         MapKind::Rooms => rooms(width, height, &mut r),
         MapKind::Maze => maze(width, height, &mut r),
         MapKind::Noise => noise(width, height, 0.2, &mut r),
+        MapKind::Caves => caves(width, height, &mut r),
     }
 }
 
@@ -191,6 +204,41 @@ fn rooms(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError>
     Ok(g)
 }
 
+/// Start from 45 % random walls, then four smoothing passes: a cell becomes a wall when at least
+/// 5 of the 9 cells of its 3x3 block are walls (outside the map counts as wall).
+fn caves(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError> {
+    const FILL: f64 = 0.45;
+    const PASSES: usize = 4;
+    let mut g = bordered(width, height)?;
+    if width < 3 || height < 3 {
+        return Ok(g);
+    }
+    for y in 1..height - 1 {
+        for x in 1..width - 1 {
+            g.set_blocked(Cell::new(x, y), r.random_bool(FILL));
+        }
+    }
+    for _ in 0..PASSES {
+        let prev = g.clone();
+        for y in 1..height - 1 {
+            for x in 1..width - 1 {
+                let mut walls = 0;
+                for dy in -1i64..=1 {
+                    for dx in -1i64..=1 {
+                        let (nx, ny) = (x as i64 + dx, y as i64 + dy);
+                        let inside = nx >= 0 && ny >= 0 && nx < width as i64 && ny < height as i64;
+                        if !inside || prev.is_blocked(Cell::new(nx as u32, ny as u32)) {
+                            walls += 1;
+                        }
+                    }
+                }
+                g.set_blocked(Cell::new(x, y), walls >= 5);
+            }
+        }
+    }
+    Ok(g)
+}
+
 fn maze(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError> {
     let mut g = Grid::from_cells(width, height, vec![true; width as usize * height as usize])?;
     // Corridors `c` cells wide separated by walls one cell thick.
@@ -260,6 +308,29 @@ mod tests {
             let d = density(&a);
             assert!(d > 0.05 && d < 0.8, "{kind:?} density {d}");
         }
+    }
+
+    #[test]
+    fn caves_are_mostly_one_connected_cavern() {
+        let g = generate(MapKind::Caves, 96, 96, 5).unwrap();
+        let d = density(&g);
+        assert!(d > 0.2 && d < 0.6, "density {d}");
+        // The largest free region holds most of the free cells.
+        let free: Vec<Cell> = g.free_cells().collect();
+        let mut best = 0;
+        let mut seen = vec![false; g.len()];
+        for &c in &free {
+            if seen[g.index(c)] {
+                continue;
+            }
+            let reach = crate::planner::flood(&g, c, crate::grid::CornerRule::NoCut);
+            let n = free.iter().filter(|&&f| reach[g.index(f)]).count();
+            for &f in &free {
+                seen[g.index(f)] |= reach[g.index(f)];
+            }
+            best = best.max(n);
+        }
+        assert!(best * 10 >= free.len() * 7, "{best} of {}", free.len());
     }
 
     #[test]

@@ -42,6 +42,10 @@ mod cli {
             /// The network's input: goselo, or a baseline's (novisits, reactive).
             #[arg(long, default_value = "goselo")]
             input: goselo::encoder::InputKind,
+            /// The training maps: standard (the shipped weights'), or large (adds caves and
+            /// MovingAI-sized maps).
+            #[arg(long, default_value = "standard")]
+            mix: goselo::dataset::MixKind,
             /// Where to write the weights (the card goes beside them, `.json`); default
             /// `weights/<input>.bin`.
             #[arg(long)]
@@ -170,12 +174,14 @@ mod cli {
                 epochs,
                 validation_episodes,
                 input,
+                mix,
                 out,
             } => {
                 let out = out.unwrap_or_else(|| goselo::model::weights_path(input));
                 let cfg = goselo::train::TrainConfig {
                     seed,
                     input,
+                    mix,
                     expert_episodes,
                     dagger_rounds,
                     dagger_episodes,

@@ -1,7 +1,7 @@
 //! The training command: expert data, then DAgger rounds on the network's own trajectories,
 //! Adam on cross-entropy, validation accuracy and success rate after each round.
 
-use crate::dataset::{collect, MapMix, Samples};
+use crate::dataset::{collect, MapMix, MixKind, Samples};
 use crate::encoder::{InputKind, CHANNELS};
 use crate::eval::{vin_worlds_success, Summary};
 use crate::generate::rng;
@@ -24,6 +24,8 @@ pub struct TrainConfig {
     pub seed: u64,
     /// What the network is shown (GOSELO, or a baseline's input).
     pub input: InputKind,
+    /// Which maps episodes are drawn from.
+    pub mix: MixKind,
     pub expert_episodes: u64,
     pub dagger_rounds: u32,
     pub dagger_episodes: u64,
@@ -38,6 +40,7 @@ impl Default for TrainConfig {
         TrainConfig {
             seed: 1,
             input: InputKind::Goselo,
+            mix: MixKind::Standard,
             expert_episodes: 3000,
             dagger_rounds: 3,
             dagger_episodes: 1000,
@@ -151,7 +154,7 @@ pub fn train(
     let t0 = std::time::Instant::now();
     let device = Default::default();
     <Train as burn::tensor::backend::Backend>::seed(&device, cfg.seed);
-    let mix = MapMix::default();
+    let mix = MapMix::of(cfg.mix);
     let size = net_cfg.input;
     let mut model: GoseloNet<Train> = net_cfg.init(&device);
     let mut optim = AdamConfig::new().init();

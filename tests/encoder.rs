@@ -184,3 +184,16 @@ fn golden_encoding_is_stable() {
         "native encoding differs from the golden file by {d}"
     );
 }
+
+#[test]
+fn generated_maps_match_their_fingerprints() {
+    let got: Vec<(&str, u64)> = common::GENERATED_40X30_SEED7
+        .iter()
+        .map(|&(name, _)| {
+            let kind: goselo::generate::MapKind = name.parse().unwrap();
+            let g = goselo::generate::generate(kind, 40, 30, 7).unwrap();
+            (name, common::map_fingerprint(g.cells().iter().copied()))
+        })
+        .collect();
+    assert_eq!(got, common::GENERATED_40X30_SEED7, "{got:#x?}");
+}

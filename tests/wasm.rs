@@ -322,3 +322,12 @@ fn wins_on_fixed_worlds(size: usize, make: impl Fn() -> Box<dyn goselo::Policy>)
     }
     wins
 }
+
+#[wasm_bindgen_test]
+fn generated_maps_equal_the_native_ones() {
+    for (name, want) in common::GENERATED_40X30_SEED7 {
+        let n = WasmNavigator::generate_map(name, 40.0, 30.0, 7.0).unwrap();
+        let got = common::map_fingerprint(n.cells().iter().map(|&c| c == 1));
+        assert_eq!(got, want, "{name}");
+    }
+}

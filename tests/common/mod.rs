@@ -37,3 +37,20 @@ pub fn max_diff(a: &[f32], b: &[f32]) -> f32 {
         .map(|(x, y)| (x - y).abs())
         .fold(0.0, f32::max)
 }
+
+/// FNV-1a over a map's obstacle flags (row-major): the same generated map natively and in wasm.
+pub fn map_fingerprint(blocked: impl IntoIterator<Item = bool>) -> u64 {
+    blocked.into_iter().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// Every generator at 40x30, seed 7, as fingerprinted natively (tests/encoder.rs checks them
+/// natively, tests/wasm.rs in wasm).
+pub const GENERATED_40X30_SEED7: [(&str, u64); 5] = [
+    ("vin", 0x10b7_3367_0d51_db03),
+    ("rooms", 0xcff2_da58_c19f_c938),
+    ("maze", 0x7b29_0f9e_4174_e908),
+    ("noise", 0x0f51_b70a_6751_cd44),
+    ("caves", 0x459b_2948_68a2_2fa2),
+];
