@@ -5,7 +5,7 @@
 //! step (the paper's self-training, DAgger-style), so that the network learns to recover from
 //! its own mistakes. Every episode is reproducible from `(seed, index)`.
 
-use crate::encoder::{InputKind, CHANNELS};
+use crate::encoder::{is_obstacle_channel, InputKind};
 use crate::generate::{generate, rng, MapKind};
 use crate::grid::{CornerRule, Grid};
 use crate::navigator::Navigator;
@@ -22,14 +22,17 @@ pub const VISIT_SCALE: f32 = 255.0 / crate::encoder::VISIT_CAP;
 #[derive(Clone, Debug, Default)]
 pub struct Samples {
     pub size: usize,
+    /// Channels per sample (the input kind's).
+    pub channels: usize,
     pub x: Vec<u8>,
     pub y: Vec<u8>,
 }
 
 impl Samples {
-    pub fn new(size: usize) -> Self {
+    pub fn new(size: usize, channels: usize) -> Self {
         Samples {
             size,
+            channels,
             x: Vec::new(),
             y: Vec::new(),
         }
@@ -51,7 +54,11 @@ impl Samples {
     pub fn push(&mut self, data: &[f32], class: usize) {
         let p = self.plane();
         for (c, chunk) in data.chunks(p).enumerate() {
-            let scale = if c < 3 { OBSTACLE_SCALE } else { VISIT_SCALE };
+            let scale = if is_obstacle_channel(c) {
+                OBSTACLE_SCALE
+            } else {
+                VISIT_SCALE
+            };
             self.x.extend(
                 chunk
                     .iter()
@@ -70,9 +77,14 @@ impl Samples {
     /// (mirrored too: goal-frame class `k` becomes `(4 - k) mod 8`).
     pub fn get(&self, i: usize, mirror: bool, out: &mut [f32]) -> usize {
         let (s, p) = (self.size, self.plane());
-        let src = &self.x[i * CHANNELS * p..(i + 1) * CHANNELS * p];
-        for c in 0..CHANNELS {
-            let scale = if c < 3 { OBSTACLE_SCALE } else { VISIT_SCALE };
+        let per = self.channels * p;
+        let src = &self.x[i * per..(i + 1) * per];
+        for c in 0..self.channels {
+            let scale = if is_obstacle_channel(c) {
+                OBSTACLE_SCALE
+            } else {
+                VISIT_SCALE
+            };
             for r in 0..s {
                 for j in 0..s {
                     let sj = if mirror { s - 1 - j } else { j };
@@ -231,7 +243,7 @@ pub fn collect(
     budget: f64,
     mut make_policy: Option<&mut dyn FnMut() -> Box<dyn Policy>>,
 ) -> Samples {
-    let mut out = Samples::new(size);
+    let mut out = Samples::new(size, input.channels());
     for index in first..first + episodes {
         let Some((grid, rule, task)) = episode_setup(mix, seed, index) else {
             continue;
@@ -323,7 +335,7 @@ mod tests {
 
     #[test]
     fn samples_round_trip_through_bytes() {
-        let mut s = Samples::new(4);
+        let mut s = Samples::new(4, crate::encoder::CHANNELS);
         let mut data = vec![0.0; 6 * 16];
         data[3] = 1.0;
         data[3 * 16 + 5] = 2.5;

@@ -49,7 +49,35 @@ pub enum InputKind {
     /// [`REACTIVE_SIDES`] cells and, in the other three channels, the goal: its pixel when it
     /// lies inside the crop, else the border pixel on the way to it.
     Reactive,
+    /// A departure from the paper: the GOSELO map plus two channels of a local view, obstacles
+    /// and visits in a goal-aligned square of [`LOCAL_SIDE`] cells centred on the agent, so
+    /// that one-cell doors and walls stay sharp however far away the goal is (the `L + 4` crop
+    /// of a 300-cell task at 32 pixels averages ~10 cells into a pixel).
+    #[serde(rename = "goselo-local")]
+    GoseloLocal,
 }
+
+impl InputKind {
+    /// Channels of this input: [`CHANNELS`], plus [`LOCAL_CHANNELS`] for the local view.
+    pub fn channels(self) -> usize {
+        match self {
+            InputKind::GoseloLocal => CHANNELS + LOCAL_CHANNELS,
+            _ => CHANNELS,
+        }
+    }
+}
+
+/// Whether channel `c` of an encoding holds obstacles (in `[0, 1]`) rather than visits (in
+/// `[0, VISIT_CAP]`): the three GOSELO obstacle channels and the local view's first.
+pub fn is_obstacle_channel(c: usize) -> bool {
+    c < 3 || c == CHANNELS
+}
+
+/// Channels the local view adds: obstacles, then visits.
+pub const LOCAL_CHANNELS: usize = 2;
+
+/// Side, in cells, of the local view of [`InputKind::GoseloLocal`].
+pub const LOCAL_SIDE: f64 = 32.0;
 
 impl std::str::FromStr for InputKind {
     type Err = String;
@@ -58,8 +86,9 @@ impl std::str::FromStr for InputKind {
             "goselo" => Ok(InputKind::Goselo),
             "novisits" => Ok(InputKind::NoVisits),
             "reactive" => Ok(InputKind::Reactive),
+            "goselo-local" => Ok(InputKind::GoseloLocal),
             _ => Err(format!(
-                "unknown input '{s}' (expected goselo, novisits or reactive)"
+                "unknown input '{s}' (expected goselo, goselo-local, novisits or reactive)"
             )),
         }
     }
@@ -287,6 +316,21 @@ impl Encoder {
         let plane = n * n;
         match kind {
             InputKind::Goselo => self.encode(agent, goal, heading),
+            InputKind::GoseloLocal => {
+                let mut e = self.encode(agent, goal, heading);
+                // Half a cell towards P's back along PG, so that (for PG along an axis) the
+                // pixel rows are the map's rows, the agent's on row S/2 - 1.
+                let centre = agent.centre() + DVec2::from(e.frame.down) * 0.5;
+                let local = Frame {
+                    centre: centre.to_array(),
+                    sides: [LOCAL_SIDE; 3],
+                    ..e.frame
+                };
+                e.data.resize(self.kind_len(kind), 0.0);
+                let (obst, vis) = e.data[CHANNELS * plane..].split_at_mut(plane);
+                self.encode_crop(&local, 0, obst, vis);
+                e
+            }
             InputKind::NoVisits => {
                 let mut e = self.encode(agent, goal, heading);
                 e.data[3 * plane..].fill(0.0);
@@ -320,37 +364,52 @@ impl Encoder {
         }
     }
 
+    /// Values in an encoding of input `kind` at this encoder's side.
+    pub fn kind_len(&self, kind: InputKind) -> usize {
+        kind.channels() * self.size * self.size
+    }
+
     /// Writes the encoding for `frame` into `out` (`CHANNELS * size * size` values).
     pub fn encode_into(&self, frame: &Frame, out: &mut [f32]) {
         let n = self.size;
-        assert_eq!(out.len(), CHANNELS * n * n);
+        let plane = n * n;
+        assert_eq!(out.len(), CHANNELS * plane);
+        let (obstacles, visits) = out.split_at_mut(3 * plane);
+        for (crop, (obst, vis)) in obstacles
+            .chunks_mut(plane)
+            .zip(visits.chunks_mut(plane))
+            .enumerate()
+        {
+            self.encode_crop(frame, crop, obst, vis);
+        }
+    }
+
+    /// Writes crop `crop` of `frame`: obstacles into `obst`, visits into `vis` (`size²` each).
+    fn encode_crop(&self, frame: &Frame, crop: usize, obst: &mut [f32], vis: &mut [f32]) {
+        let n = self.size;
         let right = DVec2::from(frame.right);
         let down = DVec2::from(frame.down);
         // The footprint: the axis-aligned bounding box of the turned pixel square, side
         // s (|cos θ| + |sin θ|), so that the footprints of neighbouring pixels leave no gaps.
         let spread = right.x.abs() + right.y.abs();
-        for crop in 0..3 {
-            let step = frame.sides[crop] / n as f64;
-            let s = step * spread;
-            let half = s / 2.0;
-            let level = self.maps.level_for(s);
-            let inv_area = 1.0 / (s * s);
-            let (w, h) = (self.maps.width() as f64, self.maps.height() as f64);
-            let origin = frame.to_map(crop, n, 0.5, 0.5);
-            let (obst, rest) = out[crop * n * n..].split_at_mut(n * n);
-            let vis = &mut rest[(2 * n * n)..(3 * n * n)];
-            for i in 0..n {
-                let row = origin + down * (i as f64 * step);
-                for j in 0..n {
-                    let p = row + right * (j as f64 * step);
-                    let (x0, y0) = (p.x - half, p.y - half);
-                    let [o, v] = self.maps.box_integral(x0, y0, s, level);
-                    // Outside the map counts as obstacle: the robot cannot leave it.
-                    let outside = s * s - overlap(x0, s, w) * overlap(y0, s, h);
-                    // Clamped: float rounding of the box sums is ~1e-12 either way.
-                    obst[i * n + j] = ((o + outside) * inv_area).clamp(0.0, 1.0) as f32;
-                    vis[i * n + j] = (v * inv_area * 0.5).clamp(0.0, VISIT_CAP as f64) as f32;
-                }
+        let step = frame.sides[crop] / n as f64;
+        let s = step * spread;
+        let half = s / 2.0;
+        let level = self.maps.level_for(s);
+        let inv_area = 1.0 / (s * s);
+        let (w, h) = (self.maps.width() as f64, self.maps.height() as f64);
+        let origin = frame.to_map(crop, n, 0.5, 0.5);
+        for i in 0..n {
+            let row = origin + down * (i as f64 * step);
+            for j in 0..n {
+                let p = row + right * (j as f64 * step);
+                let (x0, y0) = (p.x - half, p.y - half);
+                let [o, v] = self.maps.box_integral(x0, y0, s, level);
+                // Outside the map counts as obstacle: the robot cannot leave it.
+                let outside = s * s - overlap(x0, s, w) * overlap(y0, s, h);
+                // Clamped: float rounding of the box sums is ~1e-12 either way.
+                obst[i * n + j] = ((o + outside) * inv_area).clamp(0.0, 1.0) as f32;
+                vis[i * n + j] = (v * inv_area * 0.5).clamp(0.0, VISIT_CAP as f64) as f32;
             }
         }
     }
@@ -429,6 +488,31 @@ mod tests {
             Dir::E,
         );
         assert!(nv.data[3 * 1024..].iter().all(|&v| v == 0.0));
+    }
+
+    #[test]
+    fn local_view_is_sharp_around_the_agent() {
+        let mut g = Grid::new(100, 100).unwrap();
+        g.set_blocked(Cell::new(50, 40), true);
+        let mut visits = vec![0; 10000];
+        visits[51 * 100 + 50] = 3;
+        let e = Encoder::new(&g, &visits, 32).unwrap();
+        // Goal far north: the frame is north up, the local view one cell per pixel.
+        let (p, goal) = (Cell::new(50, 51), Cell::new(50, 1));
+        let enc = e.encode_as(InputKind::GoseloLocal, p, goal, Dir::N);
+        assert_eq!(InputKind::GoseloLocal.channels(), 8);
+        assert_eq!(enc.data.len(), 8 * 1024);
+        let plain = e.encode(p, goal, Dir::N);
+        assert_eq!(enc.data[..6 * 1024], plain.data[..]);
+        // The agent is on row 15, between columns 15 and 16; the obstacle 11 rows above it
+        // covers half of each of those two pixels.
+        assert_eq!(enc.at(6, 4, 15), 0.5);
+        assert_eq!(enc.at(6, 4, 16), 0.5);
+        assert_eq!(enc.data[6 * 1024..7 * 1024].iter().sum::<f32>(), 1.0);
+        // Three visits are 3 half units, half a cell in each of two pixels: 0.75 each.
+        assert_eq!(enc.at(7, 15, 15), 0.75);
+        assert_eq!(enc.at(7, 15, 16), 0.75);
+        assert!(is_obstacle_channel(6) && !is_obstacle_channel(7) && !is_obstacle_channel(3));
     }
 
     #[test]

@@ -15,17 +15,60 @@ use std::path::Path;
 pub type PolicyMaker = Box<dyn Fn() -> Box<dyn Policy>>;
 
 /// A maker for `kind`; `weights` replaces the shipped CNN weights.
-pub fn policy_maker(kind: PolicyKind, weights: Option<&[u8]>) -> Result<PolicyMaker, String> {
+/// `input` replaces the CNN policy's input (for weights trained on another input).
+pub fn policy_maker(
+    kind: PolicyKind,
+    weights: Option<&[u8]>,
+    input: Option<InputKind>,
+) -> Result<PolicyMaker, String> {
+    policy_maker_with(kind, weights, input, CnnOptions::default())
+}
+
+/// How the CNN policies decide (both on by default; off gives the paper's rollout).
+#[derive(Clone, Copy, Debug)]
+pub struct CnnOptions {
+    /// [`CnnPolicy::with_mirror_average`].
+    pub mirror: bool,
+    /// [`CnnPolicy::with_loop_escape`].
+    pub escape: bool,
+}
+
+impl CnnOptions {
+    /// Mirror averaging and loop escape (the default).
+    pub const FULL: CnnOptions = CnnOptions {
+        mirror: true,
+        escape: true,
+    };
+    /// The paper's rollout: one forward pass, no loop escape.
+    pub const PAPER: CnnOptions = CnnOptions {
+        mirror: false,
+        escape: false,
+    };
+}
+
+impl Default for CnnOptions {
+    fn default() -> Self {
+        CnnOptions::FULL
+    }
+}
+
+/// [`policy_maker`] with the CNN policies' `options`.
+pub fn policy_maker_with(
+    kind: PolicyKind,
+    weights: Option<&[u8]>,
+    input: Option<InputKind>,
+    options: CnnOptions,
+) -> Result<PolicyMaker, String> {
     Ok(match kind {
         PolicyKind::Expert => Box::new(|| Box::new(ExpertPolicy::new())),
         PolicyKind::Greedy => Box::new(|| Box::new(GreedyPolicy)),
         PolicyKind::Cnn | PolicyKind::NoVisits | PolicyKind::Reactive => {
-            let input = match kind {
+            let input = input.unwrap_or(match kind {
                 PolicyKind::NoVisits => InputKind::NoVisits,
                 PolicyKind::Reactive => InputKind::Reactive,
                 _ => InputKind::Goselo,
-            };
-            let cfg = crate::model::shipped_config();
+            });
+            let cfg = crate::model::config_for(input);
             let bytes = match weights {
                 Some(b) => b.to_vec(),
                 None => crate::model::load_weights(input)?,
@@ -33,11 +76,11 @@ pub fn policy_maker(kind: PolicyKind, weights: Option<&[u8]>) -> Result<PolicyMa
             let net =
                 GoseloNet::<crate::model::Cpu>::from_bytes(&cfg, &bytes, &Default::default())?;
             Box::new(move || {
-                Box::new(CnnPolicy::with_input(
-                    net.clone(),
-                    Default::default(),
-                    input,
-                ))
+                Box::new(
+                    CnnPolicy::with_input(net.clone(), Default::default(), input)
+                        .with_mirror_average(options.mirror)
+                        .with_loop_escape(options.escape),
+                )
             })
         }
         PolicyKind::Vin => {

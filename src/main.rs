@@ -39,7 +39,8 @@ mod cli {
             epochs: u32,
             #[arg(long, default_value_t = 100)]
             validation_episodes: usize,
-            /// The network's input: goselo, or a baseline's (novisits, reactive).
+            /// The network's input: goselo, a baseline's (novisits, reactive), or goselo-local
+            /// (GOSELO plus a local view; tried, not shipped).
             #[arg(long, default_value = "goselo")]
             input: goselo::encoder::InputKind,
             /// The training maps: standard (the shipped weights'), or large (adds caves and
@@ -97,6 +98,15 @@ mod cli {
             /// Weights to load instead of the shipped ones.
             #[arg(long)]
             weights: Option<std::path::PathBuf>,
+            /// The input the CNN weights were trained on (default: the policy's own).
+            #[arg(long)]
+            input: Option<goselo::encoder::InputKind>,
+            /// The CNN without mirror averaging (one forward pass per decision, as in the paper).
+            #[arg(long)]
+            no_mirror: bool,
+            /// The CNN without loop escape (the paper's rollout).
+            #[arg(long)]
+            no_escape: bool,
             #[arg(long)]
             json: bool,
         },
@@ -189,7 +199,7 @@ mod cli {
                     validation_episodes,
                     ..Default::default()
                 };
-                let net_cfg = goselo::model::shipped_config();
+                let net_cfg = goselo::model::config_for(input);
                 let (net, report) = goselo::train::train(&cfg, &net_cfg, false);
                 let bytes = net.to_bytes();
                 let card = serde_json::json!({
@@ -251,14 +261,22 @@ mod cli {
                 budget,
                 unknown,
                 weights,
+                input,
+                no_mirror,
+                no_escape,
                 json,
             } => {
+                let options = goselo::evalcli::CnnOptions {
+                    mirror: !no_mirror,
+                    escape: !no_escape,
+                };
                 let weights = weights.map(|p| {
                     std::fs::read(&p)
                         .unwrap_or_else(|e| fail(format!("cannot read {}: {e}", p.display())))
                 });
-                let make = goselo::evalcli::policy_maker(policy, weights.as_deref())
-                    .unwrap_or_else(|e| fail(e));
+                let make =
+                    goselo::evalcli::policy_maker_with(policy, weights.as_deref(), input, options)
+                        .unwrap_or_else(|e| fail(e));
                 let summary = if let Some(n) = size {
                     goselo::evalcli::generated(n, count, seed, corner, budget, unknown, &*make)
                         .unwrap_or_else(|e| fail(e))

@@ -5,7 +5,7 @@
 //! layer and 8 outputs, one per direction class in the goal-aligned frame (class 6 = towards
 //! the goal). The authors used AlexNet (58 M parameters at 224²); this one has under 0.1 M.
 
-use crate::encoder::{Encoding, InputKind, CHANNELS};
+use crate::encoder::{Encoding, InputKind};
 use crate::policy::{Observation, Policy};
 use burn::config::Config;
 use burn::module::Module;
@@ -25,6 +25,9 @@ pub const SHIPPED_WEIGHTS: &[u8] = include_bytes!("../weights/goselo.bin");
 /// The network's shape.
 #[derive(Config, Debug)]
 pub struct GoseloNetConfig {
+    /// Input channels: [`CHANNELS`] for the GOSELO map, more for [`InputKind::GoseloLocal`].
+    #[config(default = 6)]
+    pub in_channels: usize,
     /// Input side S.
     #[config(default = 32)]
     pub input: usize,
@@ -58,7 +61,7 @@ impl GoseloNetConfig {
         };
         let side = self.input.div_ceil(8);
         GoseloNet {
-            conv1: conv(CHANNELS, c1),
+            conv1: conv(self.in_channels, c1),
             conv2: conv(c1, c2),
             conv3: conv(c2, c3),
             fc1: LinearConfig::new(c3 * side * side, self.hidden).init(device),
@@ -105,6 +108,7 @@ pub fn weights_path(input: InputKind) -> std::path::PathBuf {
         InputKind::Goselo => "goselo",
         InputKind::NoVisits => "novisits",
         InputKind::Reactive => "reactive",
+        InputKind::GoseloLocal => "goselo-local",
     };
     std::path::PathBuf::from(format!("weights/{name}.bin"))
 }
@@ -132,11 +136,16 @@ pub fn shipped() -> Result<GoseloNet<Cpu>, String> {
     GoseloNet::from_bytes(&shipped_config(), SHIPPED_WEIGHTS, &Default::default())
 }
 
-/// One encoding as a `[1, 6, S, S]` tensor.
+/// The network shape for `input` at the shipped sizes.
+pub fn config_for(input: InputKind) -> GoseloNetConfig {
+    shipped_config().with_in_channels(input.channels())
+}
+
+/// One encoding as a `[1, C, S, S]` tensor.
 pub fn input_tensor<B: Backend>(enc: &Encoding, device: &B::Device) -> Tensor<B, 4> {
     let s = enc.size;
     Tensor::from_data(
-        TensorData::new(enc.data.clone(), [1, CHANNELS, s, s]),
+        TensorData::new(enc.data.clone(), [1, enc.data.len() / (s * s), s, s]),
         device,
     )
 }
@@ -146,6 +155,8 @@ pub struct CnnPolicy<B: Backend = Cpu> {
     net: GoseloNet<B>,
     device: B::Device,
     input: InputKind,
+    mirror: bool,
+    escape: bool,
 }
 
 impl CnnPolicy<Cpu> {
@@ -155,6 +166,8 @@ impl CnnPolicy<Cpu> {
             net: shipped()?,
             device: Default::default(),
             input: InputKind::Goselo,
+            mirror: true,
+            escape: true,
         })
     }
 }
@@ -167,15 +180,65 @@ impl<B: Backend> CnnPolicy<B> {
 
     /// A policy that shows `net` the input `input` (a baseline's, for the ablations).
     pub fn with_input(net: GoseloNet<B>, device: B::Device, input: InputKind) -> Self {
-        CnnPolicy { net, device, input }
+        CnnPolicy {
+            net,
+            device,
+            input,
+            mirror: input != InputKind::Reactive,
+            escape: true,
+        }
+    }
+
+    /// The paper's rollout: one forward pass, no mirror averaging, no loop escape (what the
+    /// training command rolls out and validates, so that the shipped weights reproduce).
+    pub fn plain(net: GoseloNet<B>, device: B::Device, input: InputKind) -> Self {
+        Self::with_input(net, device, input)
+            .with_mirror_average(false)
+            .with_loop_escape(false)
+    }
+
+    /// Loop escape on or off ([`crate::navigator::LOOP_VISITS`]; on by default).
+    pub fn with_loop_escape(mut self, on: bool) -> Self {
+        self.escape = on;
+        self
+    }
+
+    /// Also show the network the encoding mirrored left-right (about the line from the agent
+    /// to the goal, an exact symmetry of the goal-aligned inputs) and average the two outputs
+    /// (on by default). Ignored for the reactive input, which is not goal-aligned.
+    pub fn with_mirror_average(mut self, on: bool) -> Self {
+        self.mirror = on && self.input != InputKind::Reactive;
+        self
     }
 
     /// Logits of the 8 classes (goal-aligned frame) for one encoding.
     pub fn logits(&self, enc: &Encoding) -> [f32; 8] {
-        let out = self.net.forward(input_tensor(enc, &self.device));
-        let v: Vec<f32> = out.into_data().into_vec().unwrap_or_else(|_| vec![0.0; 8]);
         let mut l = [0.0; 8];
-        l.copy_from_slice(&v[..8]);
+        if !self.mirror {
+            let out = self.net.forward(input_tensor(enc, &self.device));
+            let v: Vec<f32> = out.into_data().into_vec().unwrap_or_else(|_| vec![0.0; 8]);
+            l.copy_from_slice(&v[..8]);
+            return l;
+        }
+        let s = enc.size;
+        let c = enc.data.len() / (s * s);
+        let mut both = enc.data.clone();
+        both.extend(
+            enc.data
+                .chunks(s)
+                .flat_map(|row| row.iter().rev().copied())
+                .collect::<Vec<f32>>(),
+        );
+        let x = Tensor::from_data(TensorData::new(both, [2, c, s, s]), &self.device);
+        let v: Vec<f32> = self
+            .net
+            .forward(x)
+            .into_data()
+            .into_vec()
+            .unwrap_or_else(|_| vec![0.0; 16]);
+        for (k, out) in l.iter_mut().enumerate() {
+            *out = 0.5 * (v[k] + v[8 + crate::dataset::mirror_class(k)]);
+        }
         l
     }
 }
@@ -186,11 +249,16 @@ impl<B: Backend> Policy for CnnPolicy<B> {
             InputKind::Goselo => "cnn",
             InputKind::NoVisits => "novisits",
             InputKind::Reactive => "reactive",
+            InputKind::GoseloLocal => "cnn-local",
         }
     }
 
     fn input(&self) -> Option<InputKind> {
         Some(self.input)
+    }
+
+    fn escapes_loops(&self) -> bool {
+        self.escape
     }
 
     fn scores(&mut self, obs: &Observation) -> [f32; 8] {

@@ -69,6 +69,15 @@ pub enum EditError {
     Blocked(u32, u32),
 }
 
+/// Loop escape (for policies whose [`Policy::escapes_loops`] is true; not in the paper): when
+/// the best move leads onto a cell stood on at least this many times, the robot takes instead,
+/// among the [`LOOP_TOP`] best-scored legal moves, the one onto the least visited cell. A
+/// deterministic network in a state it has seen before would otherwise repeat itself.
+pub const LOOP_VISITS: u32 = 2;
+
+/// How many of the best-scored moves loop escape chooses among.
+pub const LOOP_TOP: usize = 4;
+
 /// Relative turns tried by forced avoidance, in steps of 45 degrees.
 pub const AVOIDANCE_ORDER: [i32; 7] = [1, -1, 2, -2, 3, -3, 4];
 
@@ -225,9 +234,16 @@ impl Navigator {
         self.keep_encoding = Some(kind);
     }
 
-    /// The encoding of the current state (computed now).
+    /// The encoding of the current state (computed now), of the input the policy sees (else
+    /// the kept one's, else GOSELO's).
     pub fn encode_now(&self) -> Encoding {
-        self.encoder.encode(self.agent, self.goal, self.heading)
+        let kind = self
+            .policy
+            .input()
+            .or(self.keep_encoding)
+            .unwrap_or_default();
+        self.encoder
+            .encode_as(kind, self.agent, self.goal, self.heading)
     }
 
     pub fn set_policy(&mut self, policy: Box<dyn Policy>) {
@@ -494,7 +510,9 @@ impl Navigator {
 
     /// The policy's best move, replaced by forced avoidance when it is illegal: relative turns
     /// [`AVOIDANCE_ORDER`] from it, the legal one whose cell has the fewest visits (first in
-    /// that order on ties). `None` when no move is legal.
+    /// that order on ties); replaced by loop escape ([`LOOP_VISITS`]) when it is legal but
+    /// leads back onto a much visited cell and the policy asks for it. `None` when no move is
+    /// legal.
     fn decide(&self, scores: &[f32; 8]) -> (Option<Dir>, bool) {
         let mut best = Dir::E;
         let mut best_score = f32::NEG_INFINITY;
@@ -508,7 +526,10 @@ impl Navigator {
                 any = true;
             }
         }
-        if self.grid.step(self.agent, best, self.rule).is_some() {
+        if let Some(n) = self.grid.step(self.agent, best, self.rule) {
+            if self.policy.escapes_loops() && self.visits[self.grid.index(n)] >= LOOP_VISITS {
+                return (Some(self.escape(scores).unwrap_or(best)), false);
+            }
             return (Some(best), false);
         }
         let mut pick: Option<(Dir, u32)> = None;
@@ -522,6 +543,23 @@ impl Navigator {
             }
         }
         (pick.map(|(d, _)| d), true)
+    }
+
+    /// Loop escape: among the [`LOOP_TOP`] best-scored legal moves, the one whose cell has the
+    /// fewest visits (the better-scored on ties).
+    fn escape(&self, scores: &[f32; 8]) -> Option<Dir> {
+        let mut ranked = Dir::ALL;
+        ranked.sort_by(|a, b| scores[b.index()].total_cmp(&scores[a.index()]));
+        let mut pick: Option<(Dir, u32)> = None;
+        for &d in ranked.iter().take(LOOP_TOP) {
+            if let Some(m) = self.grid.step(self.agent, d, self.rule) {
+                let v = self.visits[self.grid.index(m)];
+                if pick.is_none_or(|(_, pv)| v < pv) {
+                    pick = Some((d, v));
+                }
+            }
+        }
+        pick.map(|(d, _)| d)
     }
 
     /// Runs until arrival or `max_steps` steps; returns the final status.

@@ -35,6 +35,12 @@ pub trait Policy {
         None
     }
 
+    /// Whether the navigator applies loop escape to this policy's choices
+    /// ([`crate::navigator::LOOP_VISITS`]).
+    fn escapes_loops(&self) -> bool {
+        false
+    }
+
     /// Scores of the eight world moves; higher is better. Illegal moves may score anything:
     /// the navigator never takes them.
     fn scores(&mut self, obs: &Observation) -> [f32; 8];

@@ -3,7 +3,7 @@
 //! the MovingAI sample maps (no corner cutting) — in known and in unknown terrain.
 
 use crate::eval::Summary;
-use crate::evalcli::{generated, movingai, policy_maker};
+use crate::evalcli::{generated, movingai, policy_maker_with, CnnOptions};
 use crate::grid::CornerRule;
 use crate::policy::PolicyKind;
 use serde::Serialize;
@@ -45,13 +45,22 @@ impl Default for ResultsConfig {
     }
 }
 
-/// The rows, in order.
-pub const ROWS: [(PolicyKind, &str); 5] = [
-    (PolicyKind::Cnn, "GOSELO"),
-    (PolicyKind::Vin, "VIN"),
-    (PolicyKind::Reactive, "Reactive CNN"),
-    (PolicyKind::NoVisits, "GOSELO without visits"),
-    (PolicyKind::Expert, "Expert (Dijkstra)"),
+/// The rows, in order, with the CNN policies' options (ignored by the others).
+pub const ROWS: [(PolicyKind, &str, CnnOptions); 6] = [
+    (PolicyKind::Cnn, "GOSELO", CnnOptions::FULL),
+    (
+        PolicyKind::Cnn,
+        "GOSELO, paper's rollout (no mirror averaging, no loop escape)",
+        CnnOptions::PAPER,
+    ),
+    (PolicyKind::Vin, "VIN", CnnOptions::FULL),
+    (PolicyKind::Reactive, "Reactive CNN", CnnOptions::FULL),
+    (
+        PolicyKind::NoVisits,
+        "GOSELO without visits",
+        CnnOptions::FULL,
+    ),
+    (PolicyKind::Expert, "Expert (Dijkstra)", CnnOptions::FULL),
 ];
 
 /// The generated sizes (the columns before MovingAI).
@@ -73,8 +82,8 @@ pub struct Row {
     pub cells: [[Entry; 4]; 2],
 }
 
-fn run_row(kind: PolicyKind, name: &'static str, cfg: &ResultsConfig) -> Row {
-    let make = policy_maker(kind, None);
+fn run_row(kind: PolicyKind, name: &'static str, options: CnnOptions, cfg: &ResultsConfig) -> Row {
+    let make = policy_maker_with(kind, None, None, options);
     let mut cells: [[Entry; 4]; 2] = Default::default();
     for (t, unknown) in [false, true].into_iter().enumerate() {
         for (s, &n) in SIZES.iter().enumerate() {
@@ -158,7 +167,7 @@ pub fn run(cfg: &ResultsConfig) -> Vec<Row> {
     std::thread::scope(|s| {
         let handles: Vec<_> = ROWS
             .iter()
-            .map(|&(kind, name)| s.spawn(move || run_row(kind, name, cfg)))
+            .map(|&(kind, name, options)| s.spawn(move || run_row(kind, name, options, cfg)))
             .collect();
         handles
             .into_iter()

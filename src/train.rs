@@ -2,7 +2,7 @@
 //! Adam on cross-entropy, validation accuracy and success rate after each round.
 
 use crate::dataset::{collect, MapMix, MixKind, Samples};
-use crate::encoder::{InputKind, CHANNELS};
+use crate::encoder::InputKind;
 use crate::eval::{vin_worlds_success, Summary};
 use crate::generate::rng;
 use crate::model::{CnnPolicy, Cpu, GoseloNet, GoseloNetConfig};
@@ -77,14 +77,14 @@ fn batch_tensors(
     device: &<Train as burn::tensor::backend::BackendTypes>::Device,
 ) -> (Tensor<Train, 4>, Tensor<Train, 1, Int>) {
     let s = data.size;
-    let per = CHANNELS * s * s;
+    let (c, per) = (data.channels, data.channels * s * s);
     let mut x = vec![0.0f32; idx.len() * per];
     let mut y = Vec::with_capacity(idx.len());
     for (b, &(i, m)) in idx.iter().enumerate() {
         y.push(data.get(i, m, &mut x[b * per..(b + 1) * per]) as i64);
     }
     (
-        Tensor::from_data(TensorData::new(x, [idx.len(), CHANNELS, s, s]), device),
+        Tensor::from_data(TensorData::new(x, [idx.len(), c, s, s]), device),
         Tensor::from_data(TensorData::new(y, [idx.len()]), device),
     )
 }
@@ -93,7 +93,7 @@ fn batch_tensors(
 pub fn accuracy(net: &GoseloNet<Cpu>, data: &Samples) -> f64 {
     let device = Default::default();
     let s = data.size;
-    let per = CHANNELS * s * s;
+    let (c, per) = (data.channels, data.channels * s * s);
     let mut right = 0usize;
     for start in (0..data.len()).step_by(256) {
         let end = (start + 256).min(data.len());
@@ -102,8 +102,7 @@ pub fn accuracy(net: &GoseloNet<Cpu>, data: &Samples) -> f64 {
         for i in start..end {
             y.push(data.get(i, false, &mut x[(i - start) * per..(i - start + 1) * per]));
         }
-        let t =
-            Tensor::<Cpu, 4>::from_data(TensorData::new(x, [end - start, CHANNELS, s, s]), &device);
+        let t = Tensor::<Cpu, 4>::from_data(TensorData::new(x, [end - start, c, s, s]), &device);
         let pred: Vec<i64> = net
             .forward(t)
             .argmax(1)
@@ -130,11 +129,7 @@ pub fn validation_success(
     input: InputKind,
 ) -> Summary {
     let make = || -> Box<dyn crate::policy::Policy> {
-        Box::new(CnnPolicy::with_input(
-            net.clone(),
-            Default::default(),
-            input,
-        ))
+        Box::new(CnnPolicy::plain(net.clone(), Default::default(), input))
     };
     vin_worlds_success(
         n,
@@ -202,11 +197,7 @@ pub fn train(
         if round > 0 {
             let net = model.valid();
             let mut make = || -> Box<dyn crate::policy::Policy> {
-                Box::new(CnnPolicy::with_input(
-                    net.clone(),
-                    Default::default(),
-                    cfg.input,
-                ))
+                Box::new(CnnPolicy::plain(net.clone(), Default::default(), cfg.input))
             };
             let extra = collect(
                 &mix,

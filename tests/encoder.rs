@@ -3,7 +3,7 @@
 
 mod common;
 
-use goselo::encoder::{Encoder, Frame, CHANNELS};
+use goselo::encoder::{Encoder, Frame, InputKind, CHANNELS};
 use goselo::generate::{generate, MapKind};
 use goselo::grid::rotate_cell_cw;
 use goselo::{Cell, Dir, Grid};
@@ -182,6 +182,31 @@ fn golden_encoding_is_stable() {
     assert!(
         d <= 1e-6,
         "native encoding differs from the golden file by {d}"
+    );
+}
+
+#[test]
+fn golden_local_view_is_stable() {
+    let (grid, visits, agent, goal) = common::golden_state();
+    let enc = encoder(&grid, &visits, common::GOLDEN_SIZE).encode_as(
+        InputKind::GoseloLocal,
+        agent,
+        goal,
+        Dir::E,
+    );
+    let plane = common::GOLDEN_SIZE * common::GOLDEN_SIZE;
+    assert_eq!(enc.data.len(), 8 * plane);
+    assert!(common::max_diff(&enc.data[..6 * plane], &common::golden_numbers()) <= 1e-6);
+    let local = &enc.data[6 * plane..];
+    if std::env::var_os("GOSELO_BLESS").is_some() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/local-view.json");
+        std::fs::write(path, serde_json::to_string(local).unwrap()).unwrap();
+    }
+    assert!(local[..plane].iter().any(|&v| v > 0.0) && local[plane..].iter().any(|&v| v > 0.0));
+    let d = common::max_diff(local, &common::golden_local_view());
+    assert!(
+        d <= 1e-6,
+        "native local view differs from the golden file by {d}"
     );
 }
 

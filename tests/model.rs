@@ -25,7 +25,7 @@ fn shipped_weights_load_and_round_trip() {
 
 #[test]
 fn cnn_reaches_the_floor_on_fixed_worlds() {
-    let make = policy_maker(PolicyKind::Cnn, None).unwrap();
+    let make = policy_maker(PolicyKind::Cnn, None, None).unwrap();
     let s = generated(16, 40, 777, CornerRule::Cut, 2.0, false, &*make).unwrap();
     assert_eq!(s.episodes, 40);
     assert!(
@@ -34,7 +34,7 @@ fn cnn_reaches_the_floor_on_fixed_worlds() {
         s.success_rate
     );
     // The greedy policy is a much weaker baseline on the same worlds.
-    let greedy = policy_maker(PolicyKind::Greedy, None).unwrap();
+    let greedy = policy_maker(PolicyKind::Greedy, None, None).unwrap();
     let g = generated(16, 40, 777, CornerRule::Cut, 2.0, false, &*greedy).unwrap();
     assert!(g.success_rate <= s.success_rate);
 }
@@ -87,7 +87,7 @@ const BASELINE_FLOORS: [(PolicyKind, f64); 3] = [
 #[test]
 fn baselines_load_and_reach_their_floors() {
     for (kind, floor) in BASELINE_FLOORS {
-        let make = policy_maker(kind, None).unwrap_or_else(|e| panic!("{kind:?}: {e}"));
+        let make = policy_maker(kind, None, None).unwrap_or_else(|e| panic!("{kind:?}: {e}"));
         let s = generated(16, 40, 777, CornerRule::Cut, 2.0, false, &*make).unwrap();
         assert_eq!(s.episodes, 40);
         assert!(
@@ -101,7 +101,7 @@ fn baselines_load_and_reach_their_floors() {
 #[test]
 fn unknown_terrain_eval_runs_every_policy_on_what_it_has_seen() {
     // The expert on the known map cannot beat the expert on the true map.
-    let make = policy_maker(PolicyKind::Expert, None).unwrap();
+    let make = policy_maker(PolicyKind::Expert, None, None).unwrap();
     let known = generated(28, 20, 31, CornerRule::Cut, 4.0, false, &*make).unwrap();
     let unknown = generated(28, 20, 31, CornerRule::Cut, 4.0, true, &*make).unwrap();
     assert_eq!(known.success_rate, 1.0);
@@ -120,7 +120,7 @@ fn results_table_has_every_row_and_both_terrains() {
     };
     let rows = goselo::results::run(&cfg);
     let md = goselo::results::markdown(&rows, &cfg, "goselo results --count 3");
-    for (_, name) in goselo::results::ROWS {
+    for (_, name, _) in goselo::results::ROWS {
         assert_eq!(
             md.matches(&format!("| {name} |")).count(),
             2,
@@ -130,6 +130,50 @@ fn results_table_has_every_row_and_both_terrains() {
     assert!(md.contains("## Known terrain") && md.contains("## Unknown terrain"));
     assert!(md.contains("MovingAI maps not found"));
     // Every generated cell ran: three worlds each (VIN unknown: two).
-    assert_eq!(md.matches("<sub>(3)</sub>").count(), 5 * 3 * 2 - 3);
+    assert_eq!(md.matches("<sub>(3)</sub>").count(), 6 * 3 * 2 - 3);
     assert_eq!(md.matches("<sub>(2)</sub>").count(), 3);
+}
+
+/// Mirror averaging makes the network exactly mirror-equivariant: on a world mirrored about the
+/// line from the agent to the goal, its class scores are the mirrored ones.
+#[test]
+fn mirror_averaging_is_mirror_equivariant() {
+    use goselo::model::CnnPolicy;
+    use goselo::{Cell, Dir, Encoder, Grid};
+    let (w, h) = (21u32, 24u32);
+    let grid = goselo::generate::generate(goselo::generate::MapKind::Noise, w, h, 3).unwrap();
+    let mut mirrored = Grid::new(w, h).unwrap();
+    for y in 0..h {
+        for x in 0..w {
+            mirrored.set_blocked(Cell::new(w - 1 - x, y), grid.is_blocked(Cell::new(x, y)));
+        }
+    }
+    let (agent, goal) = (Cell::new(10, 20), Cell::new(10, 3));
+    let mut grid = grid;
+    for g in [&mut grid, &mut mirrored] {
+        g.set_blocked(agent, false);
+        g.set_blocked(goal, false);
+    }
+    let visits = vec![0; grid.len()];
+    let enc = |g: &Grid| {
+        Encoder::new(g, &visits, 32)
+            .unwrap()
+            .encode(agent, goal, Dir::N)
+    };
+    let (a, b) = (enc(&grid), enc(&mirrored));
+    assert_ne!(a.data, b.data, "the map is not symmetric");
+    let policy = CnnPolicy::shipped().unwrap();
+    let (la, lb) = (policy.logits(&a), policy.logits(&b));
+    for k in 0..8 {
+        assert!(
+            (la[k] - lb[mirror_class(k)]).abs() < 1e-4,
+            "class {k}: {la:?} vs {lb:?}"
+        );
+    }
+    let plain = CnnPolicy::shipped().unwrap().with_mirror_average(false);
+    let pa = plain.logits(&a);
+    assert!(
+        (0..8).any(|k| (pa[k] - la[k]).abs() > 1e-4),
+        "averaging changes the scores"
+    );
 }

@@ -48,6 +48,16 @@ fn golden_encoding_matches_native() {
     )
     .unwrap();
     assert!(common::max_diff(&out, &common::golden_numbers()) <= 1e-6);
+    // The local view of the `goselo-local` input.
+    let local = goselo::Encoder::new(&grid, &visits, common::GOLDEN_SIZE)
+        .unwrap()
+        .encode_as(goselo::encoder::InputKind::GoseloLocal, agent, goal, Dir::E);
+    let plane = common::GOLDEN_SIZE * common::GOLDEN_SIZE;
+    let d = common::max_diff(&local.data[6 * plane..], &common::golden_local_view());
+    assert!(
+        d <= 1e-6,
+        "wasm local view differs from the native golden numbers by {d}"
+    );
 }
 
 #[wasm_bindgen_test]

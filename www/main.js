@@ -179,9 +179,11 @@ async function importScenario(text) {
 }
 
 async function main() {
-  for (let c = 0; c < 6; c++) {
+  const titles = ['obstacles, L+4', 'obstacles, 4L', 'obstacles, 8L', 'visits, L+4', 'visits, 4L', 'visits, 8L',
+    'obstacles, local 32 cells', 'visits, local 32 cells'];
+  for (const title of titles) {
     const cv = document.createElement('canvas');
-    cv.title = ['obstacles, L+4', 'obstacles, 4L', 'obstacles, 8L', 'visits, L+4', 'visits, 4L', 'visits, 8L'][c];
+    cv.title = title;
     $('channels').append(cv);
     channelCanvases.push(cv);
   }

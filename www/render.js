@@ -132,18 +132,27 @@ export function drawRobot(ctx, pose, cell) {
   ctx.restore();
 }
 
-/** The six GOSELO channels (channel-planar Float32Array) into six small canvases. */
+/** Whether channel `c` holds obstacles: the three GOSELO obstacle crops and the local view's first. */
+const isObstacle = (c) => c < 3 || c === 6;
+
+/**
+ * The encoding's channels (channel-planar Float32Array: six GOSELO channels, two more when the
+ * network also sees a local view) into small canvases; canvases beyond the channels are hidden.
+ */
 export function drawChannels(canvases, data, size) {
-  for (let c = 0; c < 6; c++) {
+  const channels = Math.floor(data.length / (size * size));
+  canvases.forEach((cv, c) => { cv.hidden = c >= channels; });
+  for (let c = 0; c < Math.min(channels, canvases.length); c++) {
     const cv = canvases[c];
     if (cv.width !== size) { cv.width = size; cv.height = size; }
     const ctx = cv.getContext('2d');
     const img = ctx.createImageData(size, size);
-    const scale = c < 3 ? 1 : 0.25;
+    const obstacle = isObstacle(c);
+    const scale = obstacle ? 1 : 0.25;
     for (let i = 0; i < size * size; i++) {
       const v = Math.min(1, data[c * size * size + i] * scale);
       const o = i * 4;
-      if (c < 3) { const g = 255 - v * 255; img.data[o] = g; img.data[o + 1] = g; img.data[o + 2] = g; }
+      if (obstacle) { const g = 255 - v * 255; img.data[o] = g; img.data[o + 1] = g; img.data[o + 2] = g; }
       else { img.data[o] = 255; img.data[o + 1] = 255 - v * 200; img.data[o + 2] = 255 - v * 230; }
       img.data[o + 3] = 255;
     }

@@ -231,3 +231,48 @@ fn an_unseen_obstacle_is_bumped_into_and_learned() {
     assert!(!nav.grid().is_blocked(Cell::new(7, 5)));
     assert!(nav.truth().is_blocked(Cell::new(7, 5)));
 }
+
+/// Points west on even columns and east on odd ones (a two-cell loop), east always second best.
+struct Oscillating {
+    escape: bool,
+}
+
+impl Policy for Oscillating {
+    fn name(&self) -> &'static str {
+        "oscillating"
+    }
+
+    fn escapes_loops(&self) -> bool {
+        self.escape
+    }
+
+    fn scores(&mut self, obs: &crate::policy::Observation) -> [f32; 8] {
+        let mut s = [0.0; 8];
+        s[Dir::E.index()] = 0.5;
+        let best = if obs.agent.x % 2 == 0 { Dir::W } else { Dir::E };
+        s[best.index()] = 1.0;
+        s
+    }
+}
+
+#[test]
+fn loop_escape_leaves_a_two_cell_loop() {
+    let run = |escape: bool| {
+        let mut nav = Navigator::new(
+            open(12, 3),
+            Cell::new(3, 1),
+            Cell::new(10, 1),
+            CornerRule::NoCut,
+            Box::new(Oscillating { escape }),
+            8,
+        )
+        .unwrap();
+        nav.run(40)
+    };
+    assert_ne!(
+        run(false),
+        Status::Arrived,
+        "without escape it loops for ever"
+    );
+    assert_eq!(run(true), Status::Arrived);
+}

@@ -29,6 +29,12 @@ pub fn golden_numbers() -> Vec<f32> {
     serde_json::from_str(include_str!("../golden/encoding.json")).unwrap()
 }
 
+/// The golden local view as committed: channels 6 and 7 of the golden state's
+/// `goselo-local` encoding (its first six are [`golden_numbers`]).
+pub fn golden_local_view() -> Vec<f32> {
+    serde_json::from_str(include_str!("../golden/local-view.json")).unwrap()
+}
+
 /// Largest absolute difference between two encodings of the same length.
 pub fn max_diff(a: &[f32], b: &[f32]) -> f32 {
     assert_eq!(a.len(), b.len());
