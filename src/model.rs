@@ -162,13 +162,11 @@ pub struct CnnPolicy<B: Backend = Cpu> {
 impl CnnPolicy<Cpu> {
     /// The policy with the shipped weights.
     pub fn shipped() -> Result<Self, String> {
-        Ok(CnnPolicy {
-            net: shipped()?,
-            device: Default::default(),
-            input: InputKind::Goselo,
-            mirror: true,
-            escape: true,
-        })
+        Ok(Self::with_input(
+            shipped()?,
+            Default::default(),
+            InputKind::Goselo,
+        ))
     }
 }
 
@@ -184,9 +182,10 @@ impl<B: Backend> CnnPolicy<B> {
             net,
             device,
             input,
-            mirror: input != InputKind::Reactive,
+            mirror: false,
             escape: true,
         }
+        .with_mirror_average(true)
     }
 
     /// The paper's rollout: one forward pass, no mirror averaging, no loop escape (what the
@@ -223,12 +222,7 @@ impl<B: Backend> CnnPolicy<B> {
         let s = enc.size;
         let c = enc.data.len() / (s * s);
         let mut both = enc.data.clone();
-        both.extend(
-            enc.data
-                .chunks(s)
-                .flat_map(|row| row.iter().rev().copied())
-                .collect::<Vec<f32>>(),
-        );
+        both.extend(enc.data.chunks(s).flat_map(|row| row.iter().rev()));
         let x = Tensor::from_data(TensorData::new(both, [2, c, s, s]), &self.device);
         let v: Vec<f32> = self
             .net

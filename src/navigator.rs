@@ -14,6 +14,8 @@ use crate::policy::{Observation, Policy};
 use crate::sensor::Unknown;
 use serde::{Deserialize, Serialize};
 
+mod avoid;
+
 /// Where the navigator stands after a step.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -69,17 +71,7 @@ pub enum EditError {
     Blocked(u32, u32),
 }
 
-/// Loop escape (for policies whose [`Policy::escapes_loops`] is true; not in the paper): when
-/// the best move leads onto a cell stood on at least this many times, the robot takes instead,
-/// among the [`LOOP_TOP`] best-scored legal moves, the one onto the least visited cell. A
-/// deterministic network in a state it has seen before would otherwise repeat itself.
-pub const LOOP_VISITS: u32 = 2;
-
-/// How many of the best-scored moves loop escape chooses among.
-pub const LOOP_TOP: usize = 4;
-
-/// Relative turns tried by forced avoidance, in steps of 45 degrees.
-pub const AVOIDANCE_ORDER: [i32; 7] = [1, -1, 2, -2, 3, -3, 4];
+pub use avoid::{AVOIDANCE_ORDER, LOOP_TOP, LOOP_VISITS};
 
 /// The robot and its world.
 pub struct Navigator {
@@ -475,7 +467,13 @@ impl Navigator {
         self.last_scores = scores;
         self.last_encoding = encoding;
 
-        let (choice, avoided) = self.decide(&scores);
+        let here = avoid::Surroundings {
+            grid: &self.grid,
+            rule: self.rule,
+            agent: self.agent,
+            visits: &self.visits,
+        };
+        let (choice, avoided) = avoid::decide(&here, &scores, self.policy.escapes_loops());
         let mut bumped = false;
         if let Some(d) = choice {
             // Legal on the known map; in unknown terrain the true map may still say no.
@@ -506,60 +504,6 @@ impl Navigator {
             bumped,
             at: self.agent,
         }
-    }
-
-    /// The policy's best move, replaced by forced avoidance when it is illegal: relative turns
-    /// [`AVOIDANCE_ORDER`] from it, the legal one whose cell has the fewest visits (first in
-    /// that order on ties); replaced by loop escape ([`LOOP_VISITS`]) when it is legal but
-    /// leads back onto a much visited cell and the policy asks for it. `None` when no move is
-    /// legal.
-    fn decide(&self, scores: &[f32; 8]) -> (Option<Dir>, bool) {
-        let mut best = Dir::E;
-        let mut best_score = f32::NEG_INFINITY;
-        let mut any = false;
-        for d in Dir::ALL {
-            let s = scores[d.index()];
-            let s = if s.is_nan() { f32::NEG_INFINITY } else { s };
-            if !any || s > best_score {
-                best = d;
-                best_score = s;
-                any = true;
-            }
-        }
-        if let Some(n) = self.grid.step(self.agent, best, self.rule) {
-            if self.policy.escapes_loops() && self.visits[self.grid.index(n)] >= LOOP_VISITS {
-                return (Some(self.escape(scores).unwrap_or(best)), false);
-            }
-            return (Some(best), false);
-        }
-        let mut pick: Option<(Dir, u32)> = None;
-        for k in AVOIDANCE_ORDER {
-            let d = best.rotate(k);
-            if let Some(n) = self.grid.step(self.agent, d, self.rule) {
-                let v = self.visits[self.grid.index(n)];
-                if pick.is_none_or(|(_, pv)| v < pv) {
-                    pick = Some((d, v));
-                }
-            }
-        }
-        (pick.map(|(d, _)| d), true)
-    }
-
-    /// Loop escape: among the [`LOOP_TOP`] best-scored legal moves, the one whose cell has the
-    /// fewest visits (the better-scored on ties).
-    fn escape(&self, scores: &[f32; 8]) -> Option<Dir> {
-        let mut ranked = Dir::ALL;
-        ranked.sort_by(|a, b| scores[b.index()].total_cmp(&scores[a.index()]));
-        let mut pick: Option<(Dir, u32)> = None;
-        for &d in ranked.iter().take(LOOP_TOP) {
-            if let Some(m) = self.grid.step(self.agent, d, self.rule) {
-                let v = self.visits[self.grid.index(m)];
-                if pick.is_none_or(|(_, pv)| v < pv) {
-                    pick = Some((d, v));
-                }
-            }
-        }
-        pick.map(|(d, _)| d)
     }
 
     /// Runs until arrival or `max_steps` steps; returns the final status.
