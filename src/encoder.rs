@@ -326,7 +326,7 @@ impl Encoder {
                     sides: [LOCAL_SIDE; 3],
                     ..e.frame
                 };
-                e.data.resize(self.kind_len(kind), 0.0);
+                e.data.resize(kind.channels() * plane, 0.0);
                 let (obst, vis) = e.data[CHANNELS * plane..].split_at_mut(plane);
                 self.encode_crop(&local, 0, obst, vis);
                 e
@@ -362,11 +362,6 @@ impl Encoder {
                 }
             }
         }
-    }
-
-    /// Values in an encoding of input `kind` at this encoder's side.
-    pub fn kind_len(&self, kind: InputKind) -> usize {
-        kind.channels() * self.size * self.size
     }
 
     /// Writes the encoding for `frame` into `out` (`CHANNELS * size * size` values).

@@ -56,11 +56,11 @@ fn score(scores: &[f32; 8], d: Dir) -> f32 {
 /// ([`LOOP_VISITS`]) when it is legal but leads back onto a much visited cell. Returns the move
 /// (`None` when no move is legal) and whether forced avoidance chose it.
 pub(super) fn decide(at: &Surroundings, scores: &[f32; 8], escape: bool) -> (Option<Dir>, bool) {
-    let mut best = Dir::E;
+    let mut best = Dir::ALL[0];
     let mut best_score = f32::NEG_INFINITY;
-    for (i, d) in Dir::ALL.into_iter().enumerate() {
+    for d in Dir::ALL {
         let s = score(scores, d);
-        if i == 0 || s > best_score {
+        if s > best_score {
             best = d;
             best_score = s;
         }
