@@ -1,5 +1,7 @@
-//! Training data: GOSELO encodings along trajectories, each labelled with the expert's best
-//! move as a goal-frame class (paper III.C).
+//! Training data: GOSELO encodings along trajectories, each labelled with the expert's
+//! optimal moves as a set of goal-frame classes (paper III.C labels one best move; with ties
+//! between equally short moves a single label would depend on the world orientation, which the
+//! goal-aligned encoding hides).
 //!
 //! Round 0 follows the expert; later rounds follow the network and ask the expert at every
 //! step (the paper's self-training, DAgger-style), so that the network learns to recover from
@@ -25,7 +27,8 @@ pub struct Samples {
     /// Channels per sample (the input kind's).
     pub channels: usize,
     pub x: Vec<u8>,
-    pub y: Vec<u8>,
+    /// Per sample, the optimal goal-frame classes as bits (bit `k` = class `k`).
+    pub optimal: Vec<u8>,
 }
 
 impl Samples {
@@ -34,24 +37,24 @@ impl Samples {
             size,
             channels,
             x: Vec::new(),
-            y: Vec::new(),
+            optimal: Vec::new(),
         }
     }
 
     pub fn len(&self) -> usize {
-        self.y.len()
+        self.optimal.len()
     }
 
     pub fn is_empty(&self) -> bool {
-        self.y.is_empty()
+        self.optimal.is_empty()
     }
 
     fn plane(&self) -> usize {
         self.size * self.size
     }
 
-    /// Adds one encoding with its label class.
-    pub fn push(&mut self, data: &[f32], class: usize) {
+    /// Adds one encoding with its optimal classes (bits, see [`optimal_classes`]).
+    pub fn push(&mut self, data: &[f32], optimal: u8) {
         let p = self.plane();
         for (c, chunk) in data.chunks(p).enumerate() {
             let scale = if is_obstacle_channel(c) {
@@ -65,17 +68,17 @@ impl Samples {
                     .map(|&v| (v * scale).round().clamp(0.0, 255.0) as u8),
             );
         }
-        self.y.push(class as u8);
+        self.optimal.push(optimal);
     }
 
     pub fn extend(&mut self, other: Samples) {
         self.x.extend(other.x);
-        self.y.extend(other.y);
+        self.optimal.extend(other.optimal);
     }
 
-    /// Sample `i` as floats into `out`, mirrored left-right when `mirror`; returns its class
-    /// (mirrored too: goal-frame class `k` becomes `(4 - k) mod 8`).
-    pub fn get(&self, i: usize, mirror: bool, out: &mut [f32]) -> usize {
+    /// Sample `i` as floats into `out`, mirrored left-right when `mirror`; returns its optimal
+    /// classes (mirrored too: goal-frame class `k` becomes `(4 - k) mod 8`).
+    pub fn get(&self, i: usize, mirror: bool, out: &mut [f32]) -> u8 {
         let (s, p) = (self.size, self.plane());
         let per = self.channels * p;
         let src = &self.x[i * per..(i + 1) * per];
@@ -92,11 +95,11 @@ impl Samples {
                 }
             }
         }
-        let k = self.y[i] as usize;
+        let bits = self.optimal[i];
         if mirror {
-            mirror_class(k)
+            mirror_bits(bits)
         } else {
-            k
+            bits
         }
     }
 }
@@ -104,6 +107,13 @@ impl Samples {
 /// Mirrored class: E↔W, SE↔SW, NE↔NW.
 pub fn mirror_class(k: usize) -> usize {
     (12 - k) % 8
+}
+
+/// A set of classes (bits) mirrored class by class.
+pub fn mirror_bits(bits: u8) -> u8 {
+    (0..8)
+        .filter(|k| bits & (1 << k) != 0)
+        .fold(0, |m, k| m | 1 << mirror_class(k))
 }
 
 /// The kinds and sizes of maps episodes are drawn from.
@@ -204,29 +214,19 @@ pub fn episode_setup(
     Some((grid, rule, task))
 }
 
-/// The label at `at`: among the optimal moves (ties within 1e-9), the one closest to
-/// "towards the goal" (class 6) in the goal frame, so that equally good moves are labelled the
-/// same way wherever the frame points.
-pub fn label(
+/// The label at `at`: the optimal moves (ties within 1e-9) as goal-frame classes, bit `k` for
+/// class `k`.
+pub fn optimal_classes(
     field: &CostField,
     grid: &Grid,
     at: crate::grid::Cell,
     frame: &crate::encoder::Frame,
-) -> usize {
-    let costs = field.move_costs(grid, at);
-    let best = costs.iter().copied().fold(f64::INFINITY, f64::min);
-    let mut pick = (usize::MAX, 0usize);
-    for d in crate::grid::Dir::ALL {
-        if costs[d.index()] <= best + 1e-9 {
-            let k = frame.class_of(d);
-            let off = (k + 8 - 6) % 8;
-            let dist = off.min(8 - off);
-            if (dist, k) < pick {
-                pick = (dist, k);
-            }
-        }
-    }
-    pick.1
+) -> u8 {
+    let optimal = field.optimal_moves(grid, at);
+    crate::grid::Dir::ALL
+        .into_iter()
+        .filter(|d| optimal[d.index()])
+        .fold(0, |m, d| m | 1 << frame.class_of(d))
 }
 
 /// Samples of `episodes` episodes starting at `first`, following `make_policy()` (the expert
@@ -281,7 +281,7 @@ pub fn collect(
                 break;
             };
             if step % stride == 0 {
-                out.push(&enc.data, enc.frame.class_of(best));
+                out.push(&enc.data, optimal_classes(&field, &grid, at, &enc.frame));
             }
             if !learner && nav.agent() != grid.neighbour(at, best).unwrap_or(at) {
                 break;
@@ -298,7 +298,7 @@ mod tests {
     use crate::grid::{Cell, Dir};
 
     #[test]
-    fn ties_are_labelled_towards_the_goal() {
+    fn tied_moves_are_all_labelled() {
         let g = Grid::new(10, 10).unwrap();
         let (a, t) = (Cell::new(0, 0), Cell::new(5, 3));
         let f = CostField::new(&g, t, CornerRule::Cut);
@@ -308,9 +308,14 @@ mod tests {
             "E and SE tie"
         );
         let frame = Frame::new(a, t, Dir::E);
-        let k = label(&f, &g, a, &frame);
-        assert_eq!(k, 6);
-        assert_eq!(frame.world_dir(k), Dir::SE);
+        let bits = optimal_classes(&f, &g, a, &frame);
+        let want = 1 << frame.class_of(Dir::E) | 1 << frame.class_of(Dir::SE);
+        assert_eq!(bits, want, "both tied moves, nothing else");
+        assert_eq!(mirror_bits(mirror_bits(bits)), bits);
+        assert_eq!(
+            mirror_bits(bits),
+            1 << mirror_class(frame.class_of(Dir::E)) | 1 << mirror_class(frame.class_of(Dir::SE))
+        );
     }
 
     #[test]
@@ -339,12 +344,12 @@ mod tests {
         let mut data = vec![0.0; 6 * 16];
         data[3] = 1.0;
         data[3 * 16 + 5] = 2.5;
-        s.push(&data, 3);
+        s.push(&data, 1 << 3);
         let mut out = vec![0.0; 6 * 16];
-        assert_eq!(s.get(0, false, &mut out), 3);
+        assert_eq!(s.get(0, false, &mut out), 1 << 3);
         assert_eq!(out[3], 1.0);
         assert!((out[3 * 16 + 5] - 2.5).abs() < 0.01);
-        assert_eq!(s.get(0, true, &mut out), mirror_class(3));
+        assert_eq!(s.get(0, true, &mut out), 1 << mirror_class(3));
         assert_eq!(out[0], 1.0, "column 3 mirrored to column 0");
     }
 }

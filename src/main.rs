@@ -47,6 +47,12 @@ mod cli {
             /// MovingAI-sized maps).
             #[arg(long, default_value = "standard")]
             mix: goselo::dataset::MixKind,
+            /// Channels of the three convolutions (default: the shipped network's).
+            #[arg(long, value_delimiter = ',')]
+            channels: Option<Vec<usize>>,
+            /// Width of the hidden layer (default: the shipped network's).
+            #[arg(long)]
+            hidden: Option<usize>,
             /// Where to write the weights (the card goes beside them, `.json`); default
             /// `weights/<input>.bin`.
             #[arg(long)]
@@ -95,7 +101,8 @@ mod cli {
             /// (±50°, 100 cells); every policy plans on what it has seen.
             #[arg(long)]
             unknown: bool,
-            /// Weights to load instead of the shipped ones.
+            /// Weights to load instead of the shipped ones (the network's shape is read from
+            /// the card beside them, `FILE.json`, when there is one).
             #[arg(long)]
             weights: Option<std::path::PathBuf>,
             /// The input the CNN weights were trained on (default: the policy's own).
@@ -185,6 +192,8 @@ mod cli {
                 validation_episodes,
                 input,
                 mix,
+                channels,
+                hidden,
                 out,
             } => {
                 let out = out.unwrap_or_else(|| goselo::model::weights_path(input));
@@ -199,7 +208,15 @@ mod cli {
                     validation_episodes,
                     ..Default::default()
                 };
-                let net_cfg = goselo::model::config_for(input);
+                let mut net_cfg = goselo::model::config_for(input);
+                if let Some(c) = channels {
+                    net_cfg.channels = c.try_into().unwrap_or_else(|c: Vec<usize>| {
+                        fail(format!("--channels takes three numbers, not {}", c.len()))
+                    });
+                }
+                if let Some(h) = hidden {
+                    net_cfg.hidden = h;
+                }
                 let (net, report) = goselo::train::train(&cfg, &net_cfg, false);
                 let bytes = net.to_bytes();
                 let card = serde_json::json!({
@@ -270,13 +287,23 @@ mod cli {
                     mirror: !no_mirror,
                     escape: !no_escape,
                 };
+                let network = weights
+                    .as_ref()
+                    .and_then(|p| goselo::evalcli::network_of_card(&p.with_extension("json")))
+                    .transpose()
+                    .unwrap_or_else(|e| fail(e));
                 let weights = weights.map(|p| {
                     std::fs::read(&p)
                         .unwrap_or_else(|e| fail(format!("cannot read {}: {e}", p.display())))
                 });
-                let make =
-                    goselo::evalcli::policy_maker_with(policy, weights.as_deref(), input, options)
-                        .unwrap_or_else(|e| fail(e));
+                let make = goselo::evalcli::policy_maker_with(
+                    policy,
+                    weights.as_deref(),
+                    input,
+                    options,
+                    network,
+                )
+                .unwrap_or_else(|e| fail(e));
                 let summary = if let Some(n) = size {
                     goselo::evalcli::generated(n, count, seed, corner, budget, unknown, &*make)
                         .unwrap_or_else(|e| fail(e))

@@ -138,6 +138,21 @@ impl CostField {
         out
     }
 
+    /// The optimal moves from `c`, by direction index: the legal moves whose step cost +
+    /// cost-to-go is within 1e-9 of the best (none at the goal or where it is unreachable).
+    pub fn optimal_moves(&self, grid: &Grid, c: Cell) -> [bool; 8] {
+        let mut out = [false; 8];
+        if c == self.goal || !self.reachable(c) {
+            return out;
+        }
+        let costs = self.move_costs(grid, c);
+        let best = costs.iter().copied().fold(f64::INFINITY, f64::min);
+        for (o, v) in out.iter_mut().zip(costs) {
+            *o = v.is_finite() && v <= best + 1e-9;
+        }
+        out
+    }
+
     /// The best move from `c`: the legal neighbour minimising step cost + cost-to-go (the first
     /// direction in index order on ties). `None` at the goal or where the goal is unreachable.
     pub fn best_move(&self, grid: &Grid, c: Cell) -> Option<Dir> {

@@ -83,7 +83,7 @@ pub struct Row {
 }
 
 fn run_row(kind: PolicyKind, name: &'static str, options: CnnOptions, cfg: &ResultsConfig) -> Row {
-    let make = policy_maker_with(kind, None, None, options);
+    let make = policy_maker_with(kind, None, None, options, None);
     let mut cells: [[Entry; 4]; 2] = Default::default();
     for (t, unknown) in [false, true].into_iter().enumerate() {
         for (s, &n) in SIZES.iter().enumerate() {

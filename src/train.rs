@@ -1,5 +1,7 @@
 //! The training command: expert data, then DAgger rounds on the network's own trajectories,
-//! Adam on cross-entropy, validation accuracy and success rate after each round.
+//! Adam on the log of the probability the network gives to the set of optimal moves, validation
+//! accuracy (the share of moves the network picks among the optimal ones) and success rate after
+//! each round.
 
 use crate::dataset::{collect, MapMix, MixKind, Samples};
 use crate::encoder::InputKind;
@@ -8,9 +10,10 @@ use crate::generate::rng;
 use crate::model::{CnnPolicy, Cpu, GoseloNet, GoseloNetConfig};
 use burn::backend::Autodiff;
 use burn::module::AutodiffModule;
-use burn::nn::loss::CrossEntropyLossConfig;
 use burn::optim::{AdamConfig, GradientsParams, Optimizer};
-use burn::tensor::{Int, Tensor, TensorData};
+use burn::tensor::activation::log_softmax;
+use burn::tensor::backend::Backend;
+use burn::tensor::{Tensor, TensorData};
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::seq::SliceRandom;
 use rand::Rng;
@@ -71,25 +74,46 @@ pub struct RoundReport {
     pub validation_success: Vec<(u32, Summary)>,
 }
 
+/// Per row, `log P(optimal set)` `[N, 1]`: the log of the softmax mass the logits `[N, 8]` put
+/// on the classes where `optimal` `[N, 8]` is 1 (a row without any gives about -1e4).
+pub fn optimal_set_log_likelihood<B: Backend>(
+    logits: Tensor<B, 2>,
+    optimal: Tensor<B, 2>,
+) -> Tensor<B, 2> {
+    let masked = log_softmax(logits, 1) + (optimal - 1.0) * 1e4;
+    let mx = masked.clone().max_dim(1);
+    mx.clone() + (masked - mx).exp().sum_dim(1).log()
+}
+
+/// Optimal-class bits as 0/1 floats, 8 per sample.
+fn bits_to_floats(bits: u8) -> [f32; 8] {
+    std::array::from_fn(|k| ((bits >> k) & 1) as f32)
+}
+
 fn batch_tensors(
     data: &Samples,
     idx: &[(usize, bool)],
     device: &<Train as burn::tensor::backend::BackendTypes>::Device,
-) -> (Tensor<Train, 4>, Tensor<Train, 1, Int>) {
+) -> (Tensor<Train, 4>, Tensor<Train, 2>) {
     let s = data.size;
     let (c, per) = (data.channels, data.channels * s * s);
     let mut x = vec![0.0f32; idx.len() * per];
-    let mut y = Vec::with_capacity(idx.len());
+    let mut y = Vec::with_capacity(idx.len() * 8);
     for (b, &(i, m)) in idx.iter().enumerate() {
-        y.push(data.get(i, m, &mut x[b * per..(b + 1) * per]) as i64);
+        y.extend(bits_to_floats(data.get(
+            i,
+            m,
+            &mut x[b * per..(b + 1) * per],
+        )));
     }
     (
         Tensor::from_data(TensorData::new(x, [idx.len(), c, s, s]), device),
-        Tensor::from_data(TensorData::new(y, [idx.len()]), device),
+        Tensor::from_data(TensorData::new(y, [idx.len(), 8]), device),
     )
 }
 
-/// Accuracy of the network on samples (no mirroring).
+/// Accuracy of the network on samples (no mirroring): the share whose best-scored class is one
+/// of the optimal ones.
 pub fn accuracy(net: &GoseloNet<Cpu>, data: &Samples) -> f64 {
     let device = Default::default();
     let s = data.size;
@@ -112,7 +136,7 @@ pub fn accuracy(net: &GoseloNet<Cpu>, data: &Samples) -> f64 {
         right += pred
             .iter()
             .zip(&y)
-            .filter(|(p, t)| **p as usize == **t)
+            .filter(|(p, bits)| (0..8).contains(&**p) && **bits & (1 << **p) != 0)
             .count();
     }
     right as f64 / data.len().max(1) as f64
@@ -153,7 +177,6 @@ pub fn train(
     let size = net_cfg.input;
     let mut model: GoseloNet<Train> = net_cfg.init(&device);
     let mut optim = AdamConfig::new().init();
-    let loss_fn = CrossEntropyLossConfig::new().init(&device);
     let mut r = rng(cfg.seed);
 
     let say = |m: String| {
@@ -238,7 +261,7 @@ pub fn train(
                 let idx: Vec<(usize, bool)> =
                     chunk.iter().map(|&i| (i, r.random_bool(0.5))).collect();
                 let (x, y) = batch_tensors(&data, &idx, &device);
-                let loss = loss_fn.forward(model.forward(x), y);
+                let loss = optimal_set_log_likelihood(model.forward(x), y).mean().neg();
                 let lv: f64 = loss
                     .clone()
                     .into_data()

@@ -5,16 +5,16 @@
 
 use crate::eval::{vin_worlds_success, Summary};
 use crate::generate::{generate, rng, MapKind};
-use crate::grid::{CornerRule, Dir};
+use crate::grid::CornerRule;
 use crate::model::Cpu;
 use crate::planner::CostField;
 use crate::scenarios::random_task;
+use crate::train::optimal_set_log_likelihood;
 use crate::vin::{input_planes, iterations, Vin, VinConfig, VinPolicy};
 use burn::backend::Autodiff;
 use burn::module::AutodiffModule;
 use burn::optim::grad_clipping::GradientClippingConfig;
 use burn::optim::{AdamConfig, GradientsParams, Optimizer};
-use burn::tensor::activation::log_softmax;
 use burn::tensor::{Tensor, TensorData};
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::Rng;
@@ -94,18 +94,12 @@ fn batch(n: u32, maps: usize, seed: u64) -> Batch {
         for i in 0..cells {
             let c = grid.cell(i);
             let labelled = !grid.is_blocked(c) && c != task.goal && field.reachable(c);
-            let mut mask = [0.0f32; 8];
             if labelled {
-                let costs = field.move_costs(&grid, c);
-                let best = costs.iter().copied().fold(f64::INFINITY, f64::min);
-                for d in Dir::ALL {
-                    if costs[d.index()] <= best + 1e-9 {
-                        mask[d.index()] = 1.0;
-                    }
-                }
                 b.labelled += 1;
             }
-            b.optimal.extend(mask);
+            let optimal = field.optimal_moves(&grid, c);
+            b.optimal
+                .extend(optimal.map(|o| (labelled && o) as u8 as f32));
             b.valid.push(labelled as u8 as f32);
         }
         b.maps += 1;
@@ -120,11 +114,11 @@ fn loss(logits: Tensor<Train, 2>, b: &Batch) -> Tensor<Train, 1> {
     let optimal =
         Tensor::<Train, 2>::from_data(TensorData::new(b.optimal.clone(), [p, 8]), &device);
     let valid = Tensor::<Train, 2>::from_data(TensorData::new(b.valid.clone(), [p, 1]), &device);
-    let masked = log_softmax(logits, 1) + (optimal - 1.0) * 1e4;
-    let mx = masked.clone().max_dim(1);
-    let lse = mx.clone() + (masked - mx).exp().sum_dim(1).log();
     let n = b.labelled.max(1) as f32;
-    (lse * valid).sum().neg() / n
+    (optimal_set_log_likelihood(logits, optimal) * valid)
+        .sum()
+        .neg()
+        / n
 }
 
 /// Closed-loop success of `net` on `count` held-back VIN-style worlds of side `n`.

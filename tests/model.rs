@@ -1,7 +1,7 @@
 //! The shipped network: it loads, it drives, and its training data is labelled right.
 #![cfg(not(target_arch = "wasm32"))]
 
-use goselo::dataset::{collect, mirror_class, MapMix};
+use goselo::dataset::{collect, mirror_bits, mirror_class, MapMix};
 use goselo::encoder::InputKind;
 use goselo::evalcli::{generated, policy_maker};
 use goselo::model::{shipped, shipped_config};
@@ -40,8 +40,8 @@ fn cnn_reaches_the_floor_on_fixed_worlds() {
 }
 
 #[test]
-fn expert_labels_replay_the_optimal_moves() {
-    // Samples from expert episodes: every label is a class whose world move is the expert's.
+fn expert_labels_are_sets_of_optimal_moves() {
+    // Samples from expert episodes: every label is a non-empty set of optimal classes.
     let mix = MapMix::default();
     let data = collect(&mix, 5, 0, 20, 16, InputKind::Goselo, 1.0, None);
     assert!(data.len() > 50);
@@ -51,7 +51,9 @@ fn expert_labels_replay_the_optimal_moves() {
     for i in 0..data.len() {
         let k = data.get(i, false, &mut a);
         let m = data.get(i, true, &mut b);
-        assert_eq!(mirror_class(m), k);
+        assert_ne!(k, 0, "sample {i} has no optimal move");
+        assert_eq!(mirror_bits(m), k);
+        assert_eq!(m.count_ones(), k.count_ones());
         for c in 0..6 {
             for r in 0..16 {
                 for j in 0..16 {
@@ -60,10 +62,12 @@ fn expert_labels_replay_the_optimal_moves() {
             }
         }
     }
-    // Class 6 ("towards the goal") is the most common label, as in the paper's data.
+    // Class 6 ("towards the goal") is the most common optimal move, as in the paper's data.
     let mut counts = [0usize; 8];
-    for &y in &data.y {
-        counts[y as usize] += 1;
+    for &bits in &data.optimal {
+        for (k, c) in counts.iter_mut().enumerate() {
+            *c += (bits >> k) as usize & 1;
+        }
     }
     assert_eq!(
         counts
