@@ -156,18 +156,8 @@ impl CostField {
     /// The best move from `c`: the legal neighbour minimising step cost + cost-to-go (the first
     /// direction in index order on ties). `None` at the goal or where the goal is unreachable.
     pub fn best_move(&self, grid: &Grid, c: Cell) -> Option<Dir> {
-        if c == self.goal || !self.reachable(c) {
-            return None;
-        }
-        let costs = self.move_costs(grid, c);
-        let mut best: Option<(Dir, f64)> = None;
-        for d in Dir::ALL {
-            let v = costs[d.index()];
-            if v.is_finite() && best.is_none_or(|(_, b)| v < b - 1e-9) {
-                best = Some((d, v));
-            }
-        }
-        best.map(|(d, _)| d)
+        let optimal = self.optimal_moves(grid, c);
+        Dir::ALL.into_iter().find(|d| optimal[d.index()])
     }
 
     /// The optimal path from `start` to the goal (both included), if the goal is reachable.
