@@ -311,3 +311,30 @@ pub fn train(
     };
     (model.valid(), report)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_loss_is_the_log_of_the_optimal_sets_mass() {
+        let device = Default::default();
+        // Row 0: equal logits, two optimal classes: log(2/8). Row 1: class 3 far ahead and the
+        // only optimal one: about 0. Row 2: no optimal class: about -1e4.
+        let mut logits = vec![0.0f32; 24];
+        logits[8 + 3] = 30.0;
+        let optimal: Vec<f32> = [bits_to_floats(0b1010_0000), bits_to_floats(1 << 3)]
+            .into_iter()
+            .chain([[0.0; 8]])
+            .flatten()
+            .collect();
+        let ll = optimal_set_log_likelihood(
+            Tensor::<Cpu, 2>::from_data(TensorData::new(logits, [3, 8]), &device),
+            Tensor::<Cpu, 2>::from_data(TensorData::new(optimal, [3, 8]), &device),
+        );
+        let v: Vec<f32> = ll.into_data().into_vec().unwrap();
+        assert!((v[0] - (0.25f32).ln()).abs() < 1e-5, "{v:?}");
+        assert!(v[1].abs() < 1e-5 && v[1] <= 0.0, "{v:?}");
+        assert!(v[2] < -9e3, "{v:?}");
+    }
+}
