@@ -24,18 +24,6 @@ pub fn policy_maker(
     policy_maker_with(kind, weights, input, CnnOptions::default(), None)
 }
 
-/// The network shape written on a training card (`goselo train` writes `FILE.json` beside
-/// `FILE.bin`): `None` when there is no such file, an error when it cannot be read.
-pub fn network_of_card(card: &Path) -> Option<Result<crate::model::GoseloNetConfig, String>> {
-    let text = std::fs::read_to_string(card).ok()?;
-    let parse = || -> Result<_, String> {
-        let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| e.to_string())?;
-        let net = v.get("network").ok_or("no \"network\" field")?;
-        serde_json::from_value(net.clone()).map_err(|e| e.to_string())
-    };
-    Some(parse().map_err(|e| format!("{}: {e}", card.display())))
-}
-
 /// How the CNN policies decide (both on by default; off gives the paper's rollout).
 #[derive(Clone, Copy, Debug)]
 pub struct CnnOptions {
@@ -82,9 +70,11 @@ pub fn policy_maker_with(
                 PolicyKind::Reactive => InputKind::Reactive,
                 _ => InputKind::Goselo,
             });
-            let cfg = network.unwrap_or_else(|| crate::model::config_for(input));
-            let bytes = match weights {
-                Some(b) => b.to_vec(),
+            let (cfg, bytes) = match weights {
+                Some(b) => (
+                    network.unwrap_or_else(|| crate::model::config_for(input)),
+                    b.to_vec(),
+                ),
                 None => crate::model::load_weights(input)?,
             };
             let net =
@@ -233,28 +223,4 @@ pub fn movingai(
         }
     }
     Ok(summarise(&outcomes))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_network_shape_is_read_from_a_card() {
-        let dir = std::env::temp_dir().join(format!("goselo-card-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let card = dir.join("w.json");
-        assert!(network_of_card(&card).is_none(), "no card, no shape");
-        std::fs::write(
-            &card,
-            r#"{"network": {"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 64}}"#,
-        )
-        .unwrap();
-        let net = network_of_card(&card).unwrap().unwrap();
-        assert_eq!((net.channels, net.hidden), ([12, 24, 48], 64));
-        std::fs::write(&card, r#"{"config": {}}"#).unwrap();
-        let e = network_of_card(&card).unwrap().unwrap_err();
-        assert!(e.contains("no \"network\" field"), "{e}");
-        std::fs::remove_dir_all(&dir).unwrap();
-    }
 }

@@ -113,17 +113,50 @@ pub fn weights_path(input: InputKind) -> std::path::PathBuf {
     std::path::PathBuf::from(format!("weights/{name}.bin"))
 }
 
-/// The weights for `input`: the embedded ones for GOSELO, else read from `weights/` in the
-/// current folder or in this crate's (the baselines are not embedded in the web build).
-pub fn load_weights(input: InputKind) -> Result<Vec<u8>, String> {
+/// The weights for `input` and the shape of the network they fit: the embedded ones for GOSELO
+/// ([`shipped_config`]), else `weights/<input>.bin` read from the current folder or this
+/// crate's (the baselines are not embedded in the web build), shaped as the card beside it
+/// says ([`network_of_card`]; [`config_for`] when there is no card).
+pub fn load_weights(input: InputKind) -> Result<(GoseloNetConfig, Vec<u8>), String> {
     if input == InputKind::Goselo {
-        return Ok(SHIPPED_WEIGHTS.to_vec());
+        return Ok((shipped_config(), SHIPPED_WEIGHTS.to_vec()));
     }
     let rel = weights_path(input);
     let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(&rel);
-    std::fs::read(&rel)
-        .or_else(|_| std::fs::read(&here))
-        .map_err(|e| format!("cannot read {}: {e}", here.display()))
+    let (path, bytes) = match std::fs::read(&rel) {
+        Ok(b) => (rel, b),
+        Err(_) => {
+            let b =
+                std::fs::read(&here).map_err(|e| format!("cannot read {}: {e}", here.display()))?;
+            (here, b)
+        }
+    };
+    let config = network_of_card(&path.with_extension("json"))
+        .transpose()?
+        .unwrap_or_else(|| config_for(input));
+    Ok((config, bytes))
+}
+
+/// The network shape written on a training card (`goselo train` writes `FILE.json` beside
+/// `FILE.bin`): `None` when there is no such file, an error when it cannot be read. Cards
+/// written before the shape named its input channels get them from the card's input kind.
+pub fn network_of_card(card: &std::path::Path) -> Option<Result<GoseloNetConfig, String>> {
+    let text = std::fs::read_to_string(card).ok()?;
+    let parse = || -> Result<_, String> {
+        let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| e.to_string())?;
+        let mut net = v.get("network").ok_or("no \"network\" field")?.clone();
+        if let Some(fields) = net.as_object_mut() {
+            if !fields.contains_key("in_channels") {
+                let input: InputKind = match v.pointer("/config/input") {
+                    Some(i) => serde_json::from_value(i.clone()).map_err(|e| e.to_string())?,
+                    None => InputKind::Goselo,
+                };
+                fields.insert("in_channels".into(), input.channels().into());
+            }
+        }
+        serde_json::from_value(net).map_err(|e| e.to_string())
+    };
+    Some(parse().map_err(|e| format!("{}: {e}", card.display())))
 }
 
 /// The shape of the shipped network.
@@ -265,5 +298,61 @@ impl<B: Backend> Policy for CnnPolicy<B> {
             out[enc.frame.world_dir(k).index()] = v;
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_network_shape_is_read_from_a_card() {
+        let dir = std::env::temp_dir().join(format!("goselo-card-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let card = dir.join("w.json");
+        assert!(network_of_card(&card).is_none(), "no card, no shape");
+        std::fs::write(
+            &card,
+            r#"{"network": {"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 64}}"#,
+        )
+        .unwrap();
+        let net = network_of_card(&card).unwrap().unwrap();
+        assert_eq!((net.channels, net.hidden), ([12, 24, 48], 64));
+        // The baselines' cards were written before the card named the input channels.
+        std::fs::write(
+            &card,
+            r#"{"network": {"input": 32, "channels": [8, 16, 32], "hidden": 128}}"#,
+        )
+        .unwrap();
+        let net = network_of_card(&card).unwrap().unwrap();
+        assert_eq!((net.in_channels, net.channels), (6, [8, 16, 32]));
+        std::fs::write(
+            &card,
+            r#"{"config": {"input": "goselo-local"},
+                "network": {"input": 32, "channels": [8, 16, 32], "hidden": 128}}"#,
+        )
+        .unwrap();
+        let net = network_of_card(&card).unwrap().unwrap();
+        assert_eq!(net.in_channels, 8);
+        std::fs::write(&card, r#"{"config": {}}"#).unwrap();
+        let e = network_of_card(&card).unwrap().unwrap_err();
+        assert!(e.contains("no \"network\" field"), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn each_baseline_loads_with_the_shape_on_its_card() {
+        for input in [InputKind::NoVisits, InputKind::Reactive] {
+            let (config, bytes) = load_weights(input).unwrap();
+            let card = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join(weights_path(input))
+                .with_extension("json");
+            let on_card = network_of_card(&card).unwrap().unwrap();
+            assert_eq!(
+                (config.channels, config.hidden),
+                (on_card.channels, on_card.hidden)
+            );
+            GoseloNet::<Cpu>::from_bytes(&config, &bytes, &Default::default()).unwrap();
+        }
     }
 }
