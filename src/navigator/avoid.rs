@@ -6,8 +6,9 @@ use crate::grid::{Cell, CornerRule, Dir, Grid};
 /// Loop escape (for policies whose [`crate::Policy::escapes_loops`] is true): when the best
 /// move leads onto a cell stood on at least this many times, the robot takes instead, among the
 /// [`LOOP_TOP`] best-scored legal moves, the one onto the least visited cell. A deterministic
-/// network in a state it has seen before would otherwise repeat itself.
-pub const LOOP_VISITS: u32 = 2;
+/// network in a state it has seen before would otherwise repeat itself. 1 (any cell already
+/// stood on) was chosen over 2 and 3 by measurement on tuning worlds (README, "Loop escape").
+pub const LOOP_VISITS: u32 = 1;
 
 /// How many of the best-scored moves loop escape chooses among.
 pub const LOOP_TOP: usize = 4;
@@ -53,7 +54,7 @@ fn score(scores: &[f32; 8], d: Dir) -> f32 {
 /// The policy's best move (the first of the best on ties), replaced by forced avoidance when
 /// it is illegal: relative turns [`AVOIDANCE_ORDER`] from it, the legal one whose cell has the
 /// fewest visits (first in that order on ties); with `escape`, replaced by loop escape
-/// ([`LOOP_VISITS`]) when it is legal but leads back onto a much visited cell. Returns the move
+/// ([`LOOP_VISITS`]) when it is legal but leads back onto a visited cell. Returns the move
 /// (`None` when no move is legal) and whether forced avoidance chose it.
 pub(super) fn decide(at: &Surroundings, scores: &[f32; 8], escape: bool) -> (Option<Dir>, bool) {
     let mut best = Dir::ALL[0];
