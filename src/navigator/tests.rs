@@ -282,7 +282,8 @@ fn loop_escape_turns_away_from_a_cell_already_stood_on() {
     let grid = open(5, 5);
     let agent = Cell::new(2, 2);
     let mut visits = vec![0u32; 25];
-    // E leads onto a cell stood on once; the next three best (SE, NE, S) are unvisited.
+    // E leads onto a cell stood on LOOP_VISITS times; the next three best (SE, NE, S) are
+    // unvisited, and SE, the best of them, is taken.
     visits[grid.index(Cell::new(3, 2))] = LOOP_VISITS;
     let mut scores = [0.0f32; 8];
     for (d, s) in [(Dir::E, 1.0), (Dir::SE, 0.9), (Dir::NE, 0.8), (Dir::S, 0.7)] {
