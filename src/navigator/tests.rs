@@ -280,7 +280,15 @@ fn loop_escape_leaves_a_two_cell_loop() {
 #[test]
 fn loop_escape_turns_away_from_a_cell_already_stood_on() {
     let grid = open(5, 5);
-    let agent = Cell::new(2, 2);
+    let decide = |visits: &[u32], scores: &[f32; 8], escape: bool| {
+        let here = avoid::Surroundings {
+            grid: &grid,
+            rule: CornerRule::Cut,
+            agent: Cell::new(2, 2),
+            visits,
+        };
+        avoid::decide(&here, scores, escape)
+    };
     let mut visits = vec![0u32; 25];
     // E leads onto a cell stood on LOOP_VISITS times; the next three best (SE, NE, S) are
     // unvisited, and SE, the best of them, is taken.
@@ -289,21 +297,9 @@ fn loop_escape_turns_away_from_a_cell_already_stood_on() {
     for (d, s) in [(Dir::E, 1.0), (Dir::SE, 0.9), (Dir::NE, 0.8), (Dir::S, 0.7)] {
         scores[d.index()] = s;
     }
-    let here = avoid::Surroundings {
-        grid: &grid,
-        rule: CornerRule::Cut,
-        agent,
-        visits: &visits,
-    };
-    assert_eq!(avoid::decide(&here, &scores, false), (Some(Dir::E), false));
-    assert_eq!(avoid::decide(&here, &scores, true), (Some(Dir::SE), false));
+    assert_eq!(decide(&visits, &scores, false), (Some(Dir::E), false));
+    assert_eq!(decide(&visits, &scores, true), (Some(Dir::SE), false));
     // A cell stood on fewer times than LOOP_VISITS does not trigger it.
     visits[grid.index(Cell::new(3, 2))] = LOOP_VISITS - 1;
-    let here = avoid::Surroundings {
-        grid: &grid,
-        rule: CornerRule::Cut,
-        agent,
-        visits: &visits,
-    };
-    assert_eq!(avoid::decide(&here, &scores, true), (Some(Dir::E), false));
+    assert_eq!(decide(&visits, &scores, true), (Some(Dir::E), false));
 }
