@@ -31,7 +31,8 @@ mod cli {
             seed: u64,
             #[arg(long, default_value_t = 3000)]
             expert_episodes: u64,
-            #[arg(long, default_value_t = 3)]
+            /// DAgger rounds after the expert round.
+            #[arg(long, default_value_t = goselo::train::TrainConfig::default().dagger_rounds)]
             dagger_rounds: u32,
             #[arg(long, default_value_t = 1000)]
             dagger_episodes: u64,

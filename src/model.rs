@@ -3,7 +3,7 @@
 //!
 //! Input `[N, 6, S, S]`, three stride-2 3x3 convolutions with ReLU, a hidden fully connected
 //! layer and 8 outputs, one per direction class in the goal-aligned frame (class 6 = towards
-//! the goal). The authors used AlexNet (58 M parameters at 224²); this one has under 0.1 M.
+//! the goal). The authors used AlexNet (58 M parameters at 224²); this one has 0.16 M.
 
 use crate::encoder::{Encoding, InputKind};
 use crate::policy::{Observation, Policy};
@@ -32,10 +32,10 @@ pub struct GoseloNetConfig {
     #[config(default = 32)]
     pub input: usize,
     /// Channels of the three convolutions.
-    #[config(default = "[8, 16, 32]")]
+    #[config(default = "[12, 24, 48]")]
     pub channels: [usize; 3],
     /// Width of the hidden fully connected layer.
-    #[config(default = 128)]
+    #[config(default = 192)]
     pub hidden: usize,
 }
 

@@ -45,7 +45,7 @@ impl Default for TrainConfig {
             input: InputKind::Goselo,
             mix: MixKind::Standard,
             expert_episodes: 3000,
-            dagger_rounds: 3,
+            dagger_rounds: 2,
             dagger_episodes: 1000,
             epochs_per_round: 2,
             batch: 128,
