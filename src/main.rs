@@ -131,7 +131,8 @@ mod cli {
             unknown_per_map: usize,
             #[arg(long, default_value_t = 50)]
             vin_unknown_count: usize,
-            #[arg(long, default_value_t = 9000)]
+            /// Seed of the generated worlds (not used in training or tuning).
+            #[arg(long, default_value_t = goselo::results::ResultsConfig::default().seed)]
             seed: u64,
             /// MovingAI maps folder (default ../shared/data/movingai).
             #[arg(long)]

@@ -38,7 +38,7 @@ impl Default for ResultsConfig {
             vin_per_map: 2,
             unknown_per_map: 4,
             vin_unknown_count: 50,
-            seed: 9000,
+            seed: 11000,
             budget: 2.0,
             maps: None,
         }
