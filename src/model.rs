@@ -341,17 +341,17 @@ mod tests {
     }
 
     #[test]
-    fn each_baseline_loads_with_the_shape_on_its_card() {
-        for input in [InputKind::NoVisits, InputKind::Reactive] {
+    fn each_network_loads_with_the_shape_on_its_card() {
+        // GOSELO's shape is the config default (its weights are embedded), the baselines'
+        // are read from their cards: all must match what the training command wrote.
+        for input in [InputKind::Goselo, InputKind::NoVisits, InputKind::Reactive] {
             let (config, bytes) = load_weights(input).unwrap();
             let card = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
                 .join(weights_path(input))
                 .with_extension("json");
             let on_card = network_of_card(&card).unwrap().unwrap();
-            assert_eq!(
-                (config.channels, config.hidden),
-                (on_card.channels, on_card.hidden)
-            );
+            let shape = |c: &GoseloNetConfig| (c.in_channels, c.input, c.channels, c.hidden);
+            assert_eq!(shape(&config), shape(&on_card), "{input:?}");
             GoseloNet::<Cpu>::from_bytes(&config, &bytes, &Default::default()).unwrap();
         }
     }
