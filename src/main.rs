@@ -27,18 +27,18 @@ mod cli {
     enum Command {
         /// Train the GOSELO CNN from nothing and write the weights and their card.
         Train {
-            #[arg(long, default_value_t = 1)]
+            #[arg(long, default_value_t = goselo::train::TrainConfig::default().seed)]
             seed: u64,
-            #[arg(long, default_value_t = 3000)]
+            #[arg(long, default_value_t = goselo::train::TrainConfig::default().expert_episodes)]
             expert_episodes: u64,
             /// DAgger rounds after the expert round.
             #[arg(long, default_value_t = goselo::train::TrainConfig::default().dagger_rounds)]
             dagger_rounds: u32,
-            #[arg(long, default_value_t = 1000)]
+            #[arg(long, default_value_t = goselo::train::TrainConfig::default().dagger_episodes)]
             dagger_episodes: u64,
-            #[arg(long, default_value_t = 2)]
+            #[arg(long, default_value_t = goselo::train::TrainConfig::default().epochs_per_round)]
             epochs: u32,
-            #[arg(long, default_value_t = 100)]
+            #[arg(long, default_value_t = goselo::train::TrainConfig::default().validation_episodes)]
             validation_episodes: usize,
             /// The network's input: goselo, a baseline's (novisits, reactive), or goselo-local
             /// (GOSELO plus a local view; tried, not shipped).
@@ -121,15 +121,15 @@ mod cli {
         /// Every policy (GOSELO, VIN, reactive CNN, GOSELO without visits, expert) on the same
         /// scenarios, known and unknown terrain; writes a Markdown table.
         Results {
-            #[arg(long, default_value_t = 200)]
+            #[arg(long, default_value_t = goselo::results::ResultsConfig::default().count)]
             count: usize,
-            #[arg(long, default_value_t = 20)]
+            #[arg(long, default_value_t = goselo::results::ResultsConfig::default().per_map)]
             per_map: usize,
-            #[arg(long, default_value_t = 2)]
+            #[arg(long, default_value_t = goselo::results::ResultsConfig::default().vin_per_map)]
             vin_per_map: usize,
-            #[arg(long, default_value_t = 4)]
+            #[arg(long, default_value_t = goselo::results::ResultsConfig::default().unknown_per_map)]
             unknown_per_map: usize,
-            #[arg(long, default_value_t = 50)]
+            #[arg(long, default_value_t = goselo::results::ResultsConfig::default().vin_unknown_count)]
             vin_unknown_count: usize,
             /// Seed of the generated worlds (not used in training or tuning).
             #[arg(long, default_value_t = goselo::results::ResultsConfig::default().seed)]
