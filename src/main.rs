@@ -40,6 +40,9 @@ mod cli {
             epochs: u32,
             #[arg(long, default_value_t = goselo::train::TrainConfig::default().validation_episodes)]
             validation_episodes: usize,
+            /// Let the last round's learning rate fall linearly towards zero.
+            #[arg(long, default_value_t = goselo::train::TrainConfig::default().anneal)]
+            anneal: bool,
             /// The network's input: goselo, a baseline's (novisits, reactive), or goselo-local
             /// (GOSELO plus a local view; tried, not shipped).
             #[arg(long, default_value = "goselo")]
@@ -192,6 +195,7 @@ mod cli {
                 dagger_episodes,
                 epochs,
                 validation_episodes,
+                anneal,
                 input,
                 mix,
                 channels,
@@ -208,6 +212,7 @@ mod cli {
                     dagger_episodes,
                     epochs_per_round: epochs,
                     validation_episodes,
+                    anneal,
                     ..Default::default()
                 };
                 let mut net_cfg = goselo::model::config_for(input);

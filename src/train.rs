@@ -35,6 +35,9 @@ pub struct TrainConfig {
     pub epochs_per_round: u32,
     pub batch: usize,
     pub learning_rate: f64,
+    /// In the last round the learning rate falls linearly from its round's value towards zero,
+    /// batch by batch, instead of staying constant.
+    pub anneal: bool,
     pub validation_episodes: usize,
 }
 
@@ -50,6 +53,7 @@ impl Default for TrainConfig {
             epochs_per_round: 2,
             batch: 128,
             learning_rate: 2e-3,
+            anneal: false,
             validation_episodes: 100,
         }
     }
@@ -83,6 +87,17 @@ pub fn optimal_set_log_likelihood<B: Backend>(
     let masked = log_softmax(logits, 1) + (optimal - 1.0) * 1e4;
     let mx = masked.clone().max_dim(1);
     mx.clone() + (masked - mx).exp().sum_dim(1).log()
+}
+
+/// The learning rate of batch `done` of the `batches` in `round`: halved each round, and with
+/// [`TrainConfig::anneal`] falling linearly towards zero over the last round.
+pub fn learning_rate(cfg: &TrainConfig, round: u32, done: usize, batches: usize) -> f64 {
+    let lr = cfg.learning_rate * 0.5f64.powi(round as i32);
+    if cfg.anneal && round == cfg.dagger_rounds {
+        lr * (1.0 - done as f64 / batches.max(1) as f64)
+    } else {
+        lr
+    }
 }
 
 /// Optimal-class bits as 0/1 floats, 8 per sample.
@@ -242,6 +257,8 @@ pub fn train(
         let mut order: Vec<usize> = (0..data.len()).collect();
         let mut loss_sum = 0.0;
         let mut loss_n = 0usize;
+        let round_batches = cfg.epochs_per_round as usize * order.len().div_ceil(cfg.batch);
+        let mut done = 0usize;
         for epoch in 0..cfg.epochs_per_round {
             order.shuffle(&mut r);
             let batches = order.len().div_ceil(cfg.batch);
@@ -256,8 +273,9 @@ pub fn train(
                     .progress_chars("=> "),
             );
             bar.set_prefix(format!("round {round} epoch {}", epoch + 1));
-            let lr = cfg.learning_rate * 0.5f64.powi(round as i32);
             for chunk in order.chunks(cfg.batch) {
+                let lr = learning_rate(cfg, round, done, round_batches);
+                done += 1;
                 let idx: Vec<(usize, bool)> =
                     chunk.iter().map(|&i| (i, r.random_bool(0.5))).collect();
                 let (x, y) = batch_tensors(&data, &idx, &device);
@@ -315,6 +333,29 @@ pub fn train(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_learning_rate_halves_each_round_and_anneals_in_the_last() {
+        let plain = TrainConfig::default();
+        let anneal = TrainConfig {
+            anneal: true,
+            ..plain.clone()
+        };
+        let last = plain.dagger_rounds;
+        assert_eq!(learning_rate(&plain, 0, 50, 100), plain.learning_rate);
+        assert_eq!(learning_rate(&plain, 1, 0, 100), plain.learning_rate / 2.0);
+        assert_eq!(
+            learning_rate(&plain, last, 99, 100),
+            learning_rate(&plain, last, 0, 100)
+        );
+        // Annealing leaves earlier rounds alone and ends the last one near zero.
+        assert_eq!(learning_rate(&anneal, 0, 99, 100), plain.learning_rate);
+        let top = learning_rate(&anneal, last, 0, 100);
+        assert_eq!(top, learning_rate(&plain, last, 0, 100));
+        assert!((learning_rate(&anneal, last, 50, 100) - top / 2.0).abs() < 1e-12);
+        let end = learning_rate(&anneal, last, 99, 100);
+        assert!(end > 0.0 && end <= top / 100.0 + 1e-12, "{end}");
+    }
 
     #[test]
     fn the_loss_is_the_log_of_the_optimal_sets_mass() {
