@@ -257,11 +257,11 @@ pub fn train(
         let mut order: Vec<usize> = (0..data.len()).collect();
         let mut loss_sum = 0.0;
         let mut loss_n = 0usize;
-        let round_batches = cfg.epochs_per_round as usize * order.len().div_ceil(cfg.batch);
+        let batches = order.len().div_ceil(cfg.batch);
+        let round_batches = cfg.epochs_per_round as usize * batches;
         let mut done = 0usize;
         for epoch in 0..cfg.epochs_per_round {
             order.shuffle(&mut r);
-            let batches = order.len().div_ceil(cfg.batch);
             let bar = if quiet {
                 ProgressBar::hidden()
             } else {
