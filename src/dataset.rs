@@ -125,18 +125,40 @@ pub struct MapMix {
     pub samples_per_path: Option<usize>,
 }
 
+/// The VIN-style world sizes [`MixKind::Small`] draws more often.
+pub const SMALL_VIN_SIZES: [u32; 4] = [12, 16, 20, 28];
+
+/// How many more times [`MixKind::Small`] lists each of [`SMALL_VIN_SIZES`].
+pub const SMALL_EXTRA_COPIES: usize = 3;
+
 /// The named training mixes (`goselo train --mix`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum MixKind {
-    /// VIN-style worlds 8²–128², rooms and noise 24²–128², mazes 32² and 64²: the shipped
-    /// weights' mix.
-    #[default]
+    /// VIN-style worlds 8²–128², rooms and noise 24²–128², mazes 32² and 64²: the baselines'
+    /// mix (and the GOSELO weights' until 2026-12-14).
     Standard,
     /// Standard plus mazes of 128², caves of 48²–384² and rooms and noise of 256² and 512²
     /// (MovingAI-sized maps), long episodes kept at about 100 samples per path. Measured in
     /// weights/README.md: no better on the MovingAI maps, slightly worse on VIN-style worlds.
     Large,
+    /// Standard with VIN-style worlds of 12²–28² four times as often: in the standard mix
+    /// they give about 4 % of the expert samples (their episodes are short), so the sizes the
+    /// VIN benchmark scores are the ones the network saw least. The shipped weights' mix, run
+    /// with 34/22 of the standard mix's episode counts (the standard mix lists 22 maps, this
+    /// one 34), so that the other maps keep their number of samples.
+    #[default]
+    Small,
+}
+
+impl std::fmt::Display for MixKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            MixKind::Standard => "standard",
+            MixKind::Large => "large",
+            MixKind::Small => "small",
+        })
+    }
 }
 
 impl std::str::FromStr for MixKind {
@@ -145,7 +167,10 @@ impl std::str::FromStr for MixKind {
         match s {
             "standard" => Ok(MixKind::Standard),
             "large" => Ok(MixKind::Large),
-            _ => Err(format!("unknown mix '{s}' (expected standard or large)")),
+            "small" => Ok(MixKind::Small),
+            _ => Err(format!(
+                "unknown mix '{s}' (expected small, standard or large)"
+            )),
         }
     }
 }
@@ -163,7 +188,14 @@ impl MapMix {
         for n in [32, 64] {
             maps.push((MapKind::Maze, n));
         }
-        if kind == MixKind::Standard {
+        if kind == MixKind::Small {
+            for _ in 0..SMALL_EXTRA_COPIES {
+                for n in SMALL_VIN_SIZES {
+                    maps.push((MapKind::Vin, n));
+                }
+            }
+        }
+        if kind != MixKind::Large {
             return MapMix {
                 maps,
                 samples_per_path: None,
@@ -186,7 +218,7 @@ impl MapMix {
 
 impl Default for MapMix {
     fn default() -> Self {
-        MapMix::of(MixKind::Standard)
+        MapMix::of(MixKind::default())
     }
 }
 
@@ -319,6 +351,27 @@ mod tests {
     }
 
     #[test]
+    fn the_small_mix_lists_small_vin_worlds_four_times_as_often() {
+        let count =
+            |mix: &MapMix, n: u32| mix.maps.iter().filter(|&&m| m == (MapKind::Vin, n)).count();
+        let (standard, small) = (MapMix::of(MixKind::Standard), MapMix::of(MixKind::Small));
+        for n in SMALL_VIN_SIZES {
+            assert_eq!(count(&standard, n), 1);
+            assert_eq!(count(&small, n), 1 + SMALL_EXTRA_COPIES);
+        }
+        // Everything else as in the standard mix, every step kept.
+        let rest = |mix: &MapMix| {
+            mix.maps
+                .iter()
+                .filter(|&&(k, n)| !(k == MapKind::Vin && SMALL_VIN_SIZES.contains(&n)))
+                .copied()
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(rest(&standard), rest(&small));
+        assert!(small.samples_per_path.is_none());
+    }
+
+    #[test]
     fn long_episodes_are_thinned_to_about_samples_per_path() {
         let every = MapMix {
             maps: vec![(MapKind::Noise, 200)],
@@ -336,6 +389,10 @@ mod tests {
         assert!(MapMix::of(MixKind::Standard).samples_per_path.is_none());
         assert_eq!("large".parse::<MixKind>(), Ok(MixKind::Large));
         assert!("huge".parse::<MixKind>().is_err());
+        assert_eq!("small".parse::<MixKind>(), Ok(MixKind::Small));
+        for kind in [MixKind::Standard, MixKind::Large, MixKind::Small] {
+            assert_eq!(kind.to_string().parse::<MixKind>(), Ok(kind));
+        }
     }
 
     #[test]

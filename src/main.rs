@@ -47,9 +47,10 @@ mod cli {
             /// (GOSELO plus a local view; tried, not shipped).
             #[arg(long, default_value = "goselo")]
             input: goselo::encoder::InputKind,
-            /// The training maps: standard (the shipped weights'), or large (adds caves and
-            /// MovingAI-sized maps).
-            #[arg(long, default_value = "standard")]
+            /// The training maps: small (the shipped weights': standard with VIN-style worlds
+            /// of 12²–28² four times as often), standard (the baselines'), or large (standard
+            /// plus caves and MovingAI-sized maps).
+            #[arg(long, default_value_t = goselo::train::TrainConfig::default().mix)]
             mix: goselo::dataset::MixKind,
             /// Channels of the three convolutions (default: the shipped network's).
             #[arg(long, value_delimiter = ',')]

@@ -46,10 +46,12 @@ impl Default for TrainConfig {
         TrainConfig {
             seed: 1,
             input: InputKind::Goselo,
-            mix: MixKind::Standard,
-            expert_episodes: 3000,
+            mix: MixKind::Small,
+            // 3 000 and 1 000 episodes on the standard mix's 22 maps, scaled to the small
+            // mix's 34 so that each of the 22 keeps its share.
+            expert_episodes: 4636,
             dagger_rounds: 2,
-            dagger_episodes: 1000,
+            dagger_episodes: 1545,
             epochs_per_round: 2,
             batch: 128,
             learning_rate: 2e-3,
