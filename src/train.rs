@@ -48,7 +48,7 @@ impl Default for TrainConfig {
             input: InputKind::Goselo,
             mix: MixKind::Small,
             // 3 000 and 1 000 episodes on the standard mix's 22 maps, scaled to the small
-            // mix's 34 so that each of the 22 keeps its share.
+            // mix's 34 so that each of the 22 keeps its expected number of episodes.
             expert_episodes: 4636,
             dagger_rounds: 2,
             dagger_episodes: 1545,
@@ -357,6 +357,15 @@ mod tests {
         assert!((learning_rate(&anneal, last, 50, 100) - top / 2.0).abs() < 1e-12);
         let end = learning_rate(&anneal, last, 99, 100);
         assert!(end > 0.0 && end <= top / 100.0 + 1e-12, "{end}");
+    }
+
+    #[test]
+    fn the_defaults_are_the_shipped_weights_settings() {
+        // `goselo train --seed 1` (README) must be the run the shipped card records.
+        let card: serde_json::Value = serde_json::from_str(include_str!("../weights/goselo.json"))
+            .expect("the shipped card is JSON");
+        let defaults = serde_json::to_value(TrainConfig::default()).unwrap();
+        assert_eq!(card["config"], defaults);
     }
 
     #[test]
