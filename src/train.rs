@@ -46,7 +46,7 @@ impl Default for TrainConfig {
         TrainConfig {
             seed: 1,
             input: InputKind::Goselo,
-            mix: MixKind::Small,
+            mix: MixKind::default(),
             // 3 000 and 1 000 episodes on the standard mix's 22 maps, scaled to the small
             // mix's 34 so that each of the 22 keeps its expected number of episodes.
             expert_episodes: 4636,
