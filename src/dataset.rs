@@ -149,7 +149,14 @@ pub enum MixKind {
     /// one 34), so that the other maps keep their number of samples.
     #[default]
     Small,
+    /// Small plus office grids ([`MapKind::Offices`]: rooms of 5–11 cells, one-cell doors) of
+    /// [`OFFICE_SIZES`], where a far goal leaves the robot's own room under a pixel of the
+    /// GOSELO crops. Tried for the MovingAI room maps (weights/README.md).
+    Offices,
 }
+
+/// The office-grid sizes [`MixKind::Offices`] adds.
+pub const OFFICE_SIZES: [u32; 3] = [64, 128, 256];
 
 impl std::fmt::Display for MixKind {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -157,6 +164,7 @@ impl std::fmt::Display for MixKind {
             MixKind::Standard => "standard",
             MixKind::Large => "large",
             MixKind::Small => "small",
+            MixKind::Offices => "offices",
         })
     }
 }
@@ -168,8 +176,9 @@ impl std::str::FromStr for MixKind {
             "standard" => Ok(MixKind::Standard),
             "large" => Ok(MixKind::Large),
             "small" => Ok(MixKind::Small),
+            "offices" => Ok(MixKind::Offices),
             _ => Err(format!(
-                "unknown mix '{s}' (expected small, standard or large)"
+                "unknown mix '{s}' (expected small, standard, large or offices)"
             )),
         }
     }
@@ -188,11 +197,16 @@ impl MapMix {
         for n in [32, 64] {
             maps.push((MapKind::Maze, n));
         }
-        if kind == MixKind::Small {
+        if matches!(kind, MixKind::Small | MixKind::Offices) {
             for _ in 0..SMALL_EXTRA_COPIES {
                 for n in SMALL_VIN_SIZES {
                     maps.push((MapKind::Vin, n));
                 }
+            }
+        }
+        if kind == MixKind::Offices {
+            for n in OFFICE_SIZES {
+                maps.push((MapKind::Offices, n));
             }
         }
         if kind != MixKind::Large {
@@ -369,6 +383,11 @@ mod tests {
         };
         assert_eq!(rest(&standard), rest(&small));
         assert!(small.samples_per_path.is_none());
+        // The office mix: the small one and one office grid of each size after it.
+        let offices = MapMix::of(MixKind::Offices);
+        let (head, tail) = offices.maps.split_at(small.maps.len());
+        assert_eq!(head, &small.maps[..]);
+        assert_eq!(tail, OFFICE_SIZES.map(|n| (MapKind::Offices, n)));
     }
 
     #[test]
@@ -390,7 +409,12 @@ mod tests {
         assert_eq!("large".parse::<MixKind>(), Ok(MixKind::Large));
         assert!("huge".parse::<MixKind>().is_err());
         assert_eq!("small".parse::<MixKind>(), Ok(MixKind::Small));
-        for kind in [MixKind::Standard, MixKind::Large, MixKind::Small] {
+        for kind in [
+            MixKind::Standard,
+            MixKind::Large,
+            MixKind::Small,
+            MixKind::Offices,
+        ] {
             assert_eq!(kind.to_string().parse::<MixKind>(), Ok(kind));
         }
     }

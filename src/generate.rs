@@ -1,4 +1,4 @@
-//! Seeded map generators: VIN-style worlds, rooms, mazes and random noise.
+//! Seeded map generators: VIN-style worlds, rooms, office grids, mazes, random noise and caves.
 //!
 //! Every generator is a pure function of its size and seed: the same arguments give the same
 //! grid natively and in WebAssembly (ChaCha8 is portable).
@@ -23,15 +23,19 @@ pub enum MapKind {
     /// Cellular-automaton caverns inside a border (blobs, narrow passages, open halls), like the
     /// game maps of the MovingAI benchmark.
     Caves,
+    /// A grid of small square rooms (5–11 free cells a side), one-cell doors in most walls:
+    /// the family of MovingAI's room maps.
+    Offices,
 }
 
 impl MapKind {
-    pub const ALL: [MapKind; 5] = [
+    pub const ALL: [MapKind; 6] = [
         MapKind::Vin,
         MapKind::Rooms,
         MapKind::Maze,
         MapKind::Noise,
         MapKind::Caves,
+        MapKind::Offices,
     ];
 
     pub fn name(self) -> &'static str {
@@ -41,6 +45,7 @@ impl MapKind {
             MapKind::Maze => "maze",
             MapKind::Noise => "noise",
             MapKind::Caves => "caves",
+            MapKind::Offices => "offices",
         }
     }
 }
@@ -52,7 +57,9 @@ impl std::str::FromStr for MapKind {
             .into_iter()
             .find(|k| k.name() == s)
             .ok_or_else(|| {
-                format!("unknown map kind '{s}' (expected vin, rooms, maze, noise or caves)")
+                format!(
+                    "unknown map kind '{s}' (expected vin, rooms, maze, noise, caves or offices)"
+                )
             })
     }
 }
@@ -71,6 +78,7 @@ pub fn generate(kind: MapKind, width: u32, height: u32, seed: u64) -> Result<Gri
         MapKind::Maze => maze(width, height, &mut r),
         MapKind::Noise => noise(width, height, 0.2, &mut r),
         MapKind::Caves => caves(width, height, &mut r),
+        MapKind::Offices => offices(width, height, &mut r),
     }
 }
 
@@ -204,6 +212,59 @@ fn rooms(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError>
     Ok(g)
 }
 
+/// The free side of an office-grid room, drawn once per map from this range.
+pub const OFFICE_ROOM_SIDES: std::ops::RangeInclusive<u32> = 5..=11;
+
+/// The chance that a wall segment between two office rooms has a door.
+pub const OFFICE_DOOR_CHANCE: f64 = 0.8;
+
+/// Walls one cell thick every `side + 1` cells both ways; each wall segment between two rooms
+/// gets a one-cell door with [`OFFICE_DOOR_CHANCE`] at a random place (segments without a door
+/// make the way round longer, as in MovingAI's `8room` maps).
+fn offices(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError> {
+    let mut g = bordered(width, height)?;
+    let side = r.random_range(OFFICE_ROOM_SIDES);
+    let pitch = side + 1;
+    if width <= 2 * pitch || height <= 2 * pitch {
+        return Ok(g);
+    }
+    let walls = |n: u32| -> Vec<u32> {
+        (1..)
+            .map(|i| i * pitch)
+            .take_while(|&w| w < n - 2)
+            .collect()
+    };
+    let (xs, ys) = (walls(width), walls(height));
+    for &x in &xs {
+        fill_rect(&mut g, x, 0, 1, height, true);
+    }
+    for &y in &ys {
+        fill_rect(&mut g, 0, y, width, 1, true);
+    }
+    let bounds = |ws: &[u32], n: u32| -> Vec<u32> {
+        let mut b = vec![0];
+        b.extend(ws);
+        b.push(n - 1);
+        b
+    };
+    let (bx, by) = (bounds(&xs, width), bounds(&ys, height));
+    for wy in by.windows(2) {
+        for &x in &xs {
+            if wy[1] - wy[0] > 1 && r.random_bool(OFFICE_DOOR_CHANCE) {
+                g.set_blocked(Cell::new(x, r.random_range(wy[0] + 1..wy[1])), false);
+            }
+        }
+    }
+    for wx in bx.windows(2) {
+        for &y in &ys {
+            if wx[1] - wx[0] > 1 && r.random_bool(OFFICE_DOOR_CHANCE) {
+                g.set_blocked(Cell::new(r.random_range(wx[0] + 1..wx[1]), y), false);
+            }
+        }
+    }
+    Ok(g)
+}
+
 /// Start from 45 % random walls, then four smoothing passes: a cell becomes a wall when at least
 /// 5 of the 9 cells of its 3x3 block are walls (outside the map counts as wall).
 fn caves(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError> {
@@ -308,6 +369,35 @@ mod tests {
             let d = density(&a);
             assert!(d > 0.05 && d < 0.8, "{kind:?} density {d}");
         }
+    }
+
+    #[test]
+    fn offices_are_small_rooms_with_one_cell_doors() {
+        let g = generate(MapKind::Offices, 128, 128, 3).unwrap();
+        // A wall column: blocked but for single-cell doors between two wall rows.
+        let wall_x = (1..127)
+            .find(|&x| (1..127).filter(|&y| g.is_blocked(Cell::new(x, y))).count() > 100)
+            .expect("a wall column");
+        let side = wall_x - 1;
+        assert!(OFFICE_ROOM_SIDES.contains(&side), "room side {side}");
+        let mut doors = 0;
+        let mut segments = 0;
+        for seg in (1..127).collect::<Vec<_>>().chunks(side as usize + 1) {
+            let free: Vec<u32> = seg
+                .iter()
+                .copied()
+                .filter(|&y| g.is_free(Cell::new(wall_x, y)))
+                .collect();
+            if seg.len() == side as usize + 1 {
+                segments += 1;
+                assert!(free.len() <= 1, "door of {} cells", free.len());
+                doors += free.len();
+            }
+        }
+        assert!(
+            segments >= 8 && doors > segments / 2 && doors < segments,
+            "{doors} of {segments}"
+        );
     }
 
     #[test]

@@ -171,7 +171,7 @@ impl WasmNavigator {
         Self::on_grid(formats::grid_from_rgba(w, h, rgba).map_err(js_err)?)
     }
 
-    /// A navigator on a generated map (`vin`, `rooms`, `maze`, `noise` or `caves`).
+    /// A navigator on a generated map (`vin`, `rooms`, `maze`, `noise`, `caves` or `offices`).
     #[wasm_bindgen(js_name = generate)]
     pub fn generate_map(
         kind: &str,

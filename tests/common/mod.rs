@@ -53,10 +53,11 @@ pub fn map_fingerprint(blocked: impl IntoIterator<Item = bool>) -> u64 {
 
 /// Every generator at 40x30, seed 7, as fingerprinted natively (tests/encoder.rs checks them
 /// natively, tests/wasm.rs in wasm).
-pub const GENERATED_40X30_SEED7: [(&str, u64); 5] = [
+pub const GENERATED_40X30_SEED7: [(&str, u64); 6] = [
     ("vin", 0x10b7_3367_0d51_db03),
     ("rooms", 0xcff2_da58_c19f_c938),
     ("maze", 0x7b29_0f9e_4174_e908),
     ("noise", 0x0f51_b70a_6751_cd44),
     ("caves", 0x459b_2948_68a2_2fa2),
+    ("offices", 0x264c_ffe0_bd36_4486),
 ];
