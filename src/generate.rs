@@ -154,6 +154,46 @@ fn noise(width: u32, height: u32, density: f64, r: &mut ChaCha8Rng) -> Result<Gr
     Ok(g)
 }
 
+/// The walls [`wall_grid`] drew: their columns and rows, and the same with the map's first and
+/// last cell added (the bounds of each run of rooms).
+struct WallGrid {
+    xs: Vec<u32>,
+    ys: Vec<u32>,
+    bounds_x: Vec<u32>,
+    bounds_y: Vec<u32>,
+}
+
+/// Draws walls one cell thick across the whole map every `pitch` cells (none within two cells
+/// of the far border), both ways; no randomness.
+fn wall_grid(g: &mut Grid, pitch: u32) -> WallGrid {
+    let (width, height) = (g.width(), g.height());
+    let walls = |n: u32| -> Vec<u32> {
+        (1..)
+            .map(|i| i * pitch)
+            .take_while(|&w| w < n - 2)
+            .collect()
+    };
+    let (xs, ys) = (walls(width), walls(height));
+    for &x in &xs {
+        fill_rect(g, x, 0, 1, height, true);
+    }
+    for &y in &ys {
+        fill_rect(g, 0, y, width, 1, true);
+    }
+    let bounds = |ws: &[u32], n: u32| -> Vec<u32> {
+        let mut b = vec![0];
+        b.extend(ws);
+        b.push(n - 1);
+        b
+    };
+    WallGrid {
+        bounds_x: bounds(&xs, width),
+        bounds_y: bounds(&ys, height),
+        xs,
+        ys,
+    }
+}
+
 fn rooms(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError> {
     let mut g = bordered(width, height)?;
     if width < 5 || height < 5 {
@@ -161,26 +201,12 @@ fn rooms(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError>
     }
     let room = (width.min(height) / 4).clamp(4, 24);
     // Walls every `room` cells; a random door in every wall segment between two rooms.
-    let xs: Vec<u32> = (1..)
-        .map(|i| i * room)
-        .take_while(|&x| x < width - 2)
-        .collect();
-    let ys: Vec<u32> = (1..)
-        .map(|i| i * room)
-        .take_while(|&y| y < height - 2)
-        .collect();
-    for &x in &xs {
-        fill_rect(&mut g, x, 0, 1, height, true);
-    }
-    for &y in &ys {
-        fill_rect(&mut g, 0, y, width, 1, true);
-    }
-    let mut bounds_x = vec![0];
-    bounds_x.extend(&xs);
-    bounds_x.push(width - 1);
-    let mut bounds_y = vec![0];
-    bounds_y.extend(&ys);
-    bounds_y.push(height - 1);
+    let WallGrid {
+        xs,
+        ys,
+        bounds_x,
+        bounds_y,
+    } = wall_grid(&mut g, room);
     let door = |r: &mut ChaCha8Rng, lo: u32, hi: u32| -> (u32, u32) {
         // A door of 1..=3 cells inside (lo, hi).
         let span = hi - lo - 1;
@@ -228,26 +254,12 @@ fn offices(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridErro
     if width <= 2 * pitch || height <= 2 * pitch {
         return Ok(g);
     }
-    let walls = |n: u32| -> Vec<u32> {
-        (1..)
-            .map(|i| i * pitch)
-            .take_while(|&w| w < n - 2)
-            .collect()
-    };
-    let (xs, ys) = (walls(width), walls(height));
-    for &x in &xs {
-        fill_rect(&mut g, x, 0, 1, height, true);
-    }
-    for &y in &ys {
-        fill_rect(&mut g, 0, y, width, 1, true);
-    }
-    let bounds = |ws: &[u32], n: u32| -> Vec<u32> {
-        let mut b = vec![0];
-        b.extend(ws);
-        b.push(n - 1);
-        b
-    };
-    let (bx, by) = (bounds(&xs, width), bounds(&ys, height));
+    let WallGrid {
+        xs,
+        ys,
+        bounds_x: bx,
+        bounds_y: by,
+    } = wall_grid(&mut g, pitch);
     for wy in by.windows(2) {
         for &x in &xs {
             if wy[1] - wy[0] > 1 && r.random_bool(OFFICE_DOOR_CHANCE) {
