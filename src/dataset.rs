@@ -158,29 +158,40 @@ pub enum MixKind {
 /// The office-grid sizes [`MixKind::Offices`] adds.
 pub const OFFICE_SIZES: [u32; 3] = [64, 128, 256];
 
-impl std::fmt::Display for MixKind {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
+impl MixKind {
+    pub const ALL: [MixKind; 4] = [
+        MixKind::Small,
+        MixKind::Standard,
+        MixKind::Large,
+        MixKind::Offices,
+    ];
+
+    /// The name `goselo train --mix` takes.
+    pub fn name(self) -> &'static str {
+        match self {
             MixKind::Standard => "standard",
             MixKind::Large => "large",
             MixKind::Small => "small",
             MixKind::Offices => "offices",
-        })
+        }
+    }
+}
+
+impl std::fmt::Display for MixKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
     }
 }
 
 impl std::str::FromStr for MixKind {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "standard" => Ok(MixKind::Standard),
-            "large" => Ok(MixKind::Large),
-            "small" => Ok(MixKind::Small),
-            "offices" => Ok(MixKind::Offices),
-            _ => Err(format!(
-                "unknown mix '{s}' (expected small, standard, large or offices)"
-            )),
-        }
+        MixKind::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| {
+                format!("unknown mix '{s}' (expected small, standard, large or offices)")
+            })
     }
 }
 
@@ -409,12 +420,7 @@ mod tests {
         assert_eq!("large".parse::<MixKind>(), Ok(MixKind::Large));
         assert!("huge".parse::<MixKind>().is_err());
         assert_eq!("small".parse::<MixKind>(), Ok(MixKind::Small));
-        for kind in [
-            MixKind::Standard,
-            MixKind::Large,
-            MixKind::Small,
-            MixKind::Offices,
-        ] {
+        for kind in MixKind::ALL {
             assert_eq!(kind.to_string().parse::<MixKind>(), Ok(kind));
         }
     }
