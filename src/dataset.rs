@@ -135,8 +135,8 @@ pub const SMALL_EXTRA_COPIES: usize = 3;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum MixKind {
-    /// VIN-style worlds 8²–128², rooms and noise 24²–128², mazes 32² and 64²: the mix of the
-    /// GOSELO weights, and of the CNN baselines until they too moved to the small mix.
+    /// VIN-style worlds 8²–128², rooms and noise 24²–128², mazes 32² and 64²: the GOSELO
+    /// weights' mix until the small mix replaced it, and the CNN baselines' a while longer.
     Standard,
     /// Standard plus mazes of 128², caves of 48²–384² and rooms and noise of 256² and 512²
     /// (MovingAI-sized maps), long episodes kept at about 100 samples per path. Measured in
