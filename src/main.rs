@@ -47,10 +47,10 @@ mod cli {
             /// (GOSELO plus a local view; tried, not shipped).
             #[arg(long, default_value = "goselo")]
             input: goselo::encoder::InputKind,
-            /// The training maps: small (the shipped weights': standard with VIN-style worlds
-            /// of 12²–28² four times as often), standard (the baselines'), large (standard
-            /// plus caves and MovingAI-sized maps) or offices (small plus office grids of
-            /// small rooms with one-cell doors; tried).
+            /// The training maps: small (the shipped weights' and the baselines': standard with
+            /// VIN-style worlds of 12²–28² four times as often), standard (the weights' before
+            /// it), large (standard plus caves and MovingAI-sized maps) or offices (small plus
+            /// office grids of small rooms with one-cell doors; tried).
             #[arg(long, default_value_t = goselo::train::TrainConfig::default().mix)]
             mix: goselo::dataset::MixKind,
             /// Channels of the three convolutions (default: the shipped network's).
