@@ -10,6 +10,7 @@
 use crate::encoder::{is_obstacle_channel, InputKind};
 use crate::generate::{generate, rng, MapKind};
 use crate::grid::{CornerRule, Grid};
+use crate::names::or_list;
 use crate::navigator::Navigator;
 use crate::planner::CostField;
 use crate::policy::{ExpertPolicy, Policy};
@@ -190,7 +191,8 @@ impl std::str::FromStr for MixKind {
             .into_iter()
             .find(|k| k.name() == s)
             .ok_or_else(|| {
-                format!("unknown mix '{s}' (expected small, standard, large or offices)")
+                let names = MixKind::ALL.map(MixKind::name);
+                format!("unknown mix '{s}' (expected {})", or_list(names))
             })
     }
 }

@@ -28,6 +28,7 @@
 //!   to G (`L = 1`) gives sides 5, 4 and 8.
 
 use crate::grid::{Cell, Dir, Grid};
+use crate::names::or_list;
 use crate::pyramid::Pyramid;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -35,8 +36,9 @@ use serde::{Deserialize, Serialize};
 /// Channels of a GOSELO map.
 pub const CHANNELS: usize = 6;
 
-/// What the network is shown. All three are `CHANNELS x S x S`, so that the same network (and
-/// the same compute budget) runs on each; only the main model is GOSELO proper.
+/// What the network is shown. The three the paper compares are `CHANNELS x S x S`, so that
+/// the same network (and the same compute budget) runs on each; only the main model is GOSELO
+/// proper. The local view, tried and not shipped, adds [`LOCAL_CHANNELS`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum InputKind {
@@ -79,18 +81,35 @@ pub const LOCAL_CHANNELS: usize = 2;
 /// Side, in cells, of the local view of [`InputKind::GoseloLocal`].
 pub const LOCAL_SIDE: f64 = 32.0;
 
+impl InputKind {
+    pub const ALL: [InputKind; 4] = [
+        InputKind::Goselo,
+        InputKind::GoseloLocal,
+        InputKind::NoVisits,
+        InputKind::Reactive,
+    ];
+
+    /// The name `goselo train --input` and the cards use (as serde spells it).
+    pub fn name(self) -> &'static str {
+        match self {
+            InputKind::Goselo => "goselo",
+            InputKind::NoVisits => "novisits",
+            InputKind::Reactive => "reactive",
+            InputKind::GoseloLocal => "goselo-local",
+        }
+    }
+}
+
 impl std::str::FromStr for InputKind {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "goselo" => Ok(InputKind::Goselo),
-            "novisits" => Ok(InputKind::NoVisits),
-            "reactive" => Ok(InputKind::Reactive),
-            "goselo-local" => Ok(InputKind::GoseloLocal),
-            _ => Err(format!(
-                "unknown input '{s}' (expected goselo, goselo-local, novisits or reactive)"
-            )),
-        }
+        InputKind::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| {
+                let names = InputKind::ALL.map(InputKind::name);
+                format!("unknown input '{s}' (expected {})", or_list(names))
+            })
     }
 }
 

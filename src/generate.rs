@@ -4,6 +4,7 @@
 //! grid natively and in WebAssembly (ChaCha8 is portable).
 
 use crate::grid::{Cell, Grid, GridError};
+use crate::names::or_list;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -57,9 +58,8 @@ impl std::str::FromStr for MapKind {
             .into_iter()
             .find(|k| k.name() == s)
             .ok_or_else(|| {
-                format!(
-                    "unknown map kind '{s}' (expected vin, rooms, maze, noise, caves or offices)"
-                )
+                let names = MapKind::ALL.map(MapKind::name);
+                format!("unknown map kind '{s}' (expected {})", or_list(names))
             })
     }
 }

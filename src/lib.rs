@@ -20,6 +20,7 @@ pub mod formats;
 pub mod generate;
 pub mod grid;
 pub mod model;
+pub mod names;
 pub mod navigator;
 pub mod planner;
 pub mod policy;

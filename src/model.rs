@@ -104,13 +104,7 @@ impl<B: Backend> GoseloNet<B> {
 /// Where the training command writes, and `goselo eval` reads, the weights for `input`
 /// (relative to the repository root).
 pub fn weights_path(input: InputKind) -> std::path::PathBuf {
-    let name = match input {
-        InputKind::Goselo => "goselo",
-        InputKind::NoVisits => "novisits",
-        InputKind::Reactive => "reactive",
-        InputKind::GoseloLocal => "goselo-local",
-    };
-    std::path::PathBuf::from(format!("weights/{name}.bin"))
+    std::path::PathBuf::from(format!("weights/{}.bin", input.name()))
 }
 
 /// The weights for `input` and the shape of the network they fit: the embedded ones for GOSELO

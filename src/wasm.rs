@@ -149,8 +149,8 @@ impl WasmNavigator {
     pub fn from_builtin(name: &str) -> Result<WasmNavigator, JsError> {
         let (g, s, t) = builtin::builtin(name).ok_or_else(|| {
             JsError::new(&format!(
-                "unknown built-in map '{name}' (expected one of {})",
-                builtin::NAMES.join(", ")
+                "unknown built-in map '{name}' (expected {})",
+                crate::names::or_list(builtin::NAMES.iter().copied())
             ))
         })?;
         Self::on(g, s, t)
