@@ -10,7 +10,7 @@
 use crate::encoder::{is_obstacle_channel, InputKind};
 use crate::generate::{generate, rng, MapKind};
 use crate::grid::{CornerRule, Grid};
-use crate::names::or_list;
+use crate::names;
 use crate::navigator::Navigator;
 use crate::planner::CostField;
 use crate::policy::{ExpertPolicy, Policy};
@@ -187,13 +187,7 @@ impl std::fmt::Display for MixKind {
 impl std::str::FromStr for MixKind {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        MixKind::ALL
-            .into_iter()
-            .find(|k| k.name() == s)
-            .ok_or_else(|| {
-                let names = MixKind::ALL.map(MixKind::name);
-                format!("unknown mix '{s}' (expected {})", or_list(names))
-            })
+        names::parse("mix", s, &MixKind::ALL, MixKind::name)
     }
 }
 

@@ -28,7 +28,7 @@
 //!   to G (`L = 1`) gives sides 5, 4 and 8.
 
 use crate::grid::{Cell, Dir, Grid};
-use crate::names::or_list;
+use crate::names;
 use crate::pyramid::Pyramid;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -103,13 +103,7 @@ impl InputKind {
 impl std::str::FromStr for InputKind {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        InputKind::ALL
-            .into_iter()
-            .find(|k| k.name() == s)
-            .ok_or_else(|| {
-                let names = InputKind::ALL.map(InputKind::name);
-                format!("unknown input '{s}' (expected {})", or_list(names))
-            })
+        names::parse("input", s, &InputKind::ALL, InputKind::name)
     }
 }
 

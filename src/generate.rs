@@ -4,7 +4,7 @@
 //! grid natively and in WebAssembly (ChaCha8 is portable).
 
 use crate::grid::{Cell, Grid, GridError};
-use crate::names::or_list;
+use crate::names;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -54,13 +54,7 @@ impl MapKind {
 impl std::str::FromStr for MapKind {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        MapKind::ALL
-            .into_iter()
-            .find(|k| k.name() == s)
-            .ok_or_else(|| {
-                let names = MapKind::ALL.map(MapKind::name);
-                format!("unknown map kind '{s}' (expected {})", or_list(names))
-            })
+        names::parse("map kind", s, &MapKind::ALL, MapKind::name)
     }
 }
 

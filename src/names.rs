@@ -1,5 +1,6 @@
-//! The one way a parse error lists the names a kind takes ("a, b or c"), so that adding a
-//! kind to its `ALL` table is the only edit its error message needs.
+//! Kinds chosen by name (`--mix`, `--input`, map kinds): one parse and one error message
+//! listing the names a kind takes ("a, b or c"), read from the kind's `ALL` table, so that
+//! adding a kind there is the only edit its parsing needs.
 
 /// `"a"`, `"a or b"`, `"a, b or c"`: the names joined as a sentence lists them.
 ///
@@ -17,6 +18,28 @@ pub fn or_list<'a>(names: impl IntoIterator<Item = &'a str>) -> String {
         Some((last, [])) => last.to_string(),
         Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
     }
+}
+
+/// The kind in `all` whose `name` is `s`, else an error naming `what` was asked for and every
+/// name it takes: the body of each named kind's `FromStr`.
+///
+/// ```
+/// use goselo::generate::MapKind;
+/// use goselo::names::parse;
+/// assert_eq!(parse("map kind", "maze", &MapKind::ALL, MapKind::name), Ok(MapKind::Maze));
+/// let err = parse("map kind", "lava", &MapKind::ALL, MapKind::name).unwrap_err();
+/// assert!(err.starts_with("unknown map kind 'lava' (expected vin, rooms,"));
+/// ```
+pub fn parse<T: Copy>(
+    what: &str,
+    s: &str,
+    all: &[T],
+    name: fn(T) -> &'static str,
+) -> Result<T, String> {
+    all.iter().copied().find(|&k| name(k) == s).ok_or_else(|| {
+        let names = all.iter().map(|&k| name(k));
+        format!("unknown {what} '{s}' (expected {})", or_list(names))
+    })
 }
 
 #[cfg(test)]
