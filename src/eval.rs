@@ -116,6 +116,61 @@ pub fn summarise(outcomes: &[Outcome]) -> Summary {
     }
 }
 
+/// Upper edges (cells of optimal length, exclusive) of the bands [`by_length`] splits
+/// episodes into; each band is twice as long as the one before, the last is open.
+pub const LENGTH_BAND_EDGES: [f64; 6] = [32.0, 64.0, 128.0, 256.0, 512.0, 1024.0];
+
+/// The figures of the episodes whose optimal length lies in `[min, max)`.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct LengthBand {
+    pub min: f64,
+    /// `None`: no upper edge.
+    pub max: Option<f64>,
+    #[serde(flatten)]
+    pub summary: Summary,
+}
+
+/// Outcomes grouped by optimal length into the bands of [`LENGTH_BAND_EDGES`] (empty bands
+/// left out), shortest first: where along the path length a policy stops reaching the goal.
+///
+/// ```
+/// use goselo::eval::{by_length, Outcome};
+/// let o = |optimal: f64, success: bool| Outcome {
+///     success,
+///     path_length: optimal,
+///     optimal,
+///     steps: optimal as u64,
+///     decision_ms: vec![],
+/// };
+/// let bands = by_length(&[o(10.0, true), o(20.0, false), o(700.0, false)]);
+/// assert_eq!(bands.len(), 2);
+/// assert_eq!((bands[0].min, bands[0].max), (0.0, Some(32.0)));
+/// assert_eq!(bands[0].summary.success_rate, 0.5);
+/// assert_eq!((bands[1].min, bands[1].max), (512.0, Some(1024.0)));
+/// assert_eq!(bands[1].summary.success_rate, 0.0);
+/// ```
+pub fn by_length(outcomes: &[Outcome]) -> Vec<LengthBand> {
+    let mut out = Vec::new();
+    let mut min = 0.0;
+    for i in 0..=LENGTH_BAND_EDGES.len() {
+        let max = LENGTH_BAND_EDGES.get(i).copied();
+        let band: Vec<Outcome> = outcomes
+            .iter()
+            .filter(|o| o.optimal >= min && max.is_none_or(|m| o.optimal < m))
+            .cloned()
+            .collect();
+        if !band.is_empty() {
+            out.push(LengthBand {
+                min,
+                max,
+                summary: summarise(&band),
+            });
+        }
+        min = max.unwrap_or(f64::INFINITY);
+    }
+    out
+}
+
 /// Closed-loop success on `count` VIN-style worlds of side `n` drawn from `seed` (corner
 /// cutting, budget 2x), a fresh policy from `make` per episode: the trainers' validation.
 pub fn vin_worlds_success(
@@ -149,4 +204,56 @@ pub fn vin_worlds_success(
         }
     }
     summarise(&outcomes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn outcome(optimal: f64, success: bool) -> Outcome {
+        Outcome {
+            success,
+            path_length: optimal * 1.5,
+            optimal,
+            steps: optimal as u64,
+            decision_ms: vec![1.0],
+        }
+    }
+
+    #[test]
+    fn every_episode_lands_in_exactly_one_length_band() {
+        // Lengths on, just below and past every edge, and one past the last edge.
+        let mut all = vec![outcome(0.0, true), outcome(5000.0, false)];
+        for (i, &e) in LENGTH_BAND_EDGES.iter().enumerate() {
+            all.push(outcome(e - 0.5, i % 2 == 0));
+            all.push(outcome(e, i % 3 == 0));
+        }
+        let bands = by_length(&all);
+        assert_eq!(
+            bands.iter().map(|b| b.summary.episodes).sum::<usize>(),
+            all.len()
+        );
+        assert_eq!(bands.len(), LENGTH_BAND_EDGES.len() + 1);
+        for (i, b) in bands.iter().enumerate() {
+            assert_eq!(b.max, LENGTH_BAND_EDGES.get(i).copied());
+            let inside: Vec<Outcome> = all
+                .iter()
+                .filter(|o| o.optimal >= b.min && b.max.is_none_or(|m| o.optimal < m))
+                .cloned()
+                .collect();
+            let want = summarise(&inside);
+            assert_eq!(b.summary.episodes, want.episodes);
+            assert_eq!(b.summary.success_rate, want.success_rate);
+            // NaN (no successes) in both or the same number.
+            assert_eq!(
+                b.summary.mean_path_ratio.to_bits(),
+                want.mean_path_ratio.to_bits()
+            );
+        }
+        assert_eq!(bands[0].min, 0.0);
+        assert_eq!(bands.last().unwrap().min, 1024.0);
+        // The last band holds 1024 (i = 5, a failure) and 5000 (a failure); 1023.5 is below it.
+        assert_eq!(bands.last().unwrap().summary.success_rate, 0.0);
+        assert!(by_length(&[]).is_empty());
+    }
 }

@@ -1,7 +1,7 @@
 //! The scenario sets behind `goselo eval`: MovingAI files and generated worlds.
 
 use crate::encoder::InputKind;
-use crate::eval::{run_episode, summarise, Episode, Summary};
+use crate::eval::{run_episode, summarise, Episode, Outcome, Summary};
 use crate::formats::{parse_movingai_map, parse_movingai_scen, Scenario};
 use crate::generate::{generate, rng, MapKind};
 use crate::grid::CornerRule;
@@ -113,6 +113,19 @@ pub fn generated(
     unknown: bool,
     make: &dyn Fn() -> Box<dyn Policy>,
 ) -> Result<Summary, String> {
+    generated_outcomes(n, count, seed, rule, budget, unknown, make).map(|o| summarise(&o))
+}
+
+/// [`generated`], episode by episode.
+pub fn generated_outcomes(
+    n: u32,
+    count: usize,
+    seed: u64,
+    rule: CornerRule,
+    budget: f64,
+    unknown: bool,
+    make: &dyn Fn() -> Box<dyn Policy>,
+) -> Result<Vec<Outcome>, String> {
     crate::grid::Grid::check_size(n, n).map_err(|e| e.to_string())?;
     let mut r = rng(seed);
     let mut outcomes = Vec::new();
@@ -134,7 +147,7 @@ pub fn generated(
             outcomes.push(o);
         }
     }
-    Ok(summarise(&outcomes))
+    Ok(outcomes)
 }
 
 /// Every `step`-th scenario so that `per_map` are spread across the buckets.
@@ -158,6 +171,19 @@ pub fn movingai(
     unknown: bool,
     make: &dyn Fn() -> Box<dyn Policy>,
 ) -> Result<Summary, String> {
+    movingai_outcomes(maps, scen, per_map, rule, budget, unknown, make).map(|o| summarise(&o))
+}
+
+/// [`movingai`], episode by episode.
+pub fn movingai_outcomes(
+    maps: &Path,
+    scen: Option<&Path>,
+    per_map: usize,
+    rule: CornerRule,
+    budget: f64,
+    unknown: bool,
+    make: &dyn Fn() -> Box<dyn Policy>,
+) -> Result<Vec<Outcome>, String> {
     let read = |p: &Path| {
         std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))
     };
@@ -222,5 +248,5 @@ pub fn movingai(
             }
         }
     }
-    Ok(summarise(&outcomes))
+    Ok(outcomes)
 }

@@ -120,6 +120,10 @@ mod cli {
             /// The CNN without loop escape (the paper's rollout).
             #[arg(long)]
             no_escape: bool,
+            /// Also give the figures by optimal path length (bands 0–32, 32–64, … 1024+ cells;
+            /// JSON key `by_length`).
+            #[arg(long)]
+            by_length: bool,
             #[arg(long)]
             json: bool,
         },
@@ -290,6 +294,7 @@ mod cli {
                 input,
                 no_mirror,
                 no_escape,
+                by_length,
                 json,
             } => {
                 let options = goselo::evalcli::CnnOptions {
@@ -313,13 +318,15 @@ mod cli {
                     network,
                 )
                 .unwrap_or_else(|e| fail(e));
-                let summary = if let Some(n) = size {
-                    goselo::evalcli::generated(n, count, seed, corner, budget, unknown, &*make)
-                        .unwrap_or_else(|e| fail(e))
+                let outcomes = if let Some(n) = size {
+                    goselo::evalcli::generated_outcomes(
+                        n, count, seed, corner, budget, unknown, &*make,
+                    )
+                    .unwrap_or_else(|e| fail(e))
                 } else {
                     let maps = maps
                         .unwrap_or_else(|| fail("give --maps (a .map file or folder) or --size"));
-                    goselo::evalcli::movingai(
+                    goselo::evalcli::movingai_outcomes(
                         &maps,
                         scen.as_deref(),
                         per_map,
@@ -330,20 +337,45 @@ mod cli {
                     )
                     .unwrap_or_else(|e| fail(e))
                 };
+                let summary = goselo::eval::summarise(&outcomes);
+                let bands = if by_length {
+                    goselo::eval::by_length(&outcomes)
+                } else {
+                    Vec::new()
+                };
                 if json {
-                    println!("{}", serde_json::to_string(&summary).expect("serialisable"));
+                    let mut v = serde_json::to_value(&summary).expect("serialisable");
+                    if by_length {
+                        v["by_length"] = serde_json::to_value(&bands).expect("serialisable");
+                    }
+                    println!("{v}");
                 } else {
                     println!(
-                        "{:>9} {:>13} {:>16} {:>22}",
-                        "episodes", "success rate", "mean path ratio", "median ms / decision"
+                        "{:>13} {:>9} {:>13} {:>16} {:>22}",
+                        "optimal",
+                        "episodes",
+                        "success rate",
+                        "mean path ratio",
+                        "median ms / decision"
                     );
-                    println!(
-                        "{:>9} {:>12.1}% {:>16.3} {:>22.3}",
-                        summary.episodes,
-                        100.0 * summary.success_rate,
-                        summary.mean_path_ratio,
-                        summary.median_ms_per_decision
-                    );
+                    let row = |label: String, s: &goselo::eval::Summary| {
+                        println!(
+                            "{:>13} {:>9} {:>12.1}% {:>16.3} {:>22.3}",
+                            label,
+                            s.episodes,
+                            100.0 * s.success_rate,
+                            s.mean_path_ratio,
+                            s.median_ms_per_decision
+                        )
+                    };
+                    for b in &bands {
+                        let label = match b.max {
+                            Some(m) => format!("{}–{}", b.min, m),
+                            None => format!("{}+", b.min),
+                        };
+                        row(label, &b.summary);
+                    }
+                    row("all".into(), &summary);
                 }
             }
             Command::Results {
