@@ -139,16 +139,29 @@ pub enum CornerRule {
     Cut,
 }
 
+impl CornerRule {
+    pub const ALL: [CornerRule; 2] = [CornerRule::NoCut, CornerRule::Cut];
+
+    /// Other names `--corner` and `setCornerRule` take.
+    pub const ALIASES: [(&'static str, CornerRule); 2] = [
+        ("no-cut", CornerRule::NoCut),
+        ("nocorner", CornerRule::NoCut),
+    ];
+
+    /// The name `--corner` and `setCornerRule` take (and serde writes).
+    pub fn name(self) -> &'static str {
+        match self {
+            CornerRule::NoCut => "nocut",
+            CornerRule::Cut => "cut",
+        }
+    }
+}
+
 impl std::str::FromStr for CornerRule {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "nocut" | "no-cut" | "nocorner" => Ok(CornerRule::NoCut),
-            "cut" => Ok(CornerRule::Cut),
-            _ => Err(format!(
-                "unknown corner rule '{s}' (expected 'cut' or 'nocut')"
-            )),
-        }
+        let (all, aliases) = (&CornerRule::ALL, &CornerRule::ALIASES);
+        crate::names::parse_or_alias("corner rule", s, all, CornerRule::name, aliases)
     }
 }
 

@@ -1,6 +1,6 @@
-//! Kinds chosen by name (`--mix`, `--input`, map kinds): one parse and one error message
-//! listing the names a kind takes ("a, b or c"), read from the kind's `ALL` table, so that
-//! adding a kind there is the only edit its parsing needs.
+//! Kinds chosen by name (`--mix`, `--input`, `--policy`, `--corner`, map kinds): one parse and
+//! one error message listing the names a kind takes ("a, b or c"), read from the kind's `ALL`
+//! table, so that adding a kind there is the only edit its parsing needs.
 
 /// `"a"`, `"a or b"`, `"a, b or c"`: the names joined as a sentence lists them.
 ///
@@ -36,10 +36,36 @@ pub fn parse<T: Copy>(
     all: &[T],
     name: fn(T) -> &'static str,
 ) -> Result<T, String> {
-    all.iter().copied().find(|&k| name(k) == s).ok_or_else(|| {
-        let names = all.iter().map(|&k| name(k));
-        format!("unknown {what} '{s}' (expected {})", or_list(names))
-    })
+    parse_or_alias(what, s, all, name, &[])
+}
+
+/// [`parse`] that also takes the other spellings in `aliases` (left out of the error, which
+/// lists each kind once, by its name).
+///
+/// ```
+/// use goselo::grid::CornerRule;
+/// use goselo::names::parse_or_alias;
+/// let aliases = [("no-cut", CornerRule::NoCut)];
+/// let p = |s| parse_or_alias("corner rule", s, &CornerRule::ALL, CornerRule::name, &aliases);
+/// assert_eq!(p("no-cut"), Ok(CornerRule::NoCut));
+/// assert_eq!(p("cut"), Ok(CornerRule::Cut));
+/// assert_eq!(p("diagonal").unwrap_err(), "unknown corner rule 'diagonal' (expected nocut or cut)");
+/// ```
+pub fn parse_or_alias<T: Copy>(
+    what: &str,
+    s: &str,
+    all: &[T],
+    name: fn(T) -> &'static str,
+    aliases: &[(&str, T)],
+) -> Result<T, String> {
+    all.iter()
+        .copied()
+        .find(|&k| name(k) == s)
+        .or_else(|| aliases.iter().find(|(a, _)| *a == s).map(|&(_, k)| k))
+        .ok_or_else(|| {
+            let names = all.iter().map(|&k| name(k));
+            format!("unknown {what} '{s}' (expected {})", or_list(names))
+        })
 }
 
 #[cfg(test)]
@@ -47,6 +73,8 @@ mod tests {
     use crate::dataset::MixKind;
     use crate::encoder::InputKind;
     use crate::generate::MapKind;
+    use crate::grid::CornerRule;
+    use crate::policy::PolicyKind;
     use std::fmt::Debug;
     use std::str::FromStr;
 
@@ -64,15 +92,41 @@ mod tests {
         }
     }
 
+    /// The names serde writes (cards, the page's state) are the ones the command line takes.
+    fn serde_names_match<T: serde::Serialize + Copy>(all: &[T], name: fn(T) -> &'static str) {
+        for &k in all {
+            let json = serde_json::to_string(&k).unwrap();
+            assert_eq!(json, format!("\"{}\"", name(k)));
+        }
+    }
+
     #[test]
     fn every_kind_parses_its_name_and_the_error_lists_every_name() {
         check(&MixKind::ALL, MixKind::name);
         check(&MapKind::ALL, MapKind::name);
         check(&InputKind::ALL, InputKind::name);
-        // The names serde writes into the cards are the ones the command line takes.
-        for k in InputKind::ALL {
-            let json = serde_json::to_string(&k).unwrap();
-            assert_eq!(json, format!("\"{}\"", k.name()));
+        check(&PolicyKind::ALL, PolicyKind::name);
+        check(&CornerRule::ALL, CornerRule::name);
+        serde_names_match(&InputKind::ALL, InputKind::name);
+        serde_names_match(&PolicyKind::ALL, PolicyKind::name);
+        serde_names_match(&CornerRule::ALL, CornerRule::name);
+    }
+
+    #[test]
+    fn aliases_parse_to_their_kind_and_stay_out_of_the_error() {
+        for (alias, kind) in PolicyKind::ALIASES {
+            assert_eq!(alias.parse::<PolicyKind>(), Ok(kind));
         }
+        for (alias, kind) in CornerRule::ALIASES {
+            assert_eq!(alias.parse::<CornerRule>(), Ok(kind));
+        }
+        assert_eq!(
+            "x".parse::<PolicyKind>().unwrap_err(),
+            "unknown policy 'x' (expected cnn, vin, reactive, novisits, expert or greedy)"
+        );
+        assert_eq!(
+            "x".parse::<CornerRule>().unwrap_err(),
+            "unknown corner rule 'x' (expected nocut or cut)"
+        );
     }
 }

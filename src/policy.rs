@@ -62,20 +62,38 @@ pub enum PolicyKind {
     Vin,
 }
 
+impl PolicyKind {
+    /// Every policy, in the order error messages list them.
+    pub const ALL: [PolicyKind; 6] = [
+        PolicyKind::Cnn,
+        PolicyKind::Vin,
+        PolicyKind::Reactive,
+        PolicyKind::NoVisits,
+        PolicyKind::Expert,
+        PolicyKind::Greedy,
+    ];
+
+    /// Other names `--policy` and `setPolicy` take.
+    pub const ALIASES: [(&'static str, PolicyKind); 1] = [("goselo", PolicyKind::Cnn)];
+
+    /// The name `--policy` and `setPolicy` take (and serde writes).
+    pub fn name(self) -> &'static str {
+        match self {
+            PolicyKind::Expert => "expert",
+            PolicyKind::Greedy => "greedy",
+            PolicyKind::Cnn => "cnn",
+            PolicyKind::NoVisits => "novisits",
+            PolicyKind::Reactive => "reactive",
+            PolicyKind::Vin => "vin",
+        }
+    }
+}
+
 impl std::str::FromStr for PolicyKind {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "expert" => Ok(PolicyKind::Expert),
-            "greedy" => Ok(PolicyKind::Greedy),
-            "cnn" | "goselo" => Ok(PolicyKind::Cnn),
-            "novisits" => Ok(PolicyKind::NoVisits),
-            "reactive" => Ok(PolicyKind::Reactive),
-            "vin" => Ok(PolicyKind::Vin),
-            _ => Err(format!(
-                "unknown policy '{s}' (expected cnn, vin, reactive, novisits, expert or greedy)"
-            )),
-        }
+        let (all, aliases) = (&PolicyKind::ALL, &PolicyKind::ALIASES);
+        crate::names::parse_or_alias("policy", s, all, PolicyKind::name, aliases)
     }
 }
 
