@@ -350,18 +350,26 @@ mod cli {
                     }
                     println!("{v}");
                 } else {
+                    // The first column, optimal length, only with --by-length.
+                    let first = |label: &str| {
+                        if by_length {
+                            format!("{label:>13} ")
+                        } else {
+                            String::new()
+                        }
+                    };
                     println!(
-                        "{:>13} {:>9} {:>13} {:>16} {:>22}",
-                        "optimal",
+                        "{}{:>9} {:>13} {:>16} {:>22}",
+                        first("optimal"),
                         "episodes",
                         "success rate",
                         "mean path ratio",
                         "median ms / decision"
                     );
-                    let row = |label: String, s: &goselo::eval::Summary| {
+                    let row = |label: &str, s: &goselo::eval::Summary| {
                         println!(
-                            "{:>13} {:>9} {:>12.1}% {:>16.3} {:>22.3}",
-                            label,
+                            "{}{:>9} {:>12.1}% {:>16.3} {:>22.3}",
+                            first(label),
                             s.episodes,
                             100.0 * s.success_rate,
                             s.mean_path_ratio,
@@ -373,9 +381,9 @@ mod cli {
                             Some(m) => format!("{}–{}", b.min, m),
                             None => format!("{}+", b.min),
                         };
-                        row(label, &b.summary);
+                        row(&label, &b.summary);
                     }
-                    row("all".into(), &summary);
+                    row("all", &summary);
                 }
             }
             Command::Results {

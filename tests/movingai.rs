@@ -90,3 +90,42 @@ fn expert_matches_every_optimal_length_without_corner_cutting() {
     eprintln!("{total} scenarios, largest difference {worst:.2e}");
     assert!(total > 12_000);
 }
+
+/// `goselo eval --by-length` adds the bands to the JSON object; their episodes add up to the
+/// whole, and the expert succeeds in each.
+#[test]
+fn eval_by_length_splits_the_scenarios_into_length_bands() {
+    let map = data_dir().join("den312d.map");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_goselo"))
+        .args(["eval", "--policy", "expert", "--maps"])
+        .arg(&map)
+        .args([
+            "--per-map",
+            "30",
+            "--corner",
+            "nocut",
+            "--json",
+            "--by-length",
+        ])
+        .output()
+        .expect("goselo runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    assert_eq!(v["episodes"], 30);
+    let bands = v["by_length"].as_array().expect("by_length");
+    // den312d's 30 spread scenarios run from a few cells to over 64.
+    assert!(bands.len() >= 3, "{bands:?}");
+    let mut episodes = 0;
+    let mut min = -1.0;
+    for b in bands {
+        assert!(b["min"].as_f64().unwrap() > min, "bands shortest first");
+        min = b["min"].as_f64().unwrap();
+        episodes += b["episodes"].as_u64().unwrap();
+        assert_eq!(b["success_rate"], 1.0);
+    }
+    assert_eq!(episodes, 30);
+}
