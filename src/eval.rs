@@ -24,6 +24,8 @@ pub struct Outcome {
     pub success: bool,
     pub path_length: f64,
     pub optimal: f64,
+    /// The octile distance from start to goal: the optimal length were there no obstacles.
+    pub straight: f64,
     pub steps: u64,
     /// Milliseconds of each decision (encode + policy + avoidance + move).
     #[serde(skip)]
@@ -66,6 +68,7 @@ pub fn run_episode(
         success: nav.status() == Status::Arrived,
         path_length: nav.path_length(),
         optimal,
+        straight: ep.start.octile(ep.goal),
         steps: nav.steps(),
         decision_ms,
     })
@@ -79,6 +82,18 @@ pub struct Summary {
     /// Mean of path length / optimal length over the successful episodes.
     pub mean_path_ratio: f64,
     pub median_ms_per_decision: f64,
+}
+
+impl Outcome {
+    /// How much longer the optimal path is than the straight line (1 = nothing in the way;
+    /// 1 also when start and goal coincide).
+    pub fn detour(&self) -> f64 {
+        if self.straight > 0.0 {
+            self.optimal / self.straight
+        } else {
+            1.0
+        }
+    }
 }
 
 /// Summarises outcomes.
@@ -120,9 +135,13 @@ pub fn summarise(outcomes: &[Outcome]) -> Summary {
 /// episodes into; each band is twice as long as the one before, the last is open.
 pub const LENGTH_BAND_EDGES: [f64; 6] = [32.0, 64.0, 128.0, 256.0, 512.0, 1024.0];
 
-/// The figures of the episodes whose optimal length lies in `[min, max)`.
+/// Upper edges of the bands [`by_detour`] splits episodes into: the optimal length over the
+/// straight-line (octile) distance, 1 where nothing stands in the way.
+pub const DETOUR_BAND_EDGES: [f64; 5] = [1.05, 1.25, 1.5, 2.0, 4.0];
+
+/// The figures of the episodes whose measure (optimal length, detour) lies in `[min, max)`.
 #[derive(Clone, Debug, Serialize, PartialEq)]
-pub struct LengthBand {
+pub struct Band {
     pub min: f64,
     /// `None`: no upper edge.
     pub max: Option<f64>,
@@ -130,8 +149,40 @@ pub struct LengthBand {
     pub summary: Summary,
 }
 
-/// Outcomes grouped by optimal length into the bands of [`LENGTH_BAND_EDGES`] (empty bands
-/// left out), shortest first: where along the path length a policy stops reaching the goal.
+/// Outcomes grouped by `measure` into the bands `[first, edges[0])`, `[edges[0], edges[1])`,
+/// …, `[last edge, ∞)`, lowest first, empty bands left out.
+pub fn bands(
+    outcomes: &[Outcome],
+    first: f64,
+    edges: &[f64],
+    measure: impl Fn(&Outcome) -> f64,
+) -> Vec<Band> {
+    let mut out = Vec::new();
+    let mut min = first;
+    for i in 0..=edges.len() {
+        let max = edges.get(i).copied();
+        let band: Vec<Outcome> = outcomes
+            .iter()
+            .filter(|o| {
+                let v = measure(o);
+                v >= min && max.is_none_or(|m| v < m)
+            })
+            .cloned()
+            .collect();
+        if !band.is_empty() {
+            out.push(Band {
+                min,
+                max,
+                summary: summarise(&band),
+            });
+        }
+        min = max.unwrap_or(f64::INFINITY);
+    }
+    out
+}
+
+/// Outcomes by optimal length, in the bands of [`LENGTH_BAND_EDGES`] from 0: where along the
+/// path length a policy stops reaching the goal.
 ///
 /// ```
 /// use goselo::eval::{by_length, Outcome};
@@ -139,6 +190,7 @@ pub struct LengthBand {
 ///     success,
 ///     path_length: optimal,
 ///     optimal,
+///     straight: optimal,
 ///     steps: optimal as u64,
 ///     decision_ms: vec![],
 /// };
@@ -149,26 +201,14 @@ pub struct LengthBand {
 /// assert_eq!((bands[1].min, bands[1].max), (512.0, Some(1024.0)));
 /// assert_eq!(bands[1].summary.success_rate, 0.0);
 /// ```
-pub fn by_length(outcomes: &[Outcome]) -> Vec<LengthBand> {
-    let mut out = Vec::new();
-    let mut min = 0.0;
-    for i in 0..=LENGTH_BAND_EDGES.len() {
-        let max = LENGTH_BAND_EDGES.get(i).copied();
-        let band: Vec<Outcome> = outcomes
-            .iter()
-            .filter(|o| o.optimal >= min && max.is_none_or(|m| o.optimal < m))
-            .cloned()
-            .collect();
-        if !band.is_empty() {
-            out.push(LengthBand {
-                min,
-                max,
-                summary: summarise(&band),
-            });
-        }
-        min = max.unwrap_or(f64::INFINITY);
-    }
-    out
+pub fn by_length(outcomes: &[Outcome]) -> Vec<Band> {
+    bands(outcomes, 0.0, &LENGTH_BAND_EDGES, |o| o.optimal)
+}
+
+/// Outcomes by [`Outcome::detour`], in the bands of [`DETOUR_BAND_EDGES`] from 1: how far
+/// the way round may stray from the straight line before a policy loses it.
+pub fn by_detour(outcomes: &[Outcome]) -> Vec<Band> {
+    bands(outcomes, 1.0, &DETOUR_BAND_EDGES, Outcome::detour)
 }
 
 /// Closed-loop success on `count` VIN-style worlds of side `n` drawn from `seed` (corner
@@ -215,6 +255,7 @@ mod tests {
             success,
             path_length: optimal * 1.5,
             optimal,
+            straight: optimal / 2.0,
             steps: optimal as u64,
             decision_ms: vec![1.0],
         }
@@ -255,5 +296,27 @@ mod tests {
         // The last band holds 1024 (i = 5, a failure) and 5000 (a failure); 1023.5 is below it.
         assert_eq!(bands.last().unwrap().summary.success_rate, 0.0);
         assert!(by_length(&[]).is_empty());
+    }
+
+    #[test]
+    fn detour_bands_start_at_one_and_read_optimal_over_straight() {
+        let mut o = outcome(30.0, true);
+        assert_eq!(o.detour(), 2.0);
+        o.straight = 0.0;
+        assert_eq!(o.detour(), 1.0);
+        let mut straight = outcome(10.0, true);
+        straight.straight = 10.0;
+        let mut maze = outcome(50.0, false);
+        maze.straight = 10.0;
+        let bands = by_detour(&[straight, outcome(30.0, true), maze]);
+        let edges: Vec<(f64, Option<f64>, usize)> = bands
+            .iter()
+            .map(|b| (b.min, b.max, b.summary.episodes))
+            .collect();
+        assert_eq!(
+            edges,
+            vec![(1.0, Some(1.05), 1), (2.0, Some(4.0), 1), (4.0, None, 1)]
+        );
+        assert_eq!(bands[2].summary.success_rate, 0.0);
     }
 }

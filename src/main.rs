@@ -124,6 +124,10 @@ mod cli {
             /// JSON key `by_length`).
             #[arg(long)]
             by_length: bool,
+            /// Also give the figures by detour, the optimal length over the straight-line
+            /// distance (bands 1–1.05, 1.05–1.25, 1.25–1.5, 1.5–2, 2–4, 4+; JSON key `by_detour`).
+            #[arg(long)]
+            by_detour: bool,
             #[arg(long)]
             json: bool,
         },
@@ -295,6 +299,7 @@ mod cli {
                 no_mirror,
                 no_escape,
                 by_length,
+                by_detour,
                 json,
             } => {
                 let options = goselo::evalcli::CnnOptions {
@@ -338,52 +343,55 @@ mod cli {
                     .unwrap_or_else(|e| fail(e))
                 };
                 let summary = goselo::eval::summarise(&outcomes);
-                let bands = if by_length {
-                    goselo::eval::by_length(&outcomes)
-                } else {
-                    Vec::new()
-                };
+                // (JSON key, table column, bands)
+                let mut groups = Vec::new();
+                if by_length {
+                    groups.push(("by_length", "optimal", goselo::eval::by_length(&outcomes)));
+                }
+                if by_detour {
+                    groups.push(("by_detour", "detour", goselo::eval::by_detour(&outcomes)));
+                }
                 if json {
                     let mut v = serde_json::to_value(&summary).expect("serialisable");
-                    if by_length {
-                        v["by_length"] = serde_json::to_value(&bands).expect("serialisable");
+                    for (key, _, bands) in &groups {
+                        v[*key] = serde_json::to_value(bands).expect("serialisable");
                     }
                     println!("{v}");
                 } else {
-                    // The first column, optimal length, only with --by-length.
-                    let first = |label: &str| {
-                        if by_length {
-                            format!("{label:>13} ")
-                        } else {
-                            String::new()
-                        }
-                    };
-                    println!(
-                        "{}{:>9} {:>13} {:>16} {:>22}",
-                        first("optimal"),
-                        "episodes",
-                        "success rate",
-                        "mean path ratio",
-                        "median ms / decision"
-                    );
-                    let row = |label: &str, s: &goselo::eval::Summary| {
+                    let row = |first: &str, s: &goselo::eval::Summary| {
                         println!(
-                            "{}{:>9} {:>12.1}% {:>16.3} {:>22.3}",
-                            first(label),
+                            "{first}{:>9} {:>12.1}% {:>16.3} {:>22.3}",
                             s.episodes,
                             100.0 * s.success_rate,
                             s.mean_path_ratio,
                             s.median_ms_per_decision
                         )
                     };
-                    for b in &bands {
-                        let label = match b.max {
-                            Some(m) => format!("{}–{}", b.min, m),
-                            None => format!("{}+", b.min),
-                        };
-                        row(&label, &b.summary);
+                    let header = |first: &str| {
+                        println!(
+                            "{first}{:>9} {:>13} {:>16} {:>22}",
+                            "episodes", "success rate", "mean path ratio", "median ms / decision"
+                        )
+                    };
+                    if groups.is_empty() {
+                        header("");
+                        row("", &summary);
                     }
-                    row("all", &summary);
+                    // One table per breakdown, its bands in the first column, then the whole.
+                    for (i, (_, column, bands)) in groups.iter().enumerate() {
+                        if i > 0 {
+                            println!();
+                        }
+                        header(&format!("{column:>13} "));
+                        for b in bands {
+                            let label = match b.max {
+                                Some(m) => format!("{}–{}", b.min, m),
+                                None => format!("{}+", b.min),
+                            };
+                            row(&format!("{label:>13} "), &b.summary);
+                        }
+                        row(&format!("{:>13} ", "all"), &summary);
+                    }
                 }
             }
             Command::Results {

@@ -91,41 +91,34 @@ fn expert_matches_every_optimal_length_without_corner_cutting() {
     assert!(total > 12_000);
 }
 
-/// `goselo eval --by-length` adds the bands to the JSON object; their episodes add up to the
-/// whole, and the expert succeeds in each.
+/// `goselo eval --by-length --by-detour` adds the bands to the JSON object; each breakdown's
+/// episodes add up to the whole, and the expert succeeds in every band.
 #[test]
-fn eval_by_length_splits_the_scenarios_into_length_bands() {
+fn eval_by_length_and_detour_split_the_scenarios_into_bands() {
     let map = data_dir().join("den312d.map");
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_goselo"))
         .args(["eval", "--policy", "expert", "--maps"])
         .arg(&map)
-        .args([
-            "--per-map",
-            "30",
-            "--corner",
-            "nocut",
-            "--json",
-            "--by-length",
-        ])
+        .args(["--per-map", "30", "--corner", "nocut", "--json"])
+        .args(["--by-length", "--by-detour"])
         .output()
         .expect("goselo runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
     assert_eq!(v["episodes"], 30);
-    let bands = v["by_length"].as_array().expect("by_length");
-    // den312d's 30 spread scenarios run from a few cells to over 64.
-    assert!(bands.len() >= 3, "{bands:?}");
-    let mut episodes = 0;
-    let mut min = -1.0;
-    for b in bands {
-        assert!(b["min"].as_f64().unwrap() > min, "bands shortest first");
-        min = b["min"].as_f64().unwrap();
-        episodes += b["episodes"].as_u64().unwrap();
-        assert_eq!(b["success_rate"], 1.0);
+    // den312d's 30 spread scenarios run from a few cells to over 64, some straight, some not.
+    for key in ["by_length", "by_detour"] {
+        let bands = v[key].as_array().expect(key);
+        assert!(bands.len() >= 3, "{key}: {bands:?}");
+        let mut episodes = 0;
+        let mut min = -1.0;
+        for b in bands {
+            assert!(b["min"].as_f64().unwrap() > min, "{key}: lowest first");
+            min = b["min"].as_f64().unwrap();
+            episodes += b["episodes"].as_u64().unwrap();
+            assert_eq!(b["success_rate"], 1.0);
+        }
+        assert_eq!(episodes, 30, "{key}");
     }
-    assert_eq!(episodes, 30);
 }

@@ -148,7 +148,14 @@ export function drawChannels(canvases, data, size) {
     const ctx = cv.getContext('2d');
     const img = ctx.createImageData(size, size);
     const obstacle = isObstacle(c);
-    const scale = obstacle ? 1 : 0.25;
+    // Walls as they are (0..1); visits stretched to the tile's highest value, since a trail
+    // one cell wide averages to a few percent of a coarse pixel.
+    let scale = 1;
+    if (!obstacle) {
+      let hi = 0;
+      for (let i = 0; i < size * size; i++) hi = Math.max(hi, data[c * size * size + i]);
+      scale = hi > 0 ? 1 / hi : 0;
+    }
     for (let i = 0; i < size * size; i++) {
       const v = Math.min(1, data[c * size * size + i] * scale);
       const o = i * 4;
