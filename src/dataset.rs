@@ -124,6 +124,9 @@ pub struct MapMix {
     /// Keep about this many samples per optimal path (every k-th step of a long episode, twice
     /// as many when the learner takes twice as long); `None` keeps every step.
     pub samples_per_path: Option<usize>,
+    /// When above 0, every other episode's task is the one, of this many drawn, whose optimal
+    /// path is longest against the straight line ([`MixKind::Detours`]); 0 draws one task.
+    pub detour_tries: usize,
 }
 
 /// The VIN-style world sizes [`MixKind::Small`] draws more often.
@@ -154,17 +157,26 @@ pub enum MixKind {
     /// [`OFFICE_SIZES`], where a far goal leaves the robot's own room under a pixel of the
     /// GOSELO crops. Tried for the MovingAI room maps (weights/README.md).
     Offices,
+    /// Small's maps, with every other episode's task the one of [`DETOUR_TRIES`] drawn whose
+    /// optimal path strays farthest from the straight line: in the small mix about three in
+    /// four expert samples lie on ways within 1.25 times the straight line, where the MovingAI
+    /// scenarios are lost beyond it. Tried in weights/README.md.
+    Detours,
 }
+
+/// Tasks drawn per detour-seeking episode of [`MixKind::Detours`].
+pub const DETOUR_TRIES: usize = 8;
 
 /// The office-grid sizes [`MixKind::Offices`] adds.
 pub const OFFICE_SIZES: [u32; 3] = [64, 128, 256];
 
 impl MixKind {
-    pub const ALL: [MixKind; 4] = [
+    pub const ALL: [MixKind; 5] = [
         MixKind::Small,
         MixKind::Standard,
         MixKind::Large,
         MixKind::Offices,
+        MixKind::Detours,
     ];
 
     /// The name `goselo train --mix` takes.
@@ -174,6 +186,7 @@ impl MixKind {
             MixKind::Large => "large",
             MixKind::Small => "small",
             MixKind::Offices => "offices",
+            MixKind::Detours => "detours",
         }
     }
 }
@@ -204,7 +217,7 @@ impl MapMix {
         for n in [32, 64] {
             maps.push((MapKind::Maze, n));
         }
-        if matches!(kind, MixKind::Small | MixKind::Offices) {
+        if matches!(kind, MixKind::Small | MixKind::Offices | MixKind::Detours) {
             for _ in 0..SMALL_EXTRA_COPIES {
                 for n in SMALL_VIN_SIZES {
                     maps.push((MapKind::Vin, n));
@@ -220,6 +233,11 @@ impl MapMix {
             return MapMix {
                 maps,
                 samples_per_path: None,
+                detour_tries: if kind == MixKind::Detours {
+                    DETOUR_TRIES
+                } else {
+                    0
+                },
             };
         }
         maps.push((MapKind::Maze, 128));
@@ -233,6 +251,7 @@ impl MapMix {
         MapMix {
             maps,
             samples_per_path: Some(100),
+            detour_tries: 0,
         }
     }
 }
@@ -263,7 +282,20 @@ pub fn episode_setup(
     let (kind, n) = mix.maps[r.random_range(0..mix.maps.len())];
     let grid = generate(kind, n, n, r.random()).ok()?;
     let rule = rule_for(kind);
-    let task = random_task(&grid, rule, (n as f64 / 4.0).max(2.0), &mut r)?;
+    let min_distance = (n as f64 / 4.0).max(2.0);
+    let task = if mix.detour_tries > 0 && index % 2 == 1 {
+        let detour = |t: &crate::scenarios::Task| {
+            let optimal = crate::planner::CostField::new(&grid, t.goal, rule).distance(t.start);
+            optimal / t.start.octile(t.goal).max(1.0)
+        };
+        (0..mix.detour_tries)
+            .filter_map(|_| random_task(&grid, rule, min_distance, &mut r))
+            .map(|t| (detour(&t), t))
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, t)| t)?
+    } else {
+        random_task(&grid, rule, min_distance, &mut r)?
+    };
     Some((grid, rule, task))
 }
 
@@ -372,6 +404,34 @@ mod tests {
     }
 
     #[test]
+    fn the_detours_mix_seeks_long_ways_round_in_every_other_episode() {
+        let (small, detours) = (MapMix::of(MixKind::Small), MapMix::of(MixKind::Detours));
+        assert_eq!(small.maps, detours.maps);
+        assert_eq!(
+            (small.detour_tries, detours.detour_tries),
+            (0, DETOUR_TRIES)
+        );
+        let detour = |mix: &MapMix, i: u64| {
+            let (g, rule, t) = episode_setup(mix, 4, i).unwrap();
+            CostField::new(&g, t.goal, rule).distance(t.start) / t.start.octile(t.goal)
+        };
+        let (mut plain, mut sought) = (0.0, 0.0);
+        for i in 0..60 {
+            if i % 2 == 0 {
+                // Even episodes are the small mix's, task and all.
+                assert_eq!(episode_setup(&small, 4, i), episode_setup(&detours, 4, i));
+            } else {
+                plain += detour(&small, i);
+                sought += detour(&detours, i);
+            }
+        }
+        assert!(
+            sought > plain + 1.0,
+            "{sought} against {plain} over 30 episodes"
+        );
+    }
+
+    #[test]
     fn the_small_mix_lists_small_vin_worlds_four_times_as_often() {
         let count =
             |mix: &MapMix, n: u32| mix.maps.iter().filter(|&&m| m == (MapKind::Vin, n)).count();
@@ -402,6 +462,7 @@ mod tests {
         let every = MapMix {
             maps: vec![(MapKind::Noise, 200)],
             samples_per_path: None,
+            detour_tries: 0,
         };
         let thin = MapMix {
             samples_per_path: Some(10),
