@@ -1,0 +1,26 @@
+// Drives a robot to the goal on a MovingAI map with the GOSELO CNN, from the npm package.
+// Usage: node drive.mjs path/to/map.map [policy]
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { initSync, Navigator } from 'goselo';
+
+const require = createRequire(import.meta.url);
+initSync({ module: readFileSync(require.resolve('goselo/goselo_bg.wasm')) });
+
+const [file, policy = 'cnn'] = process.argv.slice(2);
+if (!file) { console.error('usage: node drive.mjs map.map [cnn|expert|greedy]'); process.exit(2); }
+const nav = Navigator.fromMovingAi(readFileSync(file, 'utf8'));
+nav.setPolicy(policy);
+const start = nav.state();
+const optimal = nav.expertPath().length / 2 - 1;
+const budget = 2 * Math.max(1, optimal);
+let s = start;
+for (let i = 0; i < budget && s.status !== 'arrived' && s.status !== 'boxed'; i++) {
+  nav.step();
+  s = nav.state();
+}
+console.log(JSON.stringify({
+  map: file, policy, start: start.agent, goal: s.goal, status: s.status,
+  steps: s.steps, pathLength: Number(s.pathLength.toFixed(3)), optimalMoves: optimal,
+}));
+process.exit(s.status === 'arrived' ? 0 : 1);
