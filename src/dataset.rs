@@ -286,7 +286,7 @@ pub fn episode_setup(
     let task = if mix.detour_tries > 0 && index % 2 == 1 {
         let detour = |t: &crate::scenarios::Task| {
             let optimal = crate::planner::CostField::new(&grid, t.goal, rule).distance(t.start);
-            optimal / t.start.octile(t.goal).max(1.0)
+            crate::scenarios::detour(optimal, t.start.octile(t.goal))
         };
         (0..mix.detour_tries)
             .filter_map(|_| random_task(&grid, rule, min_distance, &mut r))
@@ -413,7 +413,8 @@ mod tests {
         );
         let detour = |mix: &MapMix, i: u64| {
             let (g, rule, t) = episode_setup(mix, 4, i).unwrap();
-            CostField::new(&g, t.goal, rule).distance(t.start) / t.start.octile(t.goal)
+            let optimal = CostField::new(&g, t.goal, rule).distance(t.start);
+            crate::scenarios::detour(optimal, t.start.octile(t.goal))
         };
         let (mut plain, mut sought) = (0.0, 0.0);
         for i in 0..60 {

@@ -88,11 +88,7 @@ impl Outcome {
     /// How much longer the optimal path is than the straight line (1 = nothing in the way;
     /// 1 also when start and goal coincide).
     pub fn detour(&self) -> f64 {
-        if self.straight > 0.0 {
-            self.optimal / self.straight
-        } else {
-            1.0
-        }
+        crate::scenarios::detour(self.optimal, self.straight)
     }
 }
 

@@ -40,6 +40,23 @@ pub fn random_task<R: Rng>(
     None
 }
 
+/// How much longer a way of length `optimal` is than the straight line of length `straight`
+/// (the octile distance between its ends): 1 when nothing stands in the way, and 1 when the
+/// ends coincide.
+///
+/// ```
+/// use goselo::{scenarios::detour, Cell};
+/// assert_eq!(detour(20.0, Cell::new(0, 0).octile(Cell::new(10, 0))), 2.0);
+/// assert_eq!(detour(0.0, 0.0), 1.0);
+/// ```
+pub fn detour(optimal: f64, straight: f64) -> f64 {
+    if straight > 0.0 {
+        optimal / straight
+    } else {
+        1.0
+    }
+}
+
 /// A deterministic far-apart pair: the start is the free cell nearest the top-left corner, the
 /// goal the cell connected to it nearest the bottom-right corner.
 pub fn far_pair(grid: &Grid, rule: CornerRule) -> Option<(Cell, Cell)> {
