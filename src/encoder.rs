@@ -57,6 +57,11 @@ pub enum InputKind {
     /// of a 300-cell task at 32 pixels averages ~10 cells into a pixel).
     #[serde(rename = "goselo-local")]
     GoseloLocal,
+    /// A departure from the paper: the GOSELO map with each obstacle pixel's mean replaced by
+    /// its square root, so that a one-cell wall averaged into a pixel of ~10 cells (0.1) still
+    /// reads as a wall (0.32); pixels that are all free or all wall keep 0 and 1.
+    #[serde(rename = "goselo-sqrt")]
+    GoseloSqrt,
 }
 
 impl InputKind {
@@ -82,9 +87,10 @@ pub const LOCAL_CHANNELS: usize = 2;
 pub const LOCAL_SIDE: f64 = 32.0;
 
 impl InputKind {
-    pub const ALL: [InputKind; 4] = [
+    pub const ALL: [InputKind; 5] = [
         InputKind::Goselo,
         InputKind::GoseloLocal,
+        InputKind::GoseloSqrt,
         InputKind::NoVisits,
         InputKind::Reactive,
     ];
@@ -96,6 +102,7 @@ impl InputKind {
             InputKind::NoVisits => "novisits",
             InputKind::Reactive => "reactive",
             InputKind::GoseloLocal => "goselo-local",
+            InputKind::GoseloSqrt => "goselo-sqrt",
         }
     }
 }
@@ -344,6 +351,11 @@ impl Encoder {
                 self.encode_crop(&local, 0, obst, vis);
                 e
             }
+            InputKind::GoseloSqrt => {
+                let mut e = self.encode(agent, goal, heading);
+                e.data[..3 * plane].iter_mut().for_each(|v| *v = v.sqrt());
+                e
+            }
             InputKind::NoVisits => {
                 let mut e = self.encode(agent, goal, heading);
                 e.data[3 * plane..].fill(0.0);
@@ -496,6 +508,30 @@ mod tests {
             Dir::E,
         );
         assert!(nv.data[3 * 1024..].iter().all(|&v| v == 0.0));
+    }
+
+    #[test]
+    fn the_sqrt_input_lifts_faint_walls_and_keeps_the_visits() {
+        // A one-cell wall across a 300-cell task: at the L + 4 crop a pixel covers ~10 cells.
+        let mut g = Grid::new(400, 400).unwrap();
+        for x in 100..300 {
+            g.set_blocked(Cell::new(x, 200), true);
+        }
+        let mut visits = vec![0; 400 * 400];
+        visits[350 * 400 + 200] = 4;
+        let e = Encoder::new(&g, &visits, 32).unwrap();
+        let (p, goal) = (Cell::new(200, 350), Cell::new(200, 50));
+        let plain = e.encode(p, goal, Dir::N);
+        let lifted = e.encode_as(InputKind::GoseloSqrt, p, goal, Dir::N);
+        assert_eq!(lifted.data.len(), plain.data.len());
+        assert_eq!(lifted.data[3 * 1024..], plain.data[3 * 1024..]);
+        let wall = (0..1024).map(|k| plain.data[k]).fold(0.0, f32::max);
+        assert!(wall > 0.05 && wall < 0.2, "the wall averages to {wall}");
+        for (a, b) in plain.data[..3 * 1024].iter().zip(&lifted.data[..3 * 1024]) {
+            assert_eq!(*b, a.sqrt());
+        }
+        let lifted_wall = (0..1024).map(|k| lifted.data[k]).fold(0.0, f32::max);
+        assert!(lifted_wall > 0.2, "lifted to {lifted_wall}");
     }
 
     #[test]

@@ -43,8 +43,9 @@ mod cli {
             /// Let the last round's learning rate fall linearly towards zero.
             #[arg(long, default_value_t = goselo::train::TrainConfig::default().anneal)]
             anneal: bool,
-            /// The network's input: goselo, a baseline's (novisits, reactive), or goselo-local
-            /// (GOSELO plus a local view; tried, not shipped).
+            /// The network's input: goselo, a baseline's (novisits, reactive), goselo-local
+            /// (GOSELO plus a local view) or goselo-sqrt (the obstacle means' square roots);
+            /// the last two tried, not shipped.
             #[arg(long, default_value = "goselo")]
             input: goselo::encoder::InputKind,
             /// The training maps: small (the shipped weights' and the baselines': standard with

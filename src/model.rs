@@ -271,6 +271,7 @@ impl<B: Backend> Policy for CnnPolicy<B> {
             InputKind::NoVisits => "novisits",
             InputKind::Reactive => "reactive",
             InputKind::GoseloLocal => "cnn-local",
+            InputKind::GoseloSqrt => "cnn-sqrt",
         }
     }
 
