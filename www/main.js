@@ -15,7 +15,7 @@ let seq = 0;
 const pending = new Map();
 let snap = null;          // the worker's latest view
 let cells = null, known = null;
-let prev = null, cur = null, lastStepAt = 0, lastDir = null, lastMs = 0;
+let prev = null, cur = null, lastStepAt = 0, lastDir = null, lastMs = null;
 let playing = true, inFlight = false, optimal = 0, expertPath = null;
 let source = { kind: 'builtin', name: 'default' };
 let lastLoadError = '';
@@ -80,6 +80,7 @@ async function load(src, extra = {}) {
     await call('load', { source: src, policy: $('policy').value, corner: $('corner').value, unknown: $('unknown').checked, ...extra });
     source = src;
     prev = null;
+    plot.clear();
     accept(snap);
     view.resetVisits();
     view.resize();
@@ -129,7 +130,7 @@ function frame(now) {
     view.draw({ pose, goal: snap.state.goal, path: snap.path, expertPath, showVisits: $('show-visits').checked, showExpert: $('show-expert').checked });
     drawChannels(channelCanvases, snap.encoding, snap.encodingSize);
     drawRose($('rose').getContext('2d'), snap.state.scores, lastDir);
-    showStats($('stats'), snap.state, { optimal, ms: lastMs });
+    showStats($('stats'), snap.state, { optimal, ms: lastMs, medianMs: plot.median() });
   }
   requestAnimationFrame(frame);
 }
@@ -209,7 +210,7 @@ async function main() {
     load({ kind: 'movingai', text: toMovingAi(s.width, s.height, new Uint8Array(s.width * s.height)) }, { robot: s.agent, goal: s.goal });
   };
   $('upload').onchange = (e) => { const f = e.target.files[0]; if (f) upload(f); e.target.value = ''; };
-  $('policy').onchange = () => edit('policy', { name: $('policy').value });
+  $('policy').onchange = () => edit('policy', { name: $('policy').value }, () => plot.clear());
   $('show-expert').onchange = refreshExpertPath;
   $('unknown').onchange = () => edit('unknown', { on: $('unknown').checked }, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
   $('corner').onchange = () => edit('corner', { name: $('corner').value }, refreshOptimal);

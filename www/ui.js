@@ -10,7 +10,8 @@ export function showStats(el, s, extra) {
   const rows = [
     ['steps', s.steps], ['path length', s.pathLength.toFixed(1)],
     ['optimal', extra.optimal > 0 ? extra.optimal.toFixed(1) : '–'], ['ratio to optimal', ratio],
-    ['ms / decision', extra.ms.toFixed(2)], ['policy', s.policy], ['map', `${s.width}×${s.height}`],
+    ['ms / decision', extra.medianMs == null ? '–' : `${extra.medianMs.toFixed(2)} median`],
+    ['last decision', extra.ms == null ? '–' : `${extra.ms.toFixed(2)} ms`], ['policy', s.policy], ['map', `${s.width}×${s.height}`],
     ['terrain', s.unknownTerrain ? 'unknown (laser)' : 'known'],
   ];
   el.innerHTML = rows.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join('');
@@ -19,16 +20,26 @@ export function showStats(el, s, extra) {
 export class Plot {
   constructor(canvas, n = 120) { this.canvas = canvas; this.values = []; this.n = n; }
   push(v) { this.values.push(v); if (this.values.length > this.n) this.values.shift(); this.draw(); }
+  /** The median of the values shown (the last `n` decisions), or null before the first. */
+  median() {
+    if (!this.values.length) return null;
+    const s = [...this.values].sort((a, b) => a - b);
+    return s[s.length >> 1];
+  }
+  clear() { this.values = []; this.draw(); }
   draw() {
     const { canvas: c, values } = this;
     const ctx = c.getContext('2d');
     ctx.clearRect(0, 0, c.width, c.height);
     if (!values.length) return;
-    const hi = Math.max(1, ...values);
+    // Scaled to the 95th percentile, higher values clipped: the first decision of a map (the
+    // network's first run, tens of ms) would otherwise flatten the rest.
+    const sorted = [...values].sort((a, b) => a - b);
+    const hi = Math.max(1, 1.25 * sorted[Math.floor(0.95 * (sorted.length - 1))]);
     ctx.strokeStyle = '#1d4ed8';
     ctx.beginPath();
     values.forEach((v, i) => {
-      const x = (i / (this.n - 1)) * c.width, y = c.height - (v / hi) * (c.height - 4) - 2;
+      const x = (i / (this.n - 1)) * c.width, y = c.height - (Math.min(v, hi) / hi) * (c.height - 4) - 2;
       if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
     });
     ctx.stroke();

@@ -162,3 +162,28 @@ test('VIN drives in the page and unknown terrain shows the known map against the
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('the stats show the median ms per decision, cleared with a new map', async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open.map', openMap(40));
+  await waitFor(page, (s) => s.width === 40);
+  const stat = (name) => page.evaluate((n) => {
+    const dts = [...document.querySelectorAll('#stats dt')];
+    return dts.find((d) => d.textContent === n)?.nextElementSibling.textContent;
+  }, name);
+  // The robot drives at 15 steps/s: after a few steps the median is a number of milliseconds.
+  await waitFor(page, (s) => s.steps >= 5);
+  await page.waitForTimeout(200);
+  const shown = await stat('ms / decision');
+  assert.match(shown, /^\d+\.\d\d median$/);
+  assert.ok(Number(shown.split(' ')[0]) > 0);
+  assert.match(await stat('last decision'), /^\d+\.\d\d ms$/);
+  // A new map starts a new series: nothing to show until its first step.
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await uploadText(page, 'open30.map', openMap(30));
+  await waitFor(page, (s) => s.width === 30);
+  await page.waitForTimeout(200);
+  assert.equal(await stat('ms / decision'), '–');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
