@@ -81,6 +81,7 @@ async function load(src, extra = {}) {
     source = src;
     prev = null;
     plot.clear();
+    lastMs = null;
     accept(snap);
     view.resetVisits();
     view.resize();
@@ -210,7 +211,7 @@ async function main() {
     load({ kind: 'movingai', text: toMovingAi(s.width, s.height, new Uint8Array(s.width * s.height)) }, { robot: s.agent, goal: s.goal });
   };
   $('upload').onchange = (e) => { const f = e.target.files[0]; if (f) upload(f); e.target.value = ''; };
-  $('policy').onchange = () => edit('policy', { name: $('policy').value }, () => plot.clear());
+  $('policy').onchange = () => edit('policy', { name: $('policy').value }, () => { plot.clear(); lastMs = null; });
   $('show-expert').onchange = refreshExpertPath;
   $('unknown').onchange = () => edit('unknown', { on: $('unknown').checked }, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
   $('corner').onchange = () => edit('corner', { name: $('corner').value }, refreshOptimal);

@@ -184,6 +184,7 @@ test('the stats show the median ms per decision, cleared with a new map', async 
   await waitFor(page, (s) => s.width === 30);
   await page.waitForTimeout(200);
   assert.equal(await stat('ms / decision'), '–');
+  assert.equal(await stat('last decision'), '–');
   assert.deepEqual(errors, []);
   await page.close();
 });
