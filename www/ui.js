@@ -18,23 +18,23 @@ export function showStats(el, s, extra) {
 }
 
 export class Plot {
-  constructor(canvas, n = 120) { this.canvas = canvas; this.values = []; this.n = n; }
-  push(v) { this.values.push(v); if (this.values.length > this.n) this.values.shift(); this.draw(); }
-  /** The median of the values shown (the last `n` decisions), or null before the first. */
-  median() {
-    if (!this.values.length) return null;
-    const s = [...this.values].sort((a, b) => a - b);
-    return s[s.length >> 1];
+  constructor(canvas, n = 120) { this.canvas = canvas; this.n = n; this.clear(); }
+  push(v) {
+    this.values.push(v);
+    if (this.values.length > this.n) this.values.shift();
+    this.sorted = [...this.values].sort((a, b) => a - b);
+    this.draw();
   }
-  clear() { this.values = []; this.draw(); }
+  /** The median of the values shown (the last `n` decisions), or null before the first. */
+  median() { return this.sorted.length ? this.sorted[this.sorted.length >> 1] : null; }
+  clear() { this.values = []; this.sorted = []; this.draw(); }
   draw() {
-    const { canvas: c, values } = this;
+    const { canvas: c, values, sorted } = this;
     const ctx = c.getContext('2d');
     ctx.clearRect(0, 0, c.width, c.height);
     if (!values.length) return;
     // Scaled to the 95th percentile, higher values clipped: the first decision of a map (the
     // network's first run, tens of ms) would otherwise flatten the rest.
-    const sorted = [...values].sort((a, b) => a - b);
     const hi = Math.max(1, 1.25 * sorted[Math.floor(0.95 * (sorted.length - 1))]);
     ctx.strokeStyle = '#1d4ed8';
     ctx.beginPath();
