@@ -80,8 +80,7 @@ async function load(src, extra = {}) {
     await call('load', { source: src, policy: $('policy').value, corner: $('corner').value, unknown: $('unknown').checked, ...extra });
     source = src;
     prev = null;
-    plot.clear();
-    lastMs = null;
+    resetTiming();
     accept(snap);
     view.resetVisits();
     view.resize();
@@ -114,6 +113,9 @@ async function step(n = 1) {
     inFlight = false;
   }
 }
+
+/** A new map or policy starts a new series of decision times. */
+function resetTiming() { plot.clear(); lastMs = null; }
 
 function setPlaying(on) { playing = on; $('play').textContent = on ? 'Pause' : 'Play'; }
 
@@ -211,7 +213,7 @@ async function main() {
     load({ kind: 'movingai', text: toMovingAi(s.width, s.height, new Uint8Array(s.width * s.height)) }, { robot: s.agent, goal: s.goal });
   };
   $('upload').onchange = (e) => { const f = e.target.files[0]; if (f) upload(f); e.target.value = ''; };
-  $('policy').onchange = () => edit('policy', { name: $('policy').value }, () => { plot.clear(); lastMs = null; });
+  $('policy').onchange = () => edit('policy', { name: $('policy').value }, resetTiming);
   $('show-expert').onchange = refreshExpertPath;
   $('unknown').onchange = () => edit('unknown', { on: $('unknown').checked }, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
   $('corner').onchange = () => edit('corner', { name: $('corner').value }, refreshOptimal);
