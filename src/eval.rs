@@ -6,7 +6,6 @@ use crate::navigator::{Navigator, Status};
 use crate::planner::CostField;
 use crate::policy::Policy;
 use serde::Serialize;
-use std::time::Instant;
 
 /// One scenario to run.
 #[derive(Clone, Copy, Debug)]
@@ -32,8 +31,15 @@ pub struct Outcome {
     pub decision_ms: Vec<f64>,
 }
 
+/// The most moves an episode may take: `budget` times the optimal number of moves (at least 1).
+pub fn budget_steps(optimal_moves: usize, budget: f64) -> u64 {
+    (optimal_moves as f64 * budget).ceil().max(1.0) as u64
+}
+
 /// Runs one episode with a step budget of `budget` times the optimal number of moves
-/// (`None` when the goal cannot be reached from the start at all).
+/// (`None` when the goal cannot be reached from the start at all), timed by the system clock
+/// (native only: WebAssembly has none, see [`run_episode_timed`]).
+#[cfg(not(target_arch = "wasm32"))]
 pub fn run_episode(
     ep: Episode,
     rule: CornerRule,
@@ -41,10 +47,25 @@ pub fn run_episode(
     budget: f64,
     encoding_size: usize,
 ) -> Option<Outcome> {
+    let origin = std::time::Instant::now();
+    let mut now = || origin.elapsed().as_secs_f64() * 1e3;
+    run_episode_timed(ep, rule, policy, budget, encoding_size, &mut now)
+}
+
+/// [`run_episode`] with the decisions timed by `now` (milliseconds from any origin): the
+/// system clock natively, `performance.now()` in WebAssembly, where `std::time` has none.
+pub fn run_episode_timed(
+    ep: Episode,
+    rule: CornerRule,
+    policy: Box<dyn Policy>,
+    budget: f64,
+    encoding_size: usize,
+    now: &mut dyn FnMut() -> f64,
+) -> Option<Outcome> {
     let field = CostField::new(ep.grid, ep.goal, rule);
     let path = field.path(ep.grid, ep.start)?;
     let optimal = field.distance(ep.start);
-    let max_steps = ((path.len() - 1) as f64 * budget).ceil().max(1.0) as u64;
+    let max_steps = budget_steps(path.len() - 1, budget);
     let mut nav = Navigator::new(
         ep.grid.clone(),
         ep.start,
@@ -57,9 +78,9 @@ pub fn run_episode(
     nav.set_unknown_terrain(ep.unknown);
     let mut decision_ms = Vec::with_capacity(max_steps as usize);
     for _ in 0..max_steps {
-        let t = Instant::now();
+        let t = now();
         let r = nav.step();
-        decision_ms.push(t.elapsed().as_secs_f64() * 1e3);
+        decision_ms.push(now() - t);
         if r.status == Status::Arrived || r.status == Status::Boxed {
             break;
         }
@@ -72,6 +93,77 @@ pub fn run_episode(
         steps: nav.steps(),
         decision_ms,
     })
+}
+
+/// One policy's run of a task, as the page's side-by-side comparison shows it.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+#[serde(rename_all = "camelCase")]
+pub struct Comparison {
+    /// [`Policy::name`].
+    pub policy: String,
+    pub reached: bool,
+    pub steps: u64,
+    /// The most moves the policy had: the budget times the optimal number of moves.
+    pub budget_steps: u64,
+    pub path_length: f64,
+    pub optimal: f64,
+    /// Path length over the optimal length; `None` when the goal was not reached.
+    pub path_ratio: Option<f64>,
+    pub median_ms_per_decision: f64,
+    /// All decisions together: a policy that plans once (VIN, the expert) pays it here.
+    pub total_ms: f64,
+}
+
+/// Runs every policy of `policies` on the same task under the same rule and budget, in that
+/// order, each with a fresh robot; `None` when the goal cannot be reached from the start.
+///
+/// ```
+/// use goselo::eval::{compare, Episode};
+/// use goselo::formats::parse_movingai_map;
+/// use goselo::grid::{Cell, CornerRule};
+/// use goselo::policy::{ExpertPolicy, GreedyPolicy, Policy};
+/// let map = "type octile\nheight 3\nwidth 8\nmap\n........\n..@@@@..\n........\n";
+/// let grid = parse_movingai_map(map).unwrap();
+/// let ep = Episode { grid: &grid, start: Cell::new(0, 1), goal: Cell::new(7, 1), unknown: false };
+/// let policies: Vec<Box<dyn Policy>> = vec![Box::new(ExpertPolicy::new()), Box::new(GreedyPolicy)];
+/// let mut clock = 0.0;
+/// let runs = compare(ep, CornerRule::NoCut, 2.0, 16, policies, &mut || { clock += 0.25; clock })
+///     .unwrap();
+/// assert_eq!(runs[0].policy, "expert");
+/// assert!(runs[0].reached);
+/// assert!((runs[0].path_ratio.unwrap() - 1.0).abs() < 1e-9);
+/// assert_eq!(runs[0].median_ms_per_decision, 0.25);
+/// assert_eq!(runs[0].total_ms, 0.25 * runs[0].steps as f64);
+/// assert_eq!(runs[1].policy, "greedy");
+/// ```
+pub fn compare(
+    ep: Episode,
+    rule: CornerRule,
+    budget: f64,
+    encoding_size: usize,
+    policies: Vec<Box<dyn Policy>>,
+    now: &mut dyn FnMut() -> f64,
+) -> Option<Vec<Comparison>> {
+    let field = CostField::new(ep.grid, ep.goal, rule);
+    let moves = field.path(ep.grid, ep.start)?.len() - 1;
+    let mut out = Vec::with_capacity(policies.len());
+    for policy in policies {
+        let name = policy.name().to_string();
+        let o = run_episode_timed(ep, rule, policy, budget, encoding_size, now)?;
+        let s = summarise(std::slice::from_ref(&o));
+        out.push(Comparison {
+            policy: name,
+            reached: o.success,
+            steps: o.steps,
+            budget_steps: budget_steps(moves, budget),
+            path_length: o.path_length,
+            optimal: o.optimal,
+            path_ratio: o.success.then_some(s.mean_path_ratio),
+            median_ms_per_decision: s.median_ms_per_decision,
+            total_ms: o.decision_ms.iter().sum(),
+        });
+    }
+    Some(out)
 }
 
 /// The figures of a set of episodes.
@@ -209,6 +301,7 @@ pub fn by_detour(outcomes: &[Outcome]) -> Vec<Band> {
 
 /// Closed-loop success on `count` VIN-style worlds of side `n` drawn from `seed` (corner
 /// cutting, budget 2x), a fresh policy from `make` per episode: the trainers' validation.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn vin_worlds_success(
     n: u32,
     count: usize,
@@ -255,6 +348,99 @@ mod tests {
             steps: optimal as u64,
             decision_ms: vec![1.0],
         }
+    }
+
+    /// A 16² VIN-style world and a task on it whose optimal path has several moves.
+    fn world() -> (Grid, Cell, Cell) {
+        let grid = crate::generate::generate(crate::generate::MapKind::Vin, 16, 16, 3).unwrap();
+        let (start, goal) = crate::scenarios::far_pair(&grid, CornerRule::NoCut).unwrap();
+        (grid, start, goal)
+    }
+
+    fn policies() -> Vec<Box<dyn Policy>> {
+        vec![
+            Box::new(crate::policy::ExpertPolicy::new()),
+            Box::new(crate::policy::GreedyPolicy),
+        ]
+    }
+
+    #[test]
+    fn a_comparison_runs_each_policy_as_an_episode_of_its_own() {
+        let (grid, start, goal) = world();
+        let ep = Episode {
+            grid: &grid,
+            start,
+            goal,
+            unknown: false,
+        };
+        let mut t = 0.0;
+        let mut tick = || {
+            t += 0.5;
+            t
+        };
+        let runs = compare(ep, CornerRule::NoCut, 2.0, 16, policies(), &mut tick).unwrap();
+        let moves = CostField::new(&grid, goal, CornerRule::NoCut)
+            .path(&grid, start)
+            .unwrap()
+            .len()
+            - 1;
+        assert!(moves >= 8, "a far pair: {moves} moves");
+        assert_eq!(runs.len(), 2);
+        for (run, policy) in runs.iter().zip(policies()) {
+            let mut clock = 0.0;
+            let alone = run_episode_timed(ep, CornerRule::NoCut, policy, 2.0, 16, &mut || {
+                clock += 1.0;
+                clock
+            })
+            .unwrap();
+            assert_eq!(run.reached, alone.success, "{}", run.policy);
+            assert_eq!(run.steps, alone.steps, "{}", run.policy);
+            assert_eq!(run.path_length, alone.path_length, "{}", run.policy);
+            assert_eq!(run.optimal, alone.optimal);
+            assert_eq!(run.budget_steps, 2 * moves as u64);
+            // Every decision took one tick of the fake clock.
+            assert_eq!(run.median_ms_per_decision, 0.5);
+            assert_eq!(run.total_ms, 0.5 * alone.decision_ms.len() as f64);
+        }
+        assert_eq!(runs[0].policy, "expert");
+        assert!(runs[0].reached);
+        assert_eq!(runs[0].steps, moves as u64);
+        assert!((runs[0].path_ratio.unwrap() - 1.0).abs() < 1e-9);
+        assert_eq!(runs[1].policy, "greedy");
+    }
+
+    #[test]
+    fn a_run_out_of_budget_has_no_ratio_and_an_unreachable_goal_no_comparison() {
+        let (mut grid, start, goal) = world();
+        let ep = Episode {
+            grid: &grid,
+            start,
+            goal,
+            unknown: false,
+        };
+        let mut t = 0.0;
+        let mut tick = || {
+            t += 1.0;
+            t
+        };
+        // Half the optimal number of moves: even the expert stops short.
+        let runs = compare(ep, CornerRule::NoCut, 0.5, 16, policies(), &mut tick).unwrap();
+        assert!(!runs[0].reached);
+        assert_eq!(runs[0].path_ratio, None);
+        assert_eq!(runs[0].steps, runs[0].budget_steps);
+        // Wall the goal in.
+        for d in crate::grid::Dir::ALL {
+            if let Some(n) = grid.neighbour(goal, d) {
+                grid.set_blocked(n, true);
+            }
+        }
+        let ep = Episode {
+            grid: &grid,
+            start,
+            goal,
+            unknown: false,
+        };
+        assert!(compare(ep, CornerRule::NoCut, 2.0, 16, policies(), &mut tick).is_none());
     }
 
     #[test]

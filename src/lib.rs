@@ -12,7 +12,6 @@ pub mod bench;
 pub mod builtin;
 pub mod dataset;
 pub mod encoder;
-#[cfg(not(target_arch = "wasm32"))]
 pub mod eval;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod evalcli;
