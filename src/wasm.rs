@@ -32,6 +32,16 @@ export interface NavState {
   /** Unknown terrain: the robot sees with its laser and plans on what it has seen. */
   unknownTerrain: boolean;
 }
+/** One policy's run of the current task (`Navigator.compare`). */
+export interface Comparison {
+  policy: "cnn" | "vin" | "expert" | "greedy"; reached: boolean; steps: number;
+  /** The most moves it had: the budget times the optimal number of moves. */
+  budgetSteps: number; pathLength: number; optimal: number;
+  /** Path length over the optimal length; null when the goal was not reached. */
+  pathRatio: number | null; medianMsPerDecision: number;
+  /** All its decisions together (a policy that plans once, as VIN, pays it here). */
+  totalMs: number;
+}
 "#;
 
 /// The one error conversion of the binding.
@@ -72,6 +82,35 @@ fn make_policy(kind: PolicyKind) -> Result<Box<dyn Policy>, JsError> {
             "the baselines 'novisits' and 'reactive' run in `goselo eval`, not in the web build \
              (policies here: cnn, vin, expert, greedy)",
         )),
+    }
+}
+
+/// The policies of the web build, in the order a comparison lists them.
+const WEB_POLICIES: [PolicyKind; 4] = [
+    PolicyKind::Cnn,
+    PolicyKind::Vin,
+    PolicyKind::Expert,
+    PolicyKind::Greedy,
+];
+
+/// Milliseconds from `performance.now()` (the page, its workers and node have it), else
+/// `Date.now()`.
+fn page_clock() -> impl FnMut() -> f64 {
+    use js_sys::{Function, Reflect};
+    let perf = Reflect::get(&js_sys::global(), &JsValue::from_str("performance"))
+        .ok()
+        .filter(JsValue::is_object);
+    let now = perf
+        .as_ref()
+        .and_then(|p| Reflect::get(p, &JsValue::from_str("now")).ok())
+        .and_then(|f| f.dyn_into::<Function>().ok());
+    move || match (&perf, &now) {
+        (Some(p), Some(f)) => f
+            .call0(p)
+            .ok()
+            .and_then(|v| v.as_f64())
+            .unwrap_or_else(js_sys::Date::now),
+        _ => js_sys::Date::now(),
     }
 }
 
@@ -333,6 +372,49 @@ impl WasmNavigator {
             .iter()
             .flat_map(|c| [c.x, c.y])
             .collect()
+    }
+
+    /// Runs each named policy (`cnn`, `vin`, `expert`, `greedy`; an empty list: all four) on
+    /// this task, one fresh robot each: from where the robot stands to the goal on the true
+    /// map, with the current corner rule and terrain, at most `budget` times the optimal
+    /// number of moves (2 as VIN scores). This navigator does not move. Decisions are timed
+    /// with `performance.now()`.
+    #[wasm_bindgen(unchecked_return_type = "Comparison[]")]
+    pub fn compare(&self, policies: Vec<String>, budget: f64) -> Result<JsValue, JsError> {
+        if !budget.is_finite() || !(0.1..=100.0).contains(&budget) {
+            return Err(JsError::new(&format!(
+                "budget must be a number between 0.1 and 100 (times the optimal number of moves), got {budget}"
+            )));
+        }
+        let kinds: Vec<PolicyKind> = if policies.is_empty() {
+            WEB_POLICIES.to_vec()
+        } else {
+            policies
+                .iter()
+                .map(|p| p.parse().map_err(js_err))
+                .collect::<Result<_, _>>()?
+        };
+        let made = kinds
+            .into_iter()
+            .map(make_policy)
+            .collect::<Result<Vec<_>, _>>()?;
+        let ep = crate::eval::Episode {
+            grid: self.nav.truth(),
+            start: self.nav.agent(),
+            goal: self.nav.goal(),
+            unknown: self.nav.unknown_terrain(),
+        };
+        let mut now = page_clock();
+        let runs = crate::eval::compare(
+            ep,
+            self.nav.rule(),
+            budget,
+            PAGE_ENCODING_SIZE,
+            made,
+            &mut now,
+        )
+        .ok_or_else(|| JsError::new("the goal cannot be reached from where the robot stands"))?;
+        to_js(&runs)
     }
 
     /// The map as MovingAI `.map` text.

@@ -222,6 +222,59 @@ fn walled_off_goal_reports_no_path() {
 }
 
 #[wasm_bindgen_test]
+fn compare_runs_the_web_policies_on_this_task_and_checks_its_arguments() {
+    let mut n = WasmNavigator::from_builtin("vin16").unwrap();
+    n.step().unwrap();
+    let before = state(&n);
+    let v = n.compare(vec![], 2.0).unwrap();
+    let runs: serde_json::Value =
+        serde_json::from_str(&String::from(js_sys::JSON::stringify(&v).unwrap())).unwrap();
+    let runs = runs.as_array().unwrap();
+    let names: Vec<&str> = runs.iter().map(|r| r["policy"].as_str().unwrap()).collect();
+    assert_eq!(names, ["cnn", "vin", "expert", "greedy"]);
+    for r in runs {
+        let steps = r["steps"].as_u64().unwrap();
+        assert!(
+            steps >= 1 && steps <= r["budgetSteps"].as_u64().unwrap(),
+            "{r}"
+        );
+        assert_eq!(r["pathRatio"].is_null(), r["reached"] == false, "{r}");
+        let median = r["medianMsPerDecision"].as_f64().unwrap();
+        assert!(
+            median >= 0.0 && r["totalMs"].as_f64().unwrap() >= median,
+            "{r}"
+        );
+    }
+    let expert = &runs[2];
+    assert_eq!(expert["reached"], true);
+    assert!((expert["pathRatio"].as_f64().unwrap() - 1.0).abs() < 1e-9);
+    // The network's decisions are timed by performance.now(): a broken clock reads 0.
+    assert!(
+        runs[0]["medianMsPerDecision"].as_f64().unwrap() > 0.0,
+        "{}",
+        runs[0]
+    );
+    // This navigator stayed where it was.
+    assert_eq!(state(&n), before);
+
+    let bad = |p: &[&str], budget: f64| {
+        let names = p.iter().map(|s| s.to_string()).collect();
+        message(n.compare(names, budget).unwrap_err())
+    };
+    assert!(bad(&["astar"], 2.0).contains("astar"));
+    assert!(bad(&["reactive"], 2.0).contains("goselo eval"));
+    assert!(bad(&["expert"], f64::NAN).contains("budget"));
+    assert!(bad(&["expert"], 0.0).contains("budget"));
+
+    let text = "type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n";
+    let mut walled = WasmNavigator::from_movingai(text).unwrap();
+    walled.set_goal(4.0, 1.0).unwrap();
+    walled.set_robot(0.0, 1.0).unwrap();
+    let e = message(walled.compare(vec!["expert".into()], 2.0).unwrap_err());
+    assert!(e.contains("cannot be reached"), "{e}");
+}
+
+#[wasm_bindgen_test]
 fn state_exposes_path_visits_encoding_and_expert_path() {
     let mut n = WasmNavigator::from_builtin("vin16").unwrap();
     n.step().unwrap();
