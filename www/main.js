@@ -2,6 +2,7 @@
 import { WorldView, drawChannels, drawRose } from './render.js';
 import { attachInput } from './input.js';
 import { say, showStats, Plot } from './ui.js';
+import { compareTask, showComparison } from './compare.js';
 import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from './share.js';
 
 const $ = (id) => document.getElementById(id);
@@ -182,6 +183,25 @@ async function importScenario(text) {
   say($('status'), 'scenario imported', 'ok');
 }
 
+/** Runs every policy on this episode's task (from where it started) and shows the table. */
+async function comparePolicies() {
+  if (!snap) return;
+  const button = $('compare');
+  button.disabled = true;
+  say($('compare-status'), 'running…');
+  try {
+    const s = snap.state;
+    const task = { text: await call('movingai'), robot: { x: snap.path[0], y: snap.path[1] }, goal: s.goal, corner: $('corner').value, unknown: $('unknown').checked };
+    showComparison($('comparison'), await compareTask(task), task);
+    say($('compare-status'), '');
+  } catch (e) {
+    say($('compare-status'), '');
+    showError(`Could not compare: ${e.message}`);
+  } finally {
+    button.disabled = false;
+  }
+}
+
 async function main() {
   const titles = ['obstacles, L+4', 'obstacles, 4L', 'obstacles, 8L', 'visits, L+4', 'visits, 4L', 'visits, 8L',
     'obstacles, local 32 cells', 'visits, local 32 cells'];
@@ -217,6 +237,7 @@ async function main() {
   $('show-expert').onchange = refreshExpertPath;
   $('unknown').onchange = () => edit('unknown', { on: $('unknown').checked }, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
   $('corner').onchange = () => edit('corner', { name: $('corner').value }, refreshOptimal);
+  $('compare').onclick = comparePolicies;
   $('play').onclick = () => setPlaying(!playing);
   $('step').onclick = () => { setPlaying(false); step(); };
   $('reset').onclick = () => edit('reset', {}, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });

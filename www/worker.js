@@ -47,6 +47,7 @@ const ops = {
   reset() { nav.newEpisode(); },
   expertPath() { return nav.expertPath(); },
   movingai() { return nav.toMovingAi(); },
+  compare({ policies = [], budget = 2 }) { return nav.compare(policies, budget); },
 };
 
 function snapshot() {

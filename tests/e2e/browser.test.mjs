@@ -188,3 +188,47 @@ test('the stats show the median ms per decision, cleared with a new map', async 
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('compare runs every policy from this episode\'s start, and an unreachable goal is reported', async () => {
+  const { page, errors } = await open(env);
+  await waitFor(page, (s) => s.steps >= 3);
+  const start = (await path(page)).slice(0, 2);
+  const optimal = await page.evaluate(() => {
+    const dt = [...document.querySelectorAll('#stats dt')].find((d) => d.textContent === 'optimal');
+    return dt.nextElementSibling.textContent;
+  });
+  await page.click('#compare');
+  await page.waitForSelector('#comparison:not([hidden]) tbody tr', { timeout: 60000 });
+  const rows = await page.$$eval('#comparison tbody tr', (trs) => trs.map((tr) => ({
+    policy: tr.dataset.policy, cells: [...tr.querySelectorAll('td')].map((td) => td.textContent),
+  })));
+  assert.deepEqual(rows.map((r) => r.policy), ['cnn', 'vin', 'expert', 'greedy']);
+  const [reached, length, ratio] = rows[2].cells;
+  assert.match(reached, /^yes, \d+$/);
+  assert.equal(length, optimal, 'the expert drives the optimal path of this episode');
+  assert.equal(ratio, '1.000');
+  for (const r of rows) {
+    assert.match(r.cells[0], /^(yes, \d+|no)$/);
+    assert.equal(r.cells[2] === '–', r.cells[0] === 'no');
+    assert.ok(Number(r.cells[4]) >= Number(r.cells[3]), 'the total is at least the median');
+  }
+  assert.ok(Number(rows[0].cells[3]) > 0, 'the network\'s decisions are timed');
+  const caption = await page.textContent('#comparison caption');
+  assert.ok(caption.startsWith(`(${start[0]}, ${start[1]}) → `), caption);
+  assert.match(caption, /optimal \d+\.\d, at most \d+ moves$/);
+  await page.screenshot({ path: `${OUT}/comparison.png`, fullPage: true });
+  assert.ok((await state(page)).steps > 3, 'the robot drove on');
+  // A goal walled in: the comparison says why it cannot run; the page keeps going.
+  await uploadText(page, 'open.map', openMap(20));
+  await waitFor(page, (s) => s.width === 20);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  const g = (await state(page)).goal;
+  for (let y = 1; y < 19; y++) await page.evaluate((a) => window.goselo.call('paint', a), { x: 10, y, radius: 0, wall: true });
+  assert.ok(g.x > 10, 'the goal lies beyond the wall');
+  await page.click('#compare');
+  await page.waitForSelector('#error:not([hidden])');
+  assert.match(await page.textContent('#error'), /Could not compare: the goal cannot be reached/);
+  assert.equal(await page.isEnabled('#compare'), true);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -1,0 +1,56 @@
+// Side-by-side comparison of the page's policies on the current task. It runs in a worker of
+// its own (a second instance of worker.js), so the robot keeps driving meanwhile.
+
+const LABELS = { cnn: 'GOSELO', vin: 'VIN', expert: 'Expert', greedy: 'Greedy' };
+const ms = (v) => v.toFixed(v < 0.1 ? 3 : v < 100 ? 2 : 0);
+
+let worker = null, seq = 0;
+const pending = new Map();
+
+function call(op, args) {
+  if (!worker) {
+    worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    worker.onmessage = ({ data }) => {
+      const p = pending.get(data.id);
+      pending.delete(data.id);
+      if (data.ok) p?.ok(data.result); else p?.fail(new Error(data.error));
+    };
+    worker.onerror = (e) => {
+      for (const p of pending.values()) p.fail(new Error(`the comparison worker failed: ${e.message}`));
+      pending.clear();
+      worker = null;
+    };
+  }
+  const id = ++seq;
+  worker.postMessage({ id, op, args });
+  return new Promise((ok, fail) => pending.set(id, { ok, fail }));
+}
+
+/**
+ * Runs every policy on `task` ({ text: MovingAI map, robot, goal, corner, unknown, budget }),
+ * a fresh robot each from `task.robot`; resolves to Navigator.compare's list.
+ */
+export async function compareTask(task) {
+  await call('load', {
+    source: { kind: 'movingai', text: task.text }, policy: 'expert',
+    robot: task.robot, goal: task.goal, corner: task.corner, unknown: task.unknown,
+  });
+  return call('compare', { policies: [], budget: task.budget ?? 2 });
+}
+
+/** The comparison as a table: one row per policy. */
+export function showComparison(table, runs, task) {
+  const cell = (v) => `<td>${v}</td>`;
+  const rows = runs.map((r) => `<tr data-policy="${r.policy}"><th scope="row">${LABELS[r.policy] ?? r.policy}</th>${[
+    r.reached ? `yes, ${r.steps}` : 'no',
+    r.pathLength.toFixed(1),
+    r.pathRatio == null ? '–' : r.pathRatio.toFixed(3),
+    ms(r.medianMsPerDecision),
+    ms(r.totalMs),
+  ].map(cell).join('')}</tr>`);
+  const [optimal, budget] = runs.length ? [runs[0].optimal.toFixed(1), runs[0].budgetSteps] : ['–', '–'];
+  table.innerHTML = `<caption>(${task.robot.x}, ${task.robot.y}) → (${task.goal.x}, ${task.goal.y}): optimal ${optimal}, at most ${budget} moves${task.unknown ? ', unknown terrain' : ''}</caption>`
+    + '<thead><tr><th>policy</th><th>reached</th><th>length</th><th>ratio</th><th title="median per decision">ms/step</th><th title="all decisions together">ms total</th></tr></thead>'
+    + `<tbody>${rows.join('')}</tbody>`;
+  table.hidden = false;
+}
