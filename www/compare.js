@@ -26,16 +26,27 @@ function call(op, args) {
   return new Promise((ok, fail) => pending.set(id, { ok, fail }));
 }
 
+/** The policies compared, fastest first: VIN plans over the whole map (about 50 s at 512²). */
+export const POLICIES = ['cnn', 'expert', 'greedy', 'vin'];
+
 /**
- * Runs every policy on `task` ({ text: MovingAI map, robot, goal, corner, unknown, budget }),
- * a fresh robot each from `task.robot`; resolves to Navigator.compare's list.
+ * Runs every policy of POLICIES on `task` ({ text: MovingAI map, robot, goal, corner, unknown,
+ * budget }), a fresh robot each from `task.robot`, one after another; calls
+ * `progress(runs, next)` before each (`next`: the label of the policy about to run) and after
+ * the last (`next` null). Resolves to the Navigator.compare records.
  */
-export async function compareTask(task) {
+export async function compareTask(task, progress = () => {}) {
   await call('load', {
     source: { kind: 'movingai', text: task.text }, policy: 'expert',
     robot: task.robot, goal: task.goal, corner: task.corner, unknown: task.unknown,
   });
-  return call('compare', { policies: [], budget: task.budget ?? 2 });
+  const runs = [];
+  for (const p of POLICIES) {
+    progress(runs, LABELS[p]);
+    runs.push(...(await call('compare', { policies: [p], budget: task.budget ?? 2 })));
+  }
+  progress(runs, null);
+  return runs;
 }
 
 /** The comparison as a table: one row per policy. */

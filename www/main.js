@@ -188,12 +188,16 @@ async function comparePolicies() {
   if (!snap) return;
   const button = $('compare');
   button.disabled = true;
+  $('comparison').hidden = true;
+  $('comparison').replaceChildren();
   say($('compare-status'), 'running…');
   try {
     const s = snap.state;
     const task = { text: await call('movingai'), robot: { x: snap.path[0], y: snap.path[1] }, goal: s.goal, corner: $('corner').value, unknown: $('unknown').checked };
-    showComparison($('comparison'), await compareTask(task), task);
-    say($('compare-status'), '');
+    await compareTask(task, (runs, next) => {
+      if (runs.length) showComparison($('comparison'), runs, task);
+      say($('compare-status'), next ? `running ${next}…` : '');
+    });
   } catch (e) {
     say($('compare-status'), '');
     showError(`Could not compare: ${e.message}`);
