@@ -417,6 +417,17 @@ impl WasmNavigator {
         to_js(&runs)
     }
 
+    /// The optimal path length on the true map from where this episode started to the goal,
+    /// under the current rule (what "ratio to optimal" divides by); `undefined` when the goal
+    /// cannot be reached from there.
+    #[wasm_bindgen(js_name = optimalLength)]
+    pub fn optimal_length(&self) -> Option<f64> {
+        let truth = self.nav.truth();
+        let start = self.nav.path().first().copied().unwrap_or(self.nav.agent());
+        let f = CostField::new(truth, self.nav.goal(), self.nav.rule());
+        f.reachable(start).then(|| f.distance(start))
+    }
+
     /// The map as MovingAI `.map` text.
     #[wasm_bindgen(js_name = toMovingAi)]
     pub fn to_movingai(&self) -> String {

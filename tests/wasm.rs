@@ -270,6 +270,7 @@ fn compare_runs_the_web_policies_on_this_task_and_checks_its_arguments() {
     let mut walled = WasmNavigator::from_movingai(text).unwrap();
     walled.set_goal(4.0, 1.0).unwrap();
     walled.set_robot(0.0, 1.0).unwrap();
+    assert_eq!(walled.optimal_length(), None);
     let e = message(walled.compare(vec!["expert".into()], 2.0).unwrap_err());
     assert!(e.contains("cannot be reached"), "{e}");
 }
@@ -285,6 +286,18 @@ fn state_exposes_path_visits_encoding_and_expert_path() {
     assert_eq!(n.encoding().len(), 6 * s * s);
     let p = n.expert_path();
     assert!(p.len() >= 4 && p.len() % 2 == 0);
+    // The optimal length is the episode's, from its start, not from where the robot is now.
+    let (start, goal) = (n.path()[..2].to_vec(), state(&n)["goal"].clone());
+    let mut fresh = WasmNavigator::from_builtin("vin16").unwrap();
+    assert_eq!(fresh.path()[..2], start[..]);
+    let before_steps = fresh.optimal_length().unwrap();
+    assert_eq!(n.optimal_length(), Some(before_steps));
+    fresh.set_robot(p[0] as f64, p[1] as f64).unwrap();
+    assert_eq!(state(&fresh)["goal"], goal);
+    assert!(
+        fresh.optimal_length().unwrap() < before_steps,
+        "two steps nearer"
+    );
     let st = state(&n);
     assert_eq!(st["scores"].as_array().unwrap().len(), 8);
     assert!(n.to_movingai().starts_with("type octile"));

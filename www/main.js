@@ -68,12 +68,10 @@ function refreshExpertPath() {
   }, 200);
 }
 
+/** The episode's optimal length (from where it started: the robot may have stepped since). */
 async function refreshOptimal() {
-  const p = await call('expertPath');
-  let len = 0;
-  for (let i = 2; i < p.length; i += 2) len += p[i] !== p[i - 2] && p[i + 1] !== p[i - 1] ? Math.SQRT2 : 1;
-  optimal = len;
-  expertPath = p;
+  optimal = await call('optimal');
+  expertPath = await call('expertPath');
 }
 
 async function load(src, extra = {}) {

@@ -46,6 +46,7 @@ const ops = {
   unknown({ on }) { nav.setUnknownTerrain(on); },
   reset() { nav.newEpisode(); },
   expertPath() { return nav.expertPath(); },
+  optimal() { return nav.optimalLength() ?? 0; },
   movingai() { return nav.toMovingAi(); },
   compare({ policies = [], budget = 2 }) { return nav.compare(policies, budget); },
 };

@@ -193,17 +193,22 @@ test('compare runs every policy from this episode\'s start, and an unreachable g
   const { page, errors } = await open(env);
   await waitFor(page, (s) => s.steps >= 3);
   const start = (await path(page)).slice(0, 2);
+  // A corner rule change mid-episode recomputes the optimal length: still from the start.
+  await page.selectOption('#corner', 'cut');
+  await page.selectOption('#corner', 'nocut');
+  await page.waitForTimeout(300);
   const optimal = await page.evaluate(() => {
     const dt = [...document.querySelectorAll('#stats dt')].find((d) => d.textContent === 'optimal');
     return dt.nextElementSibling.textContent;
   });
   await page.click('#compare');
-  await page.waitForSelector('#comparison:not([hidden]) tbody tr', { timeout: 60000 });
+  await page.waitForFunction(() => document.querySelectorAll('#comparison tbody tr').length === 4
+    && document.getElementById('compare-status').textContent === '', null, { timeout: 60000 });
   const rows = await page.$$eval('#comparison tbody tr', (trs) => trs.map((tr) => ({
     policy: tr.dataset.policy, cells: [...tr.querySelectorAll('td')].map((td) => td.textContent),
   })));
-  assert.deepEqual(rows.map((r) => r.policy), ['cnn', 'vin', 'expert', 'greedy']);
-  const [reached, length, ratio] = rows[2].cells;
+  assert.deepEqual(rows.map((r) => r.policy), ['cnn', 'expert', 'greedy', 'vin']);
+  const [reached, length, ratio] = rows[1].cells;
   assert.match(reached, /^yes, \d+$/);
   assert.equal(length, optimal, 'the expert drives the optimal path of this episode');
   assert.equal(ratio, '1.000');
