@@ -116,6 +116,20 @@ async function step(n = 1) {
 /** A new map or policy starts a new series of decision times. */
 function resetTiming() { plot.clear(); lastMs = null; }
 
+const OFFSETS = [[1, 0], [1, 1], [0, 1], [-1, 1], [-1, 0], [-1, -1], [0, -1], [1, -1]];
+
+/** Which of the eight moves were blocked where the last decision was made (the cell before
+ * the robot's current one), on the map the robot plans on, under the corner rule. */
+function blockedAtDecision() {
+  const s = snap.state, p = snap.path;
+  if (!cells || p.length < 4) return [];
+  const [x, y] = [p[p.length - 4], p[p.length - 3]];
+  const wall = (cx, cy) => cx < 0 || cy < 0 || cx >= s.width || cy >= s.height
+    || (known?.length ? known[cy * s.width + cx] === 2 : cells[cy * s.width + cx] === 1);
+  const nocut = s.cornerRule === 'nocut';
+  return OFFSETS.map(([dx, dy]) => wall(x + dx, y + dy) || (nocut && dx !== 0 && dy !== 0 && (wall(x + dx, y) || wall(x, y + dy))));
+}
+
 function setPlaying(on) { playing = on; $('play').textContent = on ? 'Pause' : 'Play'; }
 
 function frame(now) {
@@ -131,7 +145,7 @@ function frame(now) {
     if (t >= 1) prev = { ...cur };
     view.draw({ pose, goal: snap.state.goal, path: snap.path, expertPath, showVisits: $('show-visits').checked, showExpert: $('show-expert').checked });
     drawChannels(channelCanvases, snap.encoding, snap.encodingSize);
-    drawRose($('rose').getContext('2d'), snap.state.scores, lastDir);
+    drawRose($('rose').getContext('2d'), snap.state.scores, lastDir, { probabilities: ['cnn', 'vin'].includes(snap.state.policy), blocked: blockedAtDecision() });
     showStats($('stats'), snap.state, { optimal, ms: lastMs, medianMs: plot.median() });
   }
   requestAnimationFrame(frame);

@@ -167,18 +167,41 @@ export function drawChannels(canvases, data, size) {
   }
 }
 
-/** The eight world-direction scores as a compass rose (index 0 = east, clockwise on screen). */
-export function drawRose(ctx, scores, chosen) {
-  const w = ctx.canvas.width, c = w / 2;
-  ctx.clearRect(0, 0, w, w);
+/**
+ * What the rose shows for each of the eight world directions (index 0 = east, clockwise on
+ * screen): `share` in [0, 1] and a `label`. With `probabilities` (the networks' scores are
+ * logits) the share is the softmax, labelled in whole percent; otherwise the score scaled
+ * from the lowest (0) to the highest (1), unlabelled. A score of -Infinity (a move the
+ * policy rules out) gets 0.
+ */
+export function roseRays(scores, probabilities) {
   const finite = scores.filter(Number.isFinite);
-  const lo = Math.min(...finite), hi = Math.max(...finite);
-  for (let k = 0; k < 8; k++) {
-    const s = scores[k];
-    const t = Number.isFinite(s) ? (hi > lo ? (s - lo) / (hi - lo) : 1) : 0;
-    const a = (k * Math.PI) / 4, len = 6 + t * (c - 10);
+  if (!finite.length) return scores.map(() => ({ share: 0, label: '' }));
+  const hi = Math.max(...finite), lo = Math.min(...finite);
+  if (probabilities) {
+    const e = scores.map((s) => (Number.isFinite(s) ? Math.exp(s - hi) : 0));
+    const z = e.reduce((a, b) => a + b, 0);
+    return e.map((v) => ({ share: v / z, label: `${Math.round((100 * v) / z)}` }));
+  }
+  return scores.map((s) => ({ share: Number.isFinite(s) ? (hi > lo ? (s - lo) / (hi - lo) : 1) : 0, label: '' }));
+}
+
+/** The rose: one ray per move, as long as its share; red the move taken, a grey square at
+ * the rim for each blocked move (`blocked[k]`), the percentages around it when `probabilities`. */
+export function drawRose(ctx, scores, chosen, { probabilities = false, blocked = [] } = {}) {
+  const w = ctx.canvas.width, c = w / 2, r = c - 20;
+  ctx.clearRect(0, 0, w, w);
+  if (probabilities) {
+    ctx.strokeStyle = '#e5e5e5'; ctx.lineWidth = 1;
+    ctx.beginPath(); ctx.arc(c, c, r, 0, 2 * Math.PI); ctx.stroke();
+  }
+  ctx.font = '10px sans-serif'; ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
+  roseRays(scores, probabilities).forEach(({ share, label }, k) => {
+    const a = (k * Math.PI) / 4, len = 6 + share * (r - 6), dx = Math.cos(a), dy = Math.sin(a);
     ctx.strokeStyle = k === chosen ? '#d62828' : '#555';
     ctx.lineWidth = k === chosen ? 5 : 3;
-    ctx.beginPath(); ctx.moveTo(c, c); ctx.lineTo(c + Math.cos(a) * len, c + Math.sin(a) * len); ctx.stroke();
-  }
+    ctx.beginPath(); ctx.moveTo(c, c); ctx.lineTo(c + dx * len, c + dy * len); ctx.stroke();
+    if (blocked[k]) { ctx.fillStyle = '#888'; ctx.fillRect(Math.round(c + dx * r) - 4, Math.round(c + dy * r) - 4, 8, 8); }
+    if (label) { ctx.fillStyle = '#333'; ctx.fillText(label, c + dx * (r + 11), c + dy * (r + 11)); }
+  });
 }

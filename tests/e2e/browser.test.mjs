@@ -237,3 +237,46 @@ test('compare runs every policy from this episode\'s start, and an unreachable g
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('the rose shows the network\'s move probabilities and the move taken', async () => {
+  const { page, errors } = await open(env);
+  const r = await page.evaluate(async () => {
+    const { roseRays } = await import(new URL('www/render.js', location.href).href);
+    return {
+      p: roseRays([2, 0, 0, 0, -Infinity, 0, 0, 1], true),
+      s: roseRays([-3, -1, -2, -Infinity, -3, -3, -3, -3], false),
+      none: roseRays(Array(8).fill(-Infinity), true),
+    };
+  });
+  const sum = r.p.reduce((a, x) => a + x.share, 0);
+  assert.ok(Math.abs(sum - 1) < 1e-9, `softmax shares sum to ${sum}`);
+  // e² / (e² + e + 5): 49 %, e / (…): 18 %, 1 / (…): 7 %; a ruled-out move 0.
+  assert.deepEqual(r.p.map((x) => x.label), ['49', '7', '7', '7', '0', '7', '7', '18']);
+  assert.equal(r.p[4].share, 0);
+  assert.deepEqual(r.s.map((x) => x.share), [0, 1, 0.5, 0, 0, 0, 0, 0]);
+  assert.ok(r.s.every((x) => x.label === ''));
+  assert.ok(r.none.every((x) => x.share === 0));
+  // The page draws it: after a few steps the move taken is a red ray on the canvas.
+  const count = (rgb) => page.evaluate((rgb) => {
+    const c = document.getElementById('rose');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (rgb.every((v, j) => Math.abs(d[i + j] - v) < 8) && d[i + 3] === 255) n++;
+    return n;
+  }, rgb);
+  await waitFor(page, (s) => s.steps >= 3);
+  await page.waitForTimeout(200);
+  const red = await count([0xd6, 0x28, 0x28]);
+  assert.ok(red > 20, `${red} red pixels`);
+  // In the corner of an open map (start (1, 1)) five moves are blocked: five 8×8 grey squares.
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await uploadText(page, 'open12.map', openMap(12));
+  await waitFor(page, (s) => s.width === 12);
+  await page.click('#step');
+  await waitFor(page, (s) => s.steps === 1);
+  await page.waitForTimeout(200);
+  assert.equal(await count([0x88, 0x88, 0x88]), 5 * 64);
+  await page.locator('#rose').screenshot({ path: `${OUT}/rose.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
