@@ -26,6 +26,16 @@ function call(op, args) {
   return new Promise((ok, fail) => pending.set(id, { ok, fail }));
 }
 
+/** Stops a running comparison: its worker is dropped (the next comparison starts another);
+ * the pending call rejects with "stopped". */
+export function stopComparison() {
+  if (!worker) return;
+  worker.terminate();
+  worker = null;
+  for (const p of pending.values()) p.fail(new Error('stopped'));
+  pending.clear();
+}
+
 /** The policies compared, fastest first: VIN plans over the whole map (about 50 s at 512²). */
 export const POLICIES = ['cnn', 'expert', 'greedy', 'vin'];
 

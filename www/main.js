@@ -2,7 +2,7 @@
 import { WorldView, drawChannels, drawRose } from './render.js';
 import { attachInput } from './input.js';
 import { say, showStats, Plot } from './ui.js';
-import { compareTask, showComparison } from './compare.js';
+import { compareTask, showComparison, stopComparison } from './compare.js';
 import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from './share.js';
 
 const $ = (id) => document.getElementById(id);
@@ -195,11 +195,15 @@ async function importScenario(text) {
   say($('status'), 'scenario imported', 'ok');
 }
 
-/** Runs every policy on this episode's task (from where it started) and shows the table. */
+/** Runs every policy on this episode's task (from where it started) and shows the table;
+ * while it runs the button stops it. */
+let comparing = false;
 async function comparePolicies() {
-  if (!snap) return;
   const button = $('compare');
-  button.disabled = true;
+  if (comparing) { stopComparison(); return; }
+  if (!snap) return;
+  comparing = true;
+  button.textContent = 'Stop';
   $('comparison').hidden = true;
   $('comparison').replaceChildren();
   say($('compare-status'), 'running…');
@@ -211,10 +215,11 @@ async function comparePolicies() {
       say($('compare-status'), next ? `running ${next}…` : '');
     });
   } catch (e) {
-    say($('compare-status'), '');
-    showError(`Could not compare: ${e.message}`);
+    if (e.message === 'stopped') say($('compare-status'), 'stopped');
+    else { say($('compare-status'), ''); showError(`Could not compare: ${e.message}`); }
   } finally {
-    button.disabled = false;
+    comparing = false;
+    button.textContent = 'Compare policies';
   }
 }
 

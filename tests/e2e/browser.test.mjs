@@ -232,8 +232,26 @@ test('compare runs every policy from this episode\'s start, and an unreachable g
   assert.ok(g.x > 10, 'the goal lies beyond the wall');
   await page.click('#compare');
   await page.waitForSelector('#error:not([hidden])');
+  assert.equal(await page.textContent('#compare-status'), '');
   assert.match(await page.textContent('#error'), /Could not compare: the goal cannot be reached/);
-  assert.equal(await page.isEnabled('#compare'), true);
+  assert.equal(await page.textContent('#compare'), 'Compare policies');
+  // On a 512² map VIN's plan takes tens of seconds: the button stops it, the rows so far stay.
+  await page.evaluate(() => { document.getElementById('error').hidden = true; });
+  await page.selectOption('#map', 'movingai:random512-10-0.map');
+  await waitFor(page, (s) => s.width === 512);
+  await page.click('#compare');
+  await page.waitForFunction(() => document.getElementById('compare-status').textContent === 'running VIN…', null, { timeout: 60000 });
+  assert.equal(await page.textContent('#compare'), 'Stop');
+  await page.click('#compare');
+  await page.waitForFunction(() => document.getElementById('compare-status').textContent === 'stopped');
+  assert.deepEqual(await page.$$eval('#comparison tbody tr', (trs) => trs.map((tr) => tr.dataset.policy)), ['cnn', 'expert', 'greedy']);
+  assert.equal(await page.textContent('#compare'), 'Compare policies');
+  assert.equal(await page.isHidden('#error'), true);
+  // A new comparison after a stop starts a new worker.
+  await uploadText(page, 'open.map', openMap(20));
+  await waitFor(page, (s) => s.width === 20);
+  await page.click('#compare');
+  await page.waitForFunction(() => document.querySelectorAll('#comparison tbody tr').length === 4, null, { timeout: 60000 });
   assert.deepEqual(errors, []);
   await page.close();
 });
