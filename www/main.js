@@ -145,7 +145,9 @@ function frame(now) {
     if (t >= 1) prev = { ...cur };
     view.draw({ pose, goal: snap.state.goal, path: snap.path, expertPath, showVisits: $('show-visits').checked, showExpert: $('show-expert').checked });
     drawChannels(channelCanvases, snap.encoding, snap.encodingSize);
-    drawRose($('rose').getContext('2d'), snap.state.scores, lastDir, { probabilities: ['cnn', 'vin'].includes(snap.state.policy), blocked: blockedAtDecision() });
+    // Before the first step of an episode there are no scores to show.
+    const stepped = snap.state.steps > 0;
+    drawRose($('rose').getContext('2d'), stepped ? snap.state.scores : Array(8).fill(-Infinity), stepped ? lastDir : null, { probabilities: ['cnn', 'vin'].includes(snap.state.policy), blocked: blockedAtDecision() });
     showStats($('stats'), snap.state, { optimal, ms: lastMs, medianMs: plot.median() });
   }
   requestAnimationFrame(frame);

@@ -290,6 +290,8 @@ test('the rose shows the network\'s move probabilities and the move taken', asyn
   await page.evaluate(() => window.goselo.setPlaying(false));
   await uploadText(page, 'open12.map', openMap(12));
   await waitFor(page, (s) => s.width === 12);
+  await page.waitForTimeout(200);
+  assert.equal(await count([0xd6, 0x28, 0x28]), 0, 'a new episode has no move taken yet');
   await page.click('#step');
   await waitFor(page, (s) => s.steps === 1);
   await page.waitForTimeout(200);
