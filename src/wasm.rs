@@ -119,8 +119,11 @@ fn default_policy() -> PolicyKind {
     PolicyKind::Cnn
 }
 
+/// A Rust value as a JS one; `None` becomes `null`, as the TypeScript types above declare
+/// (serde-wasm-bindgen's default would leave `undefined`).
 fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
-    serde_wasm_bindgen::to_value(v).map_err(js_err)
+    v.serialize(&serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true))
+        .map_err(js_err)
 }
 
 /// Encoding side used by the page.

@@ -257,6 +257,11 @@ fn compare_runs_the_web_policies_on_this_task_and_checks_its_arguments() {
     // This navigator stayed where it was.
     assert_eq!(state(&n), before);
 
+    // A run that falls short has a null ratio (not a missing one), as the types declare.
+    let short = n.compare(vec!["expert".into()], 0.5).unwrap();
+    let run = js_sys::Reflect::get(&short, &JsValue::from(0)).unwrap();
+    let ratio = js_sys::Reflect::get(&run, &JsValue::from_str("pathRatio")).unwrap();
+    assert!(ratio.is_null(), "{ratio:?}");
     let bad = |p: &[&str], budget: f64| {
         let names = p.iter().map(|s| s.to_string()).collect();
         message(n.compare(names, budget).unwrap_err())
