@@ -28,4 +28,13 @@ test('npm pack, install into a fresh folder, drive to the goal on a MovingAI map
   const res = JSON.parse(execFileSync('node', ['drive.mjs', map, 'cnn'], { cwd: dir }).toString());
   console.log(JSON.stringify(res));
   assert.equal(res.status, 'arrived');
+  assert.ok(existsSync(join(dir, 'node_modules/goselo/LICENSE')), 'the licence ships');
+  // The comparison from node: every web policy on the same task, timed by performance.now().
+  copyFileSync(join(root, 'examples/node/compare.mjs'), join(dir, 'compare.mjs'));
+  const runs = execFileSync('node', ['compare.mjs', map], { cwd: dir }).toString().trim().split('\n').map((l) => JSON.parse(l));
+  console.log(runs.map((r) => `${r.policy}: ${r.reached ? 'reached' : 'not reached'}, ratio ${r.pathRatio}, ${r.medianMsPerDecision.toFixed(3)} ms`).join('; '));
+  assert.deepEqual(runs.map((r) => r.policy), ['cnn', 'vin', 'expert', 'greedy']);
+  assert.equal(runs[2].reached, true);
+  assert.ok(Math.abs(runs[2].pathRatio - 1) < 1e-9);
+  assert.ok(runs[0].medianMsPerDecision > 0);
 });
