@@ -280,6 +280,7 @@ async function main() {
     if (e.key === ' ') { $('play').click(); e.preventDefault(); }
     else if (e.key === 's') $('step').click();
     else if (e.key === 'r') $('reset').click();
+    else if (e.key === 'c') $('compare').click();
     else if (e.key === 'e') document.querySelector('input[value=erase]').click();
     else if (e.key === 'w') document.querySelector('input[value=wall]').click();
   });

@@ -250,7 +250,7 @@ test('compare runs every policy from this episode\'s start, and an unreachable g
   // A new comparison after a stop starts a new worker.
   await uploadText(page, 'open.map', openMap(20));
   await waitFor(page, (s) => s.width === 20);
-  await page.click('#compare');
+  await page.keyboard.press('c');
   await page.waitForFunction(() => document.querySelectorAll('#comparison tbody tr').length === 4, null, { timeout: 60000 });
   assert.deepEqual(errors, []);
   await page.close();
