@@ -16,7 +16,7 @@ let seq = 0;
 const pending = new Map();
 let snap = null;          // the worker's latest view
 let cells = null, known = null;
-let prev = null, cur = null, lastStepAt = 0, lastDir = null, lastMs = null;
+let prev = null, cur = null, lastStepAt = 0, lastDir = null, lastMs = null, decidedAt = null;
 let playing = true, inFlight = false, optimal = 0, expertPath = null;
 let source = { kind: 'builtin', name: 'default' };
 let lastLoadError = '';
@@ -98,7 +98,9 @@ async function step(n = 1) {
   if (inFlight || !snap) return;
   inFlight = true;
   try {
+    const at = snap.state.agent;
     const r = await call('step', { n });
+    decidedAt = n === 1 ? at : null;
     prev = prev ? { ...prev, ...cur } : null;
     lastMs = r.ms;
     lastDir = r.dir == null ? null : DIRS.indexOf(r.dir);
@@ -118,12 +120,12 @@ function resetTiming() { plot.clear(); lastMs = null; }
 
 const OFFSETS = [[1, 0], [1, 1], [0, 1], [-1, 1], [-1, 0], [-1, -1], [0, -1], [1, -1]];
 
-/** Which of the eight moves were blocked where the last decision was made (the cell before
- * the robot's current one), on the map the robot plans on, under the corner rule. */
+/** Which of the eight moves were blocked where the last decision was made (`decidedAt`: the
+ * robot's cell before its last step), on the map the robot plans on, under the corner rule. */
 function blockedAtDecision() {
-  const s = snap.state, p = snap.path;
-  if (!cells || p.length < 4) return [];
-  const [x, y] = [p[p.length - 4], p[p.length - 3]];
+  const s = snap.state;
+  if (!cells || !decidedAt || s.steps === 0) return [];
+  const { x, y } = decidedAt;
   const wall = (cx, cy) => cx < 0 || cy < 0 || cx >= s.width || cy >= s.height
     || (known?.length ? known[cy * s.width + cx] === 2 : cells[cy * s.width + cx] === 1);
   const nocut = s.cornerRule === 'nocut';
