@@ -257,6 +257,19 @@ fn compare_runs_the_web_policies_on_this_task_and_checks_its_arguments() {
     // This navigator stayed where it was.
     assert_eq!(state(&n), before);
 
+    // In unknown terrain each robot explores with its laser; the optimal length is the true
+    // map's (the known map starts empty, where it would be the straight line).
+    let mut dark = WasmNavigator::from_builtin("vin16").unwrap();
+    dark.set_unknown_terrain(true);
+    let v = dark.compare(vec!["expert".into()], 4.0).unwrap();
+    let dark_runs: serde_json::Value =
+        serde_json::from_str(&String::from(js_sys::JSON::stringify(&v).unwrap())).unwrap();
+    let fresh_optimal = WasmNavigator::from_builtin("vin16")
+        .unwrap()
+        .optimal_length()
+        .unwrap();
+    assert_eq!(dark_runs[0]["optimal"].as_f64().unwrap(), fresh_optimal);
+    assert!(dark_runs[0]["pathLength"].as_f64().unwrap() >= fresh_optimal - 1e-9);
     // A run that falls short has a null ratio (not a missing one), as the types declare.
     let short = n.compare(vec!["expert".into()], 0.5).unwrap();
     let run = js_sys::Reflect::get(&short, &JsValue::from(0)).unwrap();
