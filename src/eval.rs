@@ -357,6 +357,25 @@ mod tests {
         (grid, start, goal)
     }
 
+    /// A known-terrain episode.
+    fn episode(grid: &Grid, start: Cell, goal: Cell) -> Episode<'_> {
+        Episode {
+            grid,
+            start,
+            goal,
+            unknown: false,
+        }
+    }
+
+    /// A fake clock that advances by `tick` milliseconds each time it is read.
+    fn ticks(tick: f64) -> impl FnMut() -> f64 {
+        let mut t = 0.0;
+        move || {
+            t += tick;
+            t
+        }
+    }
+
     fn policies() -> Vec<Box<dyn Policy>> {
         vec![
             Box::new(crate::policy::ExpertPolicy::new()),
@@ -367,18 +386,8 @@ mod tests {
     #[test]
     fn a_comparison_runs_each_policy_as_an_episode_of_its_own() {
         let (grid, start, goal) = world();
-        let ep = Episode {
-            grid: &grid,
-            start,
-            goal,
-            unknown: false,
-        };
-        let mut t = 0.0;
-        let mut tick = || {
-            t += 0.5;
-            t
-        };
-        let runs = compare(ep, CornerRule::NoCut, 2.0, 16, policies(), &mut tick).unwrap();
+        let ep = episode(&grid, start, goal);
+        let runs = compare(ep, CornerRule::NoCut, 2.0, 16, policies(), &mut ticks(0.5)).unwrap();
         let moves = CostField::new(&grid, goal, CornerRule::NoCut)
             .path(&grid, start)
             .unwrap()
@@ -387,12 +396,8 @@ mod tests {
         assert!(moves >= 8, "a far pair: {moves} moves");
         assert_eq!(runs.len(), 2);
         for (run, policy) in runs.iter().zip(policies()) {
-            let mut clock = 0.0;
-            let alone = run_episode_timed(ep, CornerRule::NoCut, policy, 2.0, 16, &mut || {
-                clock += 1.0;
-                clock
-            })
-            .unwrap();
+            let alone =
+                run_episode_timed(ep, CornerRule::NoCut, policy, 2.0, 16, &mut ticks(1.0)).unwrap();
             assert_eq!(run.reached, alone.success, "{}", run.policy);
             assert_eq!(run.steps, alone.steps, "{}", run.policy);
             assert_eq!(run.path_length, alone.path_length, "{}", run.policy);
@@ -412,18 +417,9 @@ mod tests {
     #[test]
     fn a_run_out_of_budget_has_no_ratio_and_an_unreachable_goal_no_comparison() {
         let (mut grid, start, goal) = world();
-        let ep = Episode {
-            grid: &grid,
-            start,
-            goal,
-            unknown: false,
-        };
-        let mut t = 0.0;
-        let mut tick = || {
-            t += 1.0;
-            t
-        };
+        let mut tick = ticks(1.0);
         // Half the optimal number of moves: even the expert stops short.
+        let ep = episode(&grid, start, goal);
         let runs = compare(ep, CornerRule::NoCut, 0.5, 16, policies(), &mut tick).unwrap();
         assert!(!runs[0].reached);
         assert_eq!(runs[0].path_ratio, None);
@@ -434,12 +430,7 @@ mod tests {
                 grid.set_blocked(n, true);
             }
         }
-        let ep = Episode {
-            grid: &grid,
-            start,
-            goal,
-            unknown: false,
-        };
+        let ep = episode(&grid, start, goal);
         assert!(compare(ep, CornerRule::NoCut, 2.0, 16, policies(), &mut tick).is_none());
     }
 
