@@ -14,10 +14,14 @@ fn message(e: wasm_bindgen::JsError) -> String {
     js_sys::Error::from(v).message().into()
 }
 
-fn state(n: &WasmNavigator) -> serde_json::Value {
-    let v = n.state().unwrap();
-    let s: String = js_sys::JSON::stringify(&v).unwrap().into();
+/// A JS value as JSON (through `JSON.stringify`).
+fn json(v: &JsValue) -> serde_json::Value {
+    let s: String = js_sys::JSON::stringify(v).unwrap().into();
     serde_json::from_str(&s).unwrap()
+}
+
+fn state(n: &WasmNavigator) -> serde_json::Value {
+    json(&n.state().unwrap())
 }
 
 const SMALL_MAP: &str = "type octile\nheight 4\nwidth 6\nmap\n......\n.@@@..\n......\n......\n";
@@ -226,9 +230,7 @@ fn compare_runs_the_web_policies_on_this_task_and_checks_its_arguments() {
     let mut n = WasmNavigator::from_builtin("vin16").unwrap();
     n.step().unwrap();
     let before = state(&n);
-    let v = n.compare(vec![], 2.0).unwrap();
-    let runs: serde_json::Value =
-        serde_json::from_str(&String::from(js_sys::JSON::stringify(&v).unwrap())).unwrap();
+    let runs = json(&n.compare(vec![], 2.0).unwrap());
     let runs = runs.as_array().unwrap();
     let names: Vec<&str> = runs.iter().map(|r| r["policy"].as_str().unwrap()).collect();
     assert_eq!(names, ["cnn", "vin", "expert", "greedy"]);
@@ -261,9 +263,7 @@ fn compare_runs_the_web_policies_on_this_task_and_checks_its_arguments() {
     // map's (the known map starts empty, where it would be the straight line).
     let mut dark = WasmNavigator::from_builtin("vin16").unwrap();
     dark.set_unknown_terrain(true);
-    let v = dark.compare(vec!["expert".into()], 4.0).unwrap();
-    let dark_runs: serde_json::Value =
-        serde_json::from_str(&String::from(js_sys::JSON::stringify(&v).unwrap())).unwrap();
+    let dark_runs = json(&dark.compare(vec!["expert".into()], 4.0).unwrap());
     let fresh_optimal = WasmNavigator::from_builtin("vin16")
         .unwrap()
         .optimal_length()
@@ -310,11 +310,13 @@ fn state_exposes_path_visits_encoding_and_expert_path() {
     assert_eq!(fresh.path()[..2], start[..]);
     let before_steps = fresh.optimal_length().unwrap();
     assert_eq!(n.optimal_length(), Some(before_steps));
-    fresh.set_robot(p[0] as f64, p[1] as f64).unwrap();
+    // One move along the optimal path: nearer whatever the robot's own two steps did.
+    let e = fresh.expert_path();
+    fresh.set_robot(e[2] as f64, e[3] as f64).unwrap();
     assert_eq!(state(&fresh)["goal"], goal);
     assert!(
         fresh.optimal_length().unwrap() < before_steps,
-        "two steps nearer"
+        "one optimal move nearer"
     );
     let st = state(&n);
     assert_eq!(st["scores"].as_array().unwrap().len(), 8);
