@@ -82,8 +82,8 @@ export class WorldView {
     if (showVisits) ctx.drawImage(this.visitLayer, 0, 0, this.width * cell, this.height * cell);
     if (showExpert && expertPath?.length > 2) polyline(ctx, expertPath, cell, '#2a9d8f', [cell * 0.8, cell * 0.5]);
     if (path?.length > 2) polyline(ctx, path, cell, '#1d4ed8');
-    if (goal) drawGoal(ctx, goal, cell);
-    if (pose) drawRobot(ctx, pose, cell);
+    if (goal) drawGoal(ctx, goal, cell, this.canvas);
+    if (pose) drawRobot(ctx, pose, cell, this.canvas);
   }
 }
 
@@ -102,22 +102,32 @@ function polyline(ctx, flat, cell, color, dash = []) {
   ctx.restore();
 }
 
-function drawGoal(ctx, goal, cell) {
-  const x = (goal.x + 0.5) * cell, y = (goal.y + 0.5) * cell, r = Math.max(cell * 0.9, 6);
+/** Where a marker reaching `reach` pixels from its centre goes on a canvas `extent` pixels
+ * long, drawn for map position `v` (pixels): at `v`, or moved in just far enough to be seen
+ * whole (on a big map a cell is a pixel or two, the markers at least 6). */
+export const onCanvas = (v, reach, extent) => Math.min(Math.max(v, reach), Math.max(reach, extent - reach));
+
+function drawGoal(ctx, goal, cell, canvas) {
+  const r = Math.max(cell * 0.9, 6), lw = Math.max(2, cell * 0.2);
+  const x = onCanvas((goal.x + 0.5) * cell, r + lw / 2, canvas.width);
+  const y = onCanvas((goal.y + 0.5) * cell, r + lw / 2, canvas.height);
   ctx.save();
   ctx.strokeStyle = '#16a34a';
   ctx.fillStyle = 'rgba(22, 163, 74, 0.25)';
-  ctx.lineWidth = Math.max(2, cell * 0.2);
+  ctx.lineWidth = lw;
   ctx.beginPath(); ctx.arc(x, y, r, 0, Math.PI * 2); ctx.fill(); ctx.stroke();
   ctx.beginPath(); ctx.moveTo(x - r, y); ctx.lineTo(x + r, y); ctx.moveTo(x, y - r); ctx.lineTo(x, y + r); ctx.stroke();
   ctx.restore();
 }
 
-/** A Pioneer-style robot: rounded red body, two wheels, a heading wedge. pose = {x, y, angle} in cells. */
-export function drawRobot(ctx, pose, cell) {
-  const r = Math.max(cell * 0.8, 6);
+/** A Pioneer-style robot: rounded red body, two wheels, a heading wedge. pose = {x, y, angle}
+ * in cells; with `canvas`, kept whole on it (`onCanvas`). */
+export function drawRobot(ctx, pose, cell, canvas) {
+  const r = Math.max(cell * 0.8, 6), reach = r * 1.25; // the wheels' outer corners lie within 1.21 r
+  let x = (pose.x + 0.5) * cell, y = (pose.y + 0.5) * cell;
+  if (canvas) { x = onCanvas(x, reach, canvas.width); y = onCanvas(y, reach, canvas.height); }
   ctx.save();
-  ctx.translate((pose.x + 0.5) * cell, (pose.y + 0.5) * cell);
+  ctx.translate(x, y);
   ctx.rotate(pose.angle);
   ctx.fillStyle = '#333';
   ctx.fillRect(-r * 0.6, -r * 1.05, r * 1.2, r * 0.3);

@@ -48,7 +48,10 @@ test('a wall painted across its route while it drives makes it go around', async
   await waitFor(page, (s) => s.width === 40);
   await setSpeed(page, 10);
   await waitFor(page, (s) => s.steps >= 3);
-  // A wall across the map at y = 20 from the left border to x = 30, drawn with the mouse.
+  // A wall across the map at y = 20 from the left border to x = 30, drawn with the mouse,
+  // the robot driving on at 1 step/s (at 10 it had passed row 19 once, on a loaded machine,
+  // before the 60 mouse moves were done).
+  await setSpeed(page, 1);
   const a = await cellPoint(page, 1, 20), b = await cellPoint(page, 30, 20);
   await page.mouse.move(a.x, a.y);
   await page.mouse.down();
@@ -297,6 +300,44 @@ test('the rose shows the network\'s move probabilities and the move taken', asyn
   await page.waitForTimeout(200);
   assert.equal(await count([0x88, 0x88, 0x88]), 5 * 64);
   await page.locator('#rose').screenshot({ path: `${OUT}/rose.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('the goal and the robot are drawn whole at the edges of a big map', async () => {
+  const { page, errors } = await open(env);
+  const counts = await page.evaluate(async () => {
+    const { WorldView } = await import('./www/render.js');
+    const canvas = document.createElement('canvas');
+    canvas.style.width = '512px';
+    document.body.append(canvas);
+    const view = new WorldView(canvas);
+    view.setMap(512, 512, new Uint8Array(512 * 512));
+    // The map is all free (white): every other pixel belongs to the one marker drawn.
+    const drawn = () => {
+      const d = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (Math.min(d[i], d[i + 1], d[i + 2]) < 250) n++;
+      return n;
+    };
+    const at = (goal, robot) => {
+      view.draw({ goal });
+      const g = drawn();
+      view.draw({ pose: { ...robot, angle: 0.3 } });
+      return { goal: g, robot: drawn() };
+    };
+    const out = { cell: view.cell, middle: at({ x: 200, y: 200 }, { x: 300, y: 300 }), corners: at({ x: 0, y: 0 }, { x: 511, y: 511 }), edges: at({ x: 511, y: 100 }, { x: 100, y: 0 }) };
+    canvas.remove();
+    return out;
+  });
+  assert.equal(counts.cell, 1, 'one pixel per cell: the markers are larger than a cell');
+  assert.ok(counts.middle.goal > 30 && counts.middle.robot > 30, JSON.stringify(counts));
+  for (const at of ['corners', 'edges']) {
+    for (const m of ['goal', 'robot']) {
+      const ratio = counts[at][m] / counts.middle[m];
+      assert.ok(ratio > 0.85 && ratio < 1.15, `${m} at the ${at}: ${counts[at][m]} pixels against ${counts.middle[m]} in the middle`);
+    }
+  }
   assert.deepEqual(errors, []);
   await page.close();
 });
