@@ -492,4 +492,21 @@ mod tests {
         );
         assert_eq!(bands[2].summary.success_rate, 0.0);
     }
+
+    #[test]
+    fn a_straight_way_counts_in_the_first_detour_band_whatever_the_rounding() {
+        // On an open map the optimal path is the straight line, but Dijkstra's sum of √2 steps
+        // and the octile formula can differ in the last bits.
+        let grid = Grid::new(64, 64).unwrap();
+        let (start, goal) = (Cell::new(1, 2), Cell::new(60, 45));
+        let field = CostField::new(&grid, goal, CornerRule::NoCut);
+        let mut o = outcome(field.distance(start), true);
+        o.straight = start.octile(goal);
+        assert!((o.optimal - o.straight).abs() < 1e-9);
+        let mut below = o.clone();
+        below.optimal = o.straight * (1.0 - 1e-15);
+        let bands = by_detour(&[o, below]);
+        assert_eq!(bands.len(), 1);
+        assert_eq!((bands[0].min, bands[0].summary.episodes), (1.0, 2));
+    }
 }

@@ -51,7 +51,9 @@ pub fn random_task<R: Rng>(
 /// ```
 pub fn detour(optimal: f64, straight: f64) -> f64 {
     if straight > 0.0 {
-        optimal / straight
+        // A path can be no shorter than the straight line; a sum of many √2 steps can come
+        // out a few ulps below the octile distance, which would put it below every band.
+        (optimal / straight).max(1.0)
     } else {
         1.0
     }
