@@ -11,8 +11,68 @@ use crate::scenarios::random_task;
 use crate::vin::{Vin, VinConfig, VinPolicy};
 use std::path::Path;
 
-/// Makes a fresh policy per episode.
-pub type PolicyMaker = Box<dyn Fn() -> Box<dyn Policy>>;
+/// Makes a fresh policy per episode (from any thread: see [`Settings::jobs`]).
+pub type PolicyMaker = Box<dyn Fn() -> Box<dyn Policy> + Send + Sync>;
+
+/// How the episodes of a scenario set are run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    pub rule: CornerRule,
+    /// Step budget, in multiples of the optimal number of moves.
+    pub budget: f64,
+    /// Unknown terrain: the robot starts knowing nothing and sees with its laser.
+    pub unknown: bool,
+    /// Episodes run at once, each on a thread of its own (at least 1). The outcomes do not
+    /// depend on it; the decision times do, when the threads share cores.
+    pub jobs: usize,
+}
+
+impl Settings {
+    /// `rule`, budget 2× (VIN's), known terrain, one episode at a time.
+    pub fn new(rule: CornerRule) -> Settings {
+        Settings {
+            rule,
+            budget: 2.0,
+            unknown: false,
+            jobs: 1,
+        }
+    }
+}
+
+/// Runs each of `episodes` with a fresh policy from `make`, on `settings.jobs` threads; the
+/// outcomes in the episodes' order (`None` where the goal cannot be reached).
+pub fn run_all(
+    episodes: &[Episode],
+    settings: &Settings,
+    make: &(dyn Fn() -> Box<dyn Policy> + Sync),
+) -> Vec<Option<Outcome>> {
+    let run =
+        |ep: &Episode| run_episode(*ep, settings.rule, make(), settings.budget, encoding_size());
+    let jobs = settings.jobs.clamp(1, episodes.len().max(1));
+    if jobs == 1 {
+        return episodes.iter().map(run).collect();
+    }
+    // Thread t runs episodes t, t + jobs, t + 2 jobs, ...: long and short ones mix.
+    let mut out: Vec<Option<Outcome>> = vec![None; episodes.len()];
+    std::thread::scope(|scope| {
+        let threads: Vec<_> = (0..jobs)
+            .map(|t| {
+                scope.spawn(move || {
+                    (t..episodes.len())
+                        .step_by(jobs)
+                        .map(|i| (i, run(&episodes[i])))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        for th in threads {
+            for (i, o) in th.join().expect("an episode thread panicked") {
+                out[i] = o;
+            }
+        }
+    });
+    out
+}
 
 /// A maker for `kind`; `weights` replaces the shipped CNN weights.
 /// `input` replaces the CNN policy's input (for weights trained on another input).
@@ -108,12 +168,10 @@ pub fn generated(
     n: u32,
     count: usize,
     seed: u64,
-    rule: CornerRule,
-    budget: f64,
-    unknown: bool,
-    make: &dyn Fn() -> Box<dyn Policy>,
+    settings: &Settings,
+    make: &(dyn Fn() -> Box<dyn Policy> + Sync),
 ) -> Result<Summary, String> {
-    generated_outcomes(n, count, seed, rule, budget, unknown, make).map(|o| summarise(&o))
+    generated_outcomes(n, count, seed, settings, make).map(|o| summarise(&o))
 }
 
 /// [`generated`], episode by episode.
@@ -121,31 +179,35 @@ pub fn generated_outcomes(
     n: u32,
     count: usize,
     seed: u64,
-    rule: CornerRule,
-    budget: f64,
-    unknown: bool,
-    make: &dyn Fn() -> Box<dyn Policy>,
+    settings: &Settings,
+    make: &(dyn Fn() -> Box<dyn Policy> + Sync),
 ) -> Result<Vec<Outcome>, String> {
     crate::grid::Grid::check_size(n, n).map_err(|e| e.to_string())?;
     let mut r = rng(seed);
     let mut outcomes = Vec::new();
     let mut tries = 0;
+    // Worlds are drawn in batches of as many as are still missing, then run: the same
+    // worlds, in the same order, as drawing and running one at a time.
     while outcomes.len() < count && tries < count * 10 {
-        tries += 1;
-        let grid =
-            generate(MapKind::Vin, n, n, rand::Rng::random(&mut r)).map_err(|e| e.to_string())?;
-        let Some(task) = random_task(&grid, rule, 2.0, &mut r) else {
-            continue;
-        };
-        let ep = Episode {
-            grid: &grid,
-            start: task.start,
-            goal: task.goal,
-            unknown,
-        };
-        if let Some(o) = run_episode(ep, rule, make(), budget, encoding_size()) {
-            outcomes.push(o);
+        let mut tasks = Vec::new();
+        while tasks.len() < count - outcomes.len() && tries < count * 10 {
+            tries += 1;
+            let grid = generate(MapKind::Vin, n, n, rand::Rng::random(&mut r))
+                .map_err(|e| e.to_string())?;
+            if let Some(task) = random_task(&grid, settings.rule, 2.0, &mut r) {
+                tasks.push((grid, task));
+            }
         }
+        let episodes: Vec<Episode> = tasks
+            .iter()
+            .map(|(grid, task)| Episode {
+                grid,
+                start: task.start,
+                goal: task.goal,
+                unknown: settings.unknown,
+            })
+            .collect();
+        outcomes.extend(run_all(&episodes, settings, make).into_iter().flatten());
     }
     Ok(outcomes)
 }
@@ -166,12 +228,10 @@ pub fn movingai(
     maps: &Path,
     scen: Option<&Path>,
     per_map: usize,
-    rule: CornerRule,
-    budget: f64,
-    unknown: bool,
-    make: &dyn Fn() -> Box<dyn Policy>,
+    settings: &Settings,
+    make: &(dyn Fn() -> Box<dyn Policy> + Sync),
 ) -> Result<Summary, String> {
-    movingai_outcomes(maps, scen, per_map, rule, budget, unknown, make).map(|o| summarise(&o))
+    movingai_outcomes(maps, scen, per_map, settings, make).map(|o| summarise(&o))
 }
 
 /// [`movingai`], episode by episode.
@@ -179,10 +239,8 @@ pub fn movingai_outcomes(
     maps: &Path,
     scen: Option<&Path>,
     per_map: usize,
-    rule: CornerRule,
-    budget: f64,
-    unknown: bool,
-    make: &dyn Fn() -> Box<dyn Policy>,
+    settings: &Settings,
+    make: &(dyn Fn() -> Box<dyn Policy> + Sync),
 ) -> Result<Vec<Outcome>, String> {
     let read = |p: &Path| {
         std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))
@@ -216,7 +274,8 @@ pub fn movingai_outcomes(
             sets.push(s);
         }
     }
-    let mut outcomes = Vec::new();
+    // (map name, its scenarios to run), in the order they are run.
+    let mut chosen: Vec<(String, Vec<Scenario>)> = Vec::new();
     let mut grids = std::collections::HashMap::new();
     for set in sets {
         // A scen file may name several maps; spread per map.
@@ -234,19 +293,23 @@ pub fn movingai_outcomes(
                     parse_movingai_map(&read(&p)?).map_err(|e| format!("{}: {e}", p.display()))?;
                 grids.insert(name.clone(), g);
             }
-            let grid = &grids[&name];
-            for sc in spread(scens, per_map) {
-                let ep = Episode {
-                    grid,
-                    start: sc.start,
-                    goal: sc.goal,
-                    unknown,
-                };
-                if let Some(o) = run_episode(ep, rule, make(), budget, encoding_size()) {
-                    outcomes.push(o);
-                }
-            }
+            chosen.push((name, spread(scens, per_map)));
         }
     }
-    Ok(outcomes)
+    let episodes: Vec<Episode> = chosen
+        .iter()
+        .flat_map(|(name, scens)| {
+            let grid = &grids[name];
+            scens.iter().map(move |sc| Episode {
+                grid,
+                start: sc.start,
+                goal: sc.goal,
+                unknown: settings.unknown,
+            })
+        })
+        .collect();
+    Ok(run_all(&episodes, settings, make)
+        .into_iter()
+        .flatten()
+        .collect())
 }

@@ -131,6 +131,10 @@ mod cli {
             /// distance (bands 1–1.05, 1.05–1.25, 1.25–1.5, 1.5–2, 2–4, 4+; JSON key `by_detour`).
             #[arg(long)]
             by_detour: bool,
+            /// Episodes run at once, one thread each (0 = one per core). The outcomes are the
+            /// same for any value; the decision times are not when the threads share cores.
+            #[arg(long, default_value_t = 1)]
+            jobs: usize,
             #[arg(long)]
             json: bool,
         },
@@ -155,6 +159,9 @@ mod cli {
             maps: Option<std::path::PathBuf>,
             #[arg(long, default_value = "docs/results.md")]
             out: std::path::PathBuf,
+            /// Episodes run at once, as for `eval` (the table's decision times share the cores).
+            #[arg(long, default_value_t = 1)]
+            jobs: usize,
         },
         /// Median time of one encoding and one expert replan on generated maps.
         Bench {
@@ -182,6 +189,14 @@ mod cli {
     fn fail(msg: impl std::fmt::Display) -> ! {
         eprintln!("error: {msg}");
         std::process::exit(2)
+    }
+
+    /// `--jobs`: 0 is one per core.
+    fn threads(jobs: usize) -> usize {
+        match jobs {
+            0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+            n => n,
+        }
     }
 
     fn write_weights(out: &std::path::Path, bytes: &[u8], card: &serde_json::Value) {
@@ -303,6 +318,7 @@ mod cli {
                 no_escape,
                 by_length,
                 by_detour,
+                jobs,
                 json,
             } => {
                 let options = goselo::evalcli::CnnOptions {
@@ -326,11 +342,15 @@ mod cli {
                     network,
                 )
                 .unwrap_or_else(|e| fail(e));
+                let settings = goselo::evalcli::Settings {
+                    rule: corner,
+                    budget,
+                    unknown,
+                    jobs: threads(jobs),
+                };
                 let outcomes = if let Some(n) = size {
-                    goselo::evalcli::generated_outcomes(
-                        n, count, seed, corner, budget, unknown, &*make,
-                    )
-                    .unwrap_or_else(|e| fail(e))
+                    goselo::evalcli::generated_outcomes(n, count, seed, &settings, &*make)
+                        .unwrap_or_else(|e| fail(e))
                 } else {
                     let maps = maps
                         .unwrap_or_else(|| fail("give --maps (a .map file or folder) or --size"));
@@ -338,9 +358,7 @@ mod cli {
                         &maps,
                         scen.as_deref(),
                         per_map,
-                        corner,
-                        budget,
-                        unknown,
+                        &settings,
                         &*make,
                     )
                     .unwrap_or_else(|e| fail(e))
@@ -406,6 +424,7 @@ mod cli {
                 seed,
                 maps,
                 out,
+                jobs,
             } => {
                 let maps = maps.or_else(goselo::results::default_maps);
                 let cfg = goselo::results::ResultsConfig {
@@ -416,6 +435,7 @@ mod cli {
                     vin_unknown_count,
                     seed,
                     maps,
+                    jobs: threads(jobs),
                     ..Default::default()
                 };
                 let t = std::time::Instant::now();

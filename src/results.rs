@@ -3,7 +3,7 @@
 //! the MovingAI sample maps (no corner cutting) — in known and in unknown terrain.
 
 use crate::eval::Summary;
-use crate::evalcli::{generated, movingai, policy_maker_with, CnnOptions};
+use crate::evalcli::{generated, movingai, policy_maker_with, CnnOptions, Settings};
 use crate::grid::CornerRule;
 use crate::policy::PolicyKind;
 use serde::Serialize;
@@ -28,6 +28,8 @@ pub struct ResultsConfig {
     pub seed: u64,
     pub budget: f64,
     pub maps: Option<PathBuf>,
+    /// Episodes run at once ([`Settings::jobs`]).
+    pub jobs: usize,
 }
 
 impl Default for ResultsConfig {
@@ -41,6 +43,7 @@ impl Default for ResultsConfig {
             seed: 11000,
             budget: 2.0,
             maps: None,
+            jobs: 1,
         }
     }
 }
@@ -95,15 +98,13 @@ fn run_row(kind: PolicyKind, name: &'static str, options: CnnOptions, cfg: &Resu
                     } else {
                         cfg.count
                     };
-                    match generated(
-                        n,
-                        count,
-                        cfg.seed,
-                        CornerRule::Cut,
-                        cfg.budget,
+                    let settings = Settings {
+                        rule: CornerRule::Cut,
+                        budget: cfg.budget,
                         unknown,
-                        &**make,
-                    ) {
+                        jobs: cfg.jobs,
+                    };
+                    match generated(n, count, cfg.seed, &settings, &**make) {
                         Ok(s) => Entry::Ran(s),
                         Err(e) => Entry::Skipped(e),
                     }
@@ -130,15 +131,13 @@ fn run_row(kind: PolicyKind, name: &'static str, options: CnnOptions, cfg: &Resu
                 } else {
                     cfg.per_map
                 };
-                match movingai(
-                    dir,
-                    None,
-                    per_map,
-                    CornerRule::NoCut,
-                    cfg.budget,
+                let settings = Settings {
+                    rule: CornerRule::NoCut,
+                    budget: cfg.budget,
                     unknown,
-                    &**make,
-                ) {
+                    jobs: cfg.jobs,
+                };
+                match movingai(dir, None, per_map, &settings, &**make) {
                     Ok(s) => Entry::Ran(s),
                     Err(e) => Entry::Skipped(e),
                 }

@@ -3,7 +3,7 @@
 
 use goselo::dataset::{collect, mirror_bits, mirror_class, MapMix};
 use goselo::encoder::InputKind;
-use goselo::evalcli::{generated, policy_maker};
+use goselo::evalcli::{generated, policy_maker, Settings};
 use goselo::model::{shipped, shipped_config};
 use goselo::{CornerRule, PolicyKind};
 
@@ -26,7 +26,7 @@ fn shipped_weights_load_and_round_trip() {
 #[test]
 fn cnn_reaches_the_floor_on_fixed_worlds() {
     let make = policy_maker(PolicyKind::Cnn, None, None).unwrap();
-    let s = generated(16, 40, 777, CornerRule::Cut, 2.0, false, &*make).unwrap();
+    let s = generated(16, 40, 777, &Settings::new(CornerRule::Cut), &*make).unwrap();
     assert_eq!(s.episodes, 40);
     assert!(
         s.success_rate >= FLOOR_16,
@@ -35,7 +35,7 @@ fn cnn_reaches_the_floor_on_fixed_worlds() {
     );
     // The greedy policy is a much weaker baseline on the same worlds.
     let greedy = policy_maker(PolicyKind::Greedy, None, None).unwrap();
-    let g = generated(16, 40, 777, CornerRule::Cut, 2.0, false, &*greedy).unwrap();
+    let g = generated(16, 40, 777, &Settings::new(CornerRule::Cut), &*greedy).unwrap();
     assert!(g.success_rate <= s.success_rate);
 }
 
@@ -92,7 +92,7 @@ const BASELINE_FLOORS: [(PolicyKind, f64); 3] = [
 fn baselines_load_and_reach_their_floors() {
     for (kind, floor) in BASELINE_FLOORS {
         let make = policy_maker(kind, None, None).unwrap_or_else(|e| panic!("{kind:?}: {e}"));
-        let s = generated(16, 40, 777, CornerRule::Cut, 2.0, false, &*make).unwrap();
+        let s = generated(16, 40, 777, &Settings::new(CornerRule::Cut), &*make).unwrap();
         assert_eq!(s.episodes, 40);
         assert!(
             s.success_rate >= floor,
@@ -106,8 +106,16 @@ fn baselines_load_and_reach_their_floors() {
 fn unknown_terrain_eval_runs_every_policy_on_what_it_has_seen() {
     // The expert on the known map cannot beat the expert on the true map.
     let make = policy_maker(PolicyKind::Expert, None, None).unwrap();
-    let known = generated(28, 20, 31, CornerRule::Cut, 4.0, false, &*make).unwrap();
-    let unknown = generated(28, 20, 31, CornerRule::Cut, 4.0, true, &*make).unwrap();
+    let known = Settings {
+        budget: 4.0,
+        ..Settings::new(CornerRule::Cut)
+    };
+    let unknown = Settings {
+        unknown: true,
+        ..known
+    };
+    let known = generated(28, 20, 31, &known, &*make).unwrap();
+    let unknown = generated(28, 20, 31, &unknown, &*make).unwrap();
     assert_eq!(known.success_rate, 1.0);
     assert!((known.mean_path_ratio - 1.0).abs() < 1e-9);
     assert!(unknown.success_rate > 0.5);
@@ -180,4 +188,45 @@ fn mirror_averaging_is_mirror_equivariant() {
         (0..8).any(|k| (pa[k] - la[k]).abs() > 1e-4),
         "averaging changes the scores"
     );
+}
+
+/// What an outcome says, without its decision times (which differ run to run).
+fn figures(o: &goselo::eval::Outcome) -> (bool, u64, f64, f64, f64) {
+    (o.success, o.steps, o.path_length, o.optimal, o.straight)
+}
+
+#[test]
+fn episodes_on_several_threads_give_the_same_outcomes_in_the_same_order() {
+    let cnn = policy_maker(PolicyKind::Cnn, None, None).unwrap();
+    let one = Settings::new(CornerRule::Cut);
+    let three = Settings { jobs: 3, ..one };
+    let a = goselo::evalcli::generated_outcomes(16, 25, 4242, &one, &*cnn).unwrap();
+    let b = goselo::evalcli::generated_outcomes(16, 25, 4242, &three, &*cnn).unwrap();
+    assert_eq!(a.len(), 25);
+    let fa: Vec<_> = a.iter().map(figures).collect();
+    let fb: Vec<_> = b.iter().map(figures).collect();
+    assert_eq!(fa, fb);
+    assert!(
+        b.iter().all(|o| !o.decision_ms.is_empty()),
+        "every episode is timed"
+    );
+    // Greedy fails on some of these worlds, so the order of successes and failures is checked.
+    let greedy = policy_maker(PolicyKind::Greedy, None, None).unwrap();
+    let g1 = goselo::evalcli::generated_outcomes(16, 25, 4242, &one, &*greedy).unwrap();
+    let g4 =
+        goselo::evalcli::generated_outcomes(16, 25, 4242, &Settings { jobs: 4, ..one }, &*greedy)
+            .unwrap();
+    assert!(g1.iter().any(|o| o.success) && g1.iter().any(|o| !o.success));
+    assert_eq!(
+        g1.iter().map(figures).collect::<Vec<_>>(),
+        g4.iter().map(figures).collect::<Vec<_>>()
+    );
+    // More threads asked for than there are episodes, and no episodes at all.
+    let eight = Settings { jobs: 8, ..one };
+    let two = goselo::evalcli::generated_outcomes(16, 2, 4242, &eight, &*greedy).unwrap();
+    assert_eq!(
+        two.iter().map(figures).collect::<Vec<_>>(),
+        g1[..2].iter().map(figures).collect::<Vec<_>>()
+    );
+    assert!(goselo::evalcli::run_all(&[], &eight, &*greedy).is_empty());
 }
