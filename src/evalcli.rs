@@ -186,11 +186,13 @@ pub fn generated_outcomes(
     let mut r = rng(seed);
     let mut outcomes = Vec::new();
     let mut tries = 0;
-    // Worlds are drawn in batches of as many as are still missing, then run: the same
-    // worlds, in the same order, as drawing and running one at a time.
+    // Worlds are drawn in batches of at most as many as are still missing, then run: the
+    // same worlds, in the same order, as drawing and running one at a time. A batch holds a
+    // few worlds per thread, not all `count` of them (1 000 worlds of 1024² would be 1 GB).
+    let batch = settings.jobs.max(1) * 8;
     while outcomes.len() < count && tries < count * 10 {
         let mut tasks = Vec::new();
-        while tasks.len() < count - outcomes.len() && tries < count * 10 {
+        while tasks.len() < (count - outcomes.len()).min(batch) && tries < count * 10 {
             tries += 1;
             let grid = generate(MapKind::Vin, n, n, rand::Rng::random(&mut r))
                 .map_err(|e| e.to_string())?;
