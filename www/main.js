@@ -4,36 +4,27 @@ import { attachInput } from './input.js';
 import { say, showStats, Plot } from './ui.js';
 import { compareTask, showComparison, stopComparison } from './compare.js';
 import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from './share.js';
+import { DecisionWorker, INTERRUPTED } from './decisions.js';
 
 const $ = (id) => document.getElementById(id);
 const DIRS = ['E', 'SE', 'S', 'SW', 'W', 'NW', 'N', 'NE'];
 const view = new WorldView($('world'));
 const plot = new Plot($('plot'));
 const channelCanvases = [];
-const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+/** A decision running longer than this (VIN on a big map) is dropped when the user changes the
+ * policy, the map, the corner rule or the terrain, or resets, instead of being waited for. */
+const SLOW_MS = 1000;
 
-let seq = 0;
-const pending = new Map();
 let snap = null;          // the worker's latest view
 let cells = null, known = null;
 let prev = null, cur = null, lastStepAt = 0, lastDir = null, lastMs = null, decidedAt = null;
 let playing = true, inFlight = false, optimal = 0, expertPath = null;
 let source = { kind: 'builtin', name: 'default' };
 let lastLoadError = '';
+let rebuilding = false;
 
-function call(op, args) {
-  const id = ++seq;
-  worker.postMessage({ id, op, args });
-  return new Promise((ok, fail) => pending.set(id, { ok, fail }));
-}
-
-worker.onmessage = ({ data }) => {
-  const p = pending.get(data.id);
-  pending.delete(data.id);
-  if (data.view) accept(data.view);
-  if (data.ok) p?.ok(data.result); else p?.fail(new Error(data.error));
-};
-worker.onerror = (e) => showError(`The decision worker failed: ${e.message}`);
+const worker = new DecisionWorker({ onView: accept, onError: (m) => showError(`The decision worker failed: ${m}`) });
+const call = (op, args) => worker.call(op, args);
 
 function accept(v) {
   snap = v;
@@ -49,6 +40,36 @@ function showError(text) {
   const el = $('error');
   el.textContent = text;
   el.hidden = false;
+}
+
+/** The decision the worker is on, if it has run past SLOW_MS: { policy, seconds }. */
+function slowDecision() {
+  const c = worker.current();
+  return c && c.op === 'step' && c.ms > SLOW_MS ? { policy: snap.state.policy, seconds: c.ms / 1000 } : null;
+}
+
+/**
+ * If a decision has run past SLOW_MS, drops it: a fresh worker gets the map as it is now, the
+ * robot where it stands and the page's policy, corner rule and terrain, and the edits that
+ * were waiting behind the decision are made again. A new episode starts there (as Reset
+ * does): visits and, in unknown terrain, what the laser had seen start afresh. Resolves to
+ * whether it did.
+ */
+async function dropSlowDecision() {
+  const slow = slowDecision();
+  if (!slow || rebuilding) return false;
+  rebuilding = true;
+  try {
+    const s = snap.state;
+    const edits = worker.restart();
+    const text = toMovingAi(s.width, s.height, cells);
+    if (!(await load({ kind: 'movingai', text }, { robot: s.agent, goal: s.goal }))) return false;
+    for (const e of edits) await call(e.op, e.args).catch(() => {});
+    say($('status'), `stopped ${slow.policy}'s decision after ${slow.seconds.toFixed(0)} s; a new episode starts where the robot stood`, 'warn');
+    return true;
+  } finally {
+    rebuilding = false;
+  }
 }
 
 function statusLine() {
@@ -76,6 +97,7 @@ async function refreshOptimal() {
 
 async function load(src, extra = {}) {
   try {
+    if (!rebuilding) await dropSlowDecision();
     await call('load', { source: src, policy: $('policy').value, corner: $('corner').value, unknown: $('unknown').checked, ...extra });
     source = src;
     prev = null;
@@ -95,7 +117,7 @@ async function load(src, extra = {}) {
 }
 
 async function step(n = 1) {
-  if (inFlight || !snap) return;
+  if (inFlight || rebuilding || !snap) return;
   inFlight = true;
   try {
     const at = snap.state.agent;
@@ -109,7 +131,7 @@ async function step(n = 1) {
     statusLine();
     if (snap.state.status === 'arrived') setPlaying(false);
   } catch (e) {
-    showError(e.message);
+    if (e.message !== INTERRUPTED) showError(e.message);
   } finally {
     inFlight = false;
   }
@@ -139,6 +161,11 @@ function frame(now) {
     const rate = Number($('speed').value);
     const period = 1000 / rate;
     if (playing && now - lastStepAt >= period) step();
+    const slow = slowDecision();
+    if (slow) {
+      const why = slow.policy === 'vin' ? ` (VIN plans over the whole ${snap.state.width}×${snap.state.height} map)` : '';
+      say($('status'), `${slow.policy} is deciding: ${slow.seconds.toFixed(0)} s so far${why}; another policy, map, corner rule or Reset stops it`, 'warn');
+    }
     const t = prev ? Math.min(1, (now - lastStepAt) / period) : 1;
     const p = prev ?? cur;
     let da = cur.angle - p.angle;
@@ -156,7 +183,15 @@ function frame(now) {
 }
 
 function edit(op, args, after) {
-  call(op, args).then(after).catch((e) => showError(e.message));
+  call(op, args).then(after).catch((e) => { if (e.message !== INTERRUPTED) showError(e.message); });
+}
+
+/** A change of policy, corner rule or terrain, or Reset: made at once on a fresh worker if a
+ * slow decision is running (the fresh worker takes the page's settings), else sent to the
+ * worker behind what it is doing. */
+async function setting(op, args, after) {
+  if (await dropSlowDecision()) after?.();
+  else edit(op, args, after);
 }
 
 async function upload(file) {
@@ -258,14 +293,14 @@ async function main() {
     load({ kind: 'movingai', text: toMovingAi(s.width, s.height, new Uint8Array(s.width * s.height)) }, { robot: s.agent, goal: s.goal });
   };
   $('upload').onchange = (e) => { const f = e.target.files[0]; if (f) upload(f); e.target.value = ''; };
-  $('policy').onchange = () => edit('policy', { name: $('policy').value }, resetTiming);
+  $('policy').onchange = () => setting('policy', { name: $('policy').value }, resetTiming);
   $('show-expert').onchange = refreshExpertPath;
-  $('unknown').onchange = () => edit('unknown', { on: $('unknown').checked }, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
-  $('corner').onchange = () => edit('corner', { name: $('corner').value }, refreshOptimal);
+  $('unknown').onchange = () => setting('unknown', { on: $('unknown').checked }, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
+  $('corner').onchange = () => setting('corner', { name: $('corner').value }, refreshOptimal);
   $('compare').onclick = comparePolicies;
   $('play').onclick = () => setPlaying(!playing);
   $('step').onclick = () => { setPlaying(false); step(); };
-  $('reset').onclick = () => edit('reset', {}, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
+  $('reset').onclick = () => setting('reset', {}, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
   $('speed').oninput = () => { $('speed-v').textContent = $('speed').value; };
   $('export').onclick = () => {
     const blob = new Blob([currentScenario()], { type: 'application/json' });

@@ -166,6 +166,33 @@ test('VIN drives in the page and unknown terrain shows the known map against the
   await page.close();
 });
 
+test('a slow VIN plan is dropped when the policy changes, and a wall painted meanwhile stays', async () => {
+  const { page, errors } = await open(env);
+  // On a 384² map VIN's value iteration (480 iterations over 147 456 cells) takes about 30 s.
+  await uploadText(page, 'open384.map', openMap(384));
+  const s0 = await waitFor(page, (s) => s.width === 384);
+  await page.selectOption('#policy', 'vin');
+  await waitFor(page, (s) => s.policy === 'vin');
+  await page.waitForFunction(() => /vin is deciding: \d+ s so far/.test(document.getElementById('status').textContent), null, { timeout: 10000 });
+  // A wall painted while VIN plans, away from the robot and the goal.
+  const far = (p) => Math.max(Math.abs(p.x - 192), Math.abs(p.y - 30)) > 20;
+  const cell = far(s0.agent) && far(s0.goal) ? { x: 192, y: 30 } : { x: 192, y: 350 };
+  const at = await cellPoint(page, cell.x, cell.y);
+  await page.mouse.click(at.x, at.y);
+  const t = Date.now();
+  await page.selectOption('#policy', 'cnn');
+  const s1 = await waitFor(page, (s) => s.policy === 'cnn' && s.steps >= 3, 10000);
+  assert.ok(Date.now() - t < 10000, 'GOSELO drives without waiting for the plan');
+  assert.equal(s1.width, 384);
+  assert.deepEqual(s1.goal, s0.goal);
+  const text = await page.evaluate(() => window.goselo.call('movingai'));
+  const rows = text.trim().split('\n').slice(4);
+  assert.equal(rows[cell.y][cell.x], '@', 'the wall painted during the plan is on the map');
+  assert.doesNotMatch(await page.textContent('#status'), /deciding/);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('the stats show the median ms per decision, cleared with a new map', async () => {
   const { page, errors } = await open(env);
   await uploadText(page, 'open.map', openMap(40));
