@@ -3,11 +3,8 @@
 // and VIN's value iteration over a 512² map takes about 50 s, so a restart is the only way
 // to stop it.
 
-/** The message of the error that every call dropped by a restart rejects with. */
+/** The message of the error that the call dropped by a restart rejects with. */
 export const INTERRUPTED = 'interrupted';
-
-/** The calls that change the world; a restart hands the dropped ones back to be made again. */
-const EDITS = new Set(['paint', 'goal', 'robot']);
 
 export class DecisionWorker {
   /** `onView(view)`: every answer's snapshot; `onError(message)`: the worker itself failed. */
@@ -16,6 +13,7 @@ export class DecisionWorker {
     this.onError = onError;
     this.seq = 0;
     this.pending = new Map();
+    this.waiting = [];
     this.spawn();
   }
 
@@ -31,31 +29,41 @@ export class DecisionWorker {
     this.worker = w;
   }
 
-  /** Posts `op` and resolves to its result (rejects with the worker's error). */
-  call(op, args) {
-    const id = ++this.seq;
-    this.worker.postMessage({ id, op, args });
-    return new Promise((ok, fail) => this.pending.set(id, { ok, fail, op, args, at: performance.now() }));
+  post(id, p) {
+    this.pending.set(id, { ...p, at: performance.now() });
+    this.worker.postMessage({ id, op: p.op, args: p.args });
   }
 
-  /** The call the worker is on (the oldest unanswered one) and how long it has run, in ms;
+  /** Posts `op` and resolves to its result (rejects with the worker's error). After a
+   * restart, the calls that were waiting are posted right behind this one. */
+  call(op, args) {
+    const id = ++this.seq;
+    const done = new Promise((ok, fail) => this.post(id, { ok, fail, op, args }));
+    const waiting = this.waiting;
+    this.waiting = [];
+    for (const [wid, p] of waiting) this.post(wid, p);
+    return done;
+  }
+
+  /** The call the worker is on (the oldest unanswered one) and how long it has waited, in ms;
    * null when the worker is idle. */
   current() {
     const first = this.pending.values().next();
     return first.done ? null : { op: first.value.op, ms: performance.now() - first.value.at };
   }
 
-  /** Drops the worker and starts a fresh one, which has no map until the next `load`. Every
-   * unanswered call rejects with INTERRUPTED; the edits among them are returned in order,
-   * `[{ op, args }]`, to be made again on the new worker. */
+  /** Drops the worker, and with it the call it is on, which rejects with INTERRUPTED, and
+   * starts a fresh one. The fresh worker has no map: the next call must give it one (`load`);
+   * the calls that were waiting behind the dropped one (edits, settings, even another load)
+   * follow that call, in their order, and resolve as they would have. */
   restart() {
     this.worker.onmessage = null;
     this.worker.onerror = null;
     this.worker.terminate();
-    const dropped = [...this.pending.values()];
+    const [running, ...waiting] = [...this.pending.entries()];
     this.pending = new Map();
+    this.waiting = [...waiting, ...this.waiting];
     this.spawn();
-    for (const p of dropped) p.fail(new Error(INTERRUPTED));
-    return dropped.filter((p) => EDITS.has(p.op)).map(({ op, args }) => ({ op, args }));
+    running?.[1].fail(new Error(INTERRUPTED));
   }
 }

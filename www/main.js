@@ -50,10 +50,10 @@ function slowDecision() {
 
 /**
  * If a decision has run past SLOW_MS, drops it: a fresh worker gets the map as it is now, the
- * robot where it stands and the page's policy, corner rule and terrain, and the edits that
- * were waiting behind the decision are made again. A new episode starts there (as Reset
- * does): visits and, in unknown terrain, what the laser had seen start afresh. Resolves to
- * whether it did.
+ * robot where it stands and the page's policy, corner rule and terrain, and then the calls
+ * that were waiting behind the decision (the walls painted meanwhile, say). A new episode
+ * starts there (as Reset does): visits and, in unknown terrain, what the laser had seen start
+ * afresh. Resolves to whether it did.
  */
 async function dropSlowDecision() {
   const slow = slowDecision();
@@ -61,10 +61,9 @@ async function dropSlowDecision() {
   rebuilding = true;
   try {
     const s = snap.state;
-    const edits = worker.restart();
+    worker.restart();
     const text = toMovingAi(s.width, s.height, cells);
     if (!(await load({ kind: 'movingai', text }, { robot: s.agent, goal: s.goal }))) return false;
-    for (const e of edits) await call(e.op, e.args).catch(() => {});
     say($('status'), `stopped ${slow.policy}'s decision after ${slow.seconds.toFixed(0)} s; a new episode starts where the robot stood`, 'warn');
     return true;
   } finally {

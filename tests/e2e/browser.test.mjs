@@ -166,7 +166,7 @@ test('VIN drives in the page and unknown terrain shows the known map against the
   await page.close();
 });
 
-test('a slow VIN plan is dropped when the policy changes, and a wall painted meanwhile stays', async () => {
+test('a slow VIN plan is dropped when the policy changes; a wall painted and a call made meanwhile go through', async () => {
   const { page, errors } = await open(env);
   // On a 384² map VIN's value iteration (480 iterations over 147 456 cells) takes about 30 s.
   await uploadText(page, 'open384.map', openMap(384));
@@ -179,14 +179,17 @@ test('a slow VIN plan is dropped when the policy changes, and a wall painted mea
   const cell = far(s0.agent) && far(s0.goal) ? { x: 192, y: 30 } : { x: 192, y: 350 };
   const at = await cellPoint(page, cell.x, cell.y);
   await page.mouse.click(at.x, at.y);
+  // A call made meanwhile waits behind the plan; it is answered by the fresh worker.
+  await page.evaluate(() => { window.waited = window.goselo.call('movingai'); });
   const t = Date.now();
   await page.selectOption('#policy', 'cnn');
   const s1 = await waitFor(page, (s) => s.policy === 'cnn' && s.steps >= 3, 10000);
   assert.ok(Date.now() - t < 10000, 'GOSELO drives without waiting for the plan');
   assert.equal(s1.width, 384);
   assert.deepEqual(s1.goal, s0.goal);
-  const text = await page.evaluate(() => window.goselo.call('movingai'));
+  const text = await page.evaluate(() => window.waited);
   const rows = text.trim().split('\n').slice(4);
+  assert.equal(rows.length, 384);
   assert.equal(rows[cell.y][cell.x], '@', 'the wall painted during the plan is on the map');
   assert.doesNotMatch(await page.textContent('#status'), /deciding/);
   assert.deepEqual(errors, []);
