@@ -105,7 +105,7 @@ function polyline(ctx, flat, cell, color, dash = []) {
 /** Where a marker reaching `reach` pixels from its centre goes on a canvas `extent` pixels
  * long, drawn for map position `v` (pixels): at `v`, or moved in just far enough to be seen
  * whole (on a big map a cell is a pixel or two, the markers at least 6). */
-export const onCanvas = (v, reach, extent) => Math.min(Math.max(v, reach), Math.max(reach, extent - reach));
+const onCanvas = (v, reach, extent) => Math.min(Math.max(v, reach), Math.max(reach, extent - reach));
 
 function drawGoal(ctx, goal, cell, canvas) {
   const r = Math.max(cell * 0.9, 6), lw = Math.max(2, cell * 0.2);
