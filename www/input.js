@@ -1,7 +1,8 @@
 // Pointer input on the map: paint or erase walls, drag the goal or the robot.
 // Works with mouse, pen and touch (pointer events).
 
-export function attachInput(canvas, { cellAt, hit, paint, moveGoal, moveRobot, brush, tool }) {
+/** `strokeStart()` / `strokeEnd()` bracket each painting or erasing stroke (for undo). */
+export function attachInput(canvas, { cellAt, hit, paint, moveGoal, moveRobot, brush, tool, strokeStart, strokeEnd }) {
   let mode = null;
   const onDown = (e) => {
     const c = cellAt(e);
@@ -10,7 +11,10 @@ export function attachInput(canvas, { cellAt, hit, paint, moveGoal, moveRobot, b
     const target = hit(c);
     if (target === 'goal') mode = 'goal';
     else if (target === 'robot') mode = 'robot';
-    else mode = e.button === 2 || tool() === 'erase' ? 'erase' : 'wall';
+    else {
+      mode = e.button === 2 || tool() === 'erase' ? 'erase' : 'wall';
+      strokeStart?.();
+    }
     act(c);
     e.preventDefault();
   };
@@ -27,7 +31,10 @@ export function attachInput(canvas, { cellAt, hit, paint, moveGoal, moveRobot, b
       if (c) act(c);
     }
   });
-  const up = () => { mode = null; };
+  const up = () => {
+    if (mode === 'wall' || mode === 'erase') strokeEnd?.();
+    mode = null;
+  };
   canvas.addEventListener('pointerup', up);
   canvas.addEventListener('pointercancel', up);
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());

@@ -5,6 +5,7 @@ import { say, showStats, Plot } from './ui.js';
 import { compareTask, showComparison, stopComparison } from './compare.js';
 import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from './share.js';
 import { DecisionWorker, INTERRUPTED } from './decisions.js';
+import { EditHistory } from './history.js';
 
 const $ = (id) => document.getElementById(id);
 const DIRS = ['E', 'SE', 'S', 'SW', 'W', 'NW', 'N', 'NE'];
@@ -22,6 +23,8 @@ let playing = true, inFlight = false, optimal = 0, expertPath = null;
 let source = { kind: 'builtin', name: 'default' };
 let lastLoadError = '';
 let rebuilding = false;
+const edits = new EditHistory();
+let stroke = null;        // the stroke being painted: the cells before it and its paint calls
 
 const worker = new DecisionWorker({ onView: accept, onError: (m) => showError(`The decision worker failed: ${m}`) });
 const call = (op, args) => worker.call(op, args);
@@ -105,6 +108,7 @@ async function load(src, extra = {}) {
     view.resetVisits();
     view.resize();
     await refreshOptimal();
+    if (!rebuilding) { edits.clear(); showHistory(); }
     $('error').hidden = true;
     statusLine();
     return true;
@@ -183,6 +187,30 @@ function frame(now) {
 
 function edit(op, args, after) {
   call(op, args).then(after).catch((e) => { if (e.message !== INTERRUPTED) showError(e.message); });
+}
+
+function showHistory() {
+  $('undo').disabled = !edits.canUndo;
+  $('redo').disabled = !edits.canRedo;
+}
+
+/** Once a stroke's paint calls are answered, keeps the cells it changed for undo. */
+function endStroke() {
+  const done = stroke;
+  stroke = null;
+  if (!done) return;
+  Promise.allSettled(done.calls).then(() => {
+    if (cells && cells.length === done.before.length) edits.record(snap.state.width, done.before, cells);
+    showHistory();
+  });
+}
+
+/** Undo (or redo) of the last stroke: its cells set back one by one. */
+function undoRedo(redo) {
+  if (stroke) return;
+  const changes = redo ? edits.redo() : edits.undo();
+  showHistory();
+  if (changes) edit('cells', { changes }, refreshExpertPath);
 }
 
 /** A change of policy, corner rule or terrain, or Reset: made at once on a fresh worker if a
@@ -311,9 +339,18 @@ async function main() {
     history.replaceState(null, '', url);
     try { await navigator.clipboard.writeText(url); say($('status'), 'link copied', 'ok'); } catch { say($('status'), 'link in the address bar', 'ok'); }
   };
+  $('undo').onclick = () => undoRedo(false);
+  $('redo').onclick = () => undoRedo(true);
+  showHistory();
   window.addEventListener('keydown', (e) => {
     if (['INPUT', 'SELECT', 'TEXTAREA'].includes(e.target.tagName)) return;
-    if (e.key === ' ') { $('play').click(); e.preventDefault(); }
+    const key = e.key.toLowerCase();
+    if ((e.ctrlKey || e.metaKey) && (key === 'z' || key === 'y')) {
+      undoRedo(key === 'y' || e.shiftKey);
+      e.preventDefault();
+    } else if (e.ctrlKey || e.metaKey || e.altKey) {
+      // The browser's own shortcuts (Ctrl+R is not Reset).
+    } else if (e.key === ' ') { $('play').click(); e.preventDefault(); }
     else if (e.key === 's') $('step').click();
     else if (e.key === 'r') $('reset').click();
     else if (e.key === 'c') $('compare').click();
@@ -330,7 +367,13 @@ async function main() {
       const near = (p) => Math.max(Math.abs(c.x - p.x), Math.abs(c.y - p.y)) <= Math.max(1, Math.round(s.width / 64));
       return near(s.goal) ? 'goal' : near(s.agent) ? 'robot' : null;
     },
-    paint: (c, r, wall) => edit('paint', { x: c.x, y: c.y, radius: r, wall }, refreshExpertPath),
+    paint: (c, r, wall) => {
+      const p = call('paint', { x: c.x, y: c.y, radius: r, wall });
+      stroke?.calls.push(p);
+      p.then(refreshExpertPath).catch((e) => { if (e.message !== INTERRUPTED) showError(e.message); });
+    },
+    strokeStart: () => { stroke = cells ? { before: cells.slice(), calls: [] } : null; },
+    strokeEnd: endStroke,
     moveGoal: (c) => call('goal', c).then(() => { view.resetVisits(); refreshOptimal(); setPlaying(true); }).catch(() => {}),
     moveRobot: (c) => call('robot', c).then(() => { prev = null; view.resetVisits(); refreshOptimal(); }).catch(() => {}),
     brush: () => Number($('brush').value),

@@ -39,6 +39,9 @@ const ops = {
     return { ms: (performance.now() - t) / n, dir: last?.dir ?? null, avoided: last?.avoided ?? false, bumped: last?.bumped ?? false };
   },
   paint({ x, y, radius, wall }) { return nav.paint(x, y, radius, wall); },
+  // Cells set one by one ([x, y, blocked] each; undo and redo). The robot's and the goal's
+  // cells stay free, as when painting. Returns how many changed.
+  cells({ changes }) { return changes.reduce((n, [x, y, wall]) => n + (nav.setCell(x, y, wall) ? 1 : 0), 0); },
   goal({ x, y }) { nav.setGoal(x, y); },
   robot({ x, y }) { nav.setRobot(x, y); },
   policy({ name }) { nav.setPolicy(name); },

@@ -196,6 +196,48 @@ test('a slow VIN plan is dropped when the policy changes; a wall painted and a c
   await page.close();
 });
 
+test('a painted stroke is undone and redone (buttons and Ctrl+Z), and a new map forgets it', async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open40.map', openMap(40));
+  const s0 = await waitFor(page, (s) => s.width === 40);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  assert.equal(await page.isDisabled('#undo'), true);
+  // A stroke along row 20, x 10..25, away from the robot and the goal (the far corners).
+  assert.ok(Math.abs(s0.agent.y - 20) > 8 && Math.abs(s0.goal.y - 20) > 8);
+  await page.evaluate(() => { document.getElementById('brush').value = '0'; });
+  const walls = async () => {
+    const rows = (await page.evaluate(() => window.goselo.call('movingai'))).trim().split('\n').slice(4);
+    let n = 0;
+    for (let x = 10; x <= 25; x++) n += rows[20][x] === '@' ? 1 : 0;
+    return n;
+  };
+  const a = await cellPoint(page, 10, 20), b = await cellPoint(page, 25, 20);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(b.x, b.y, { steps: 30 });
+  await page.mouse.up();
+  await page.waitForFunction(() => !document.getElementById('undo').disabled, null, { timeout: 5000 });
+  assert.equal(await walls(), 16);
+  await page.click('#undo');
+  await page.waitForFunction(() => !document.getElementById('redo').disabled);
+  assert.equal(await walls(), 0);
+  assert.equal(await page.isDisabled('#undo'), true);
+  await page.click('#redo');
+  assert.equal(await walls(), 16);
+  await page.locator('#world').focus().catch(() => {});
+  await page.keyboard.press('Control+z');
+  assert.equal(await walls(), 0);
+  await page.keyboard.press('Control+Shift+z');
+  assert.equal(await walls(), 16);
+  // A new map starts with nothing to undo.
+  await uploadText(page, 'open30.map', openMap(30));
+  await waitFor(page, (s) => s.width === 30);
+  assert.equal(await page.isDisabled('#undo'), true);
+  assert.equal(await page.isDisabled('#redo'), true);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('the stats show the median ms per decision, cleared with a new map', async () => {
   const { page, errors } = await open(env);
   await uploadText(page, 'open.map', openMap(40));
