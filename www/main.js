@@ -1,7 +1,7 @@
 // The demo page: wires the controls to the decision worker and draws what it sends back.
 import { WorldView, drawChannels, drawRose } from './render.js';
 import { attachInput } from './input.js';
-import { say, showStats, Plot } from './ui.js';
+import { say, showStats, Plot, pace } from './ui.js';
 import { compareTask, showComparison, stopComparison } from './compare.js';
 import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from './share.js';
 import { DecisionWorker, INTERRUPTED } from './decisions.js';
@@ -18,7 +18,7 @@ const SLOW_MS = 1000;
 
 let snap = null;          // the worker's latest view
 let cells = null, known = null;
-let prev = null, cur = null, lastStepAt = 0, lastDir = null, lastMs = null, decidedAt = null;
+let prev = null, cur = null, lastStepAt = 0, stepDueAt = 0, lastDir = null, lastMs = null, decidedAt = null;
 let playing = true, inFlight = false, optimal = 0, expertPath = null;
 let source = { kind: 'builtin', name: 'default' };
 let lastLoadError = '';
@@ -163,7 +163,11 @@ function frame(now) {
   if (snap) {
     const rate = Number($('speed').value);
     const period = 1000 / rate;
-    if (playing && now - lastStepAt >= period) step();
+    if (playing && !inFlight && !rebuilding) {
+      const p = pace(stepDueAt, now, period);
+      stepDueAt = p.dueAt;
+      if (p.due) step();
+    }
     const slow = slowDecision();
     if (slow) {
       const why = slow.policy === 'vin' ? ` (VIN plans over the whole ${snap.state.width}×${snap.state.height} map)` : '';

@@ -48,3 +48,16 @@ export class Plot {
     ctx.fillText(`${hi.toFixed(1)} ms`, 2, 10);
   }
 }
+
+/**
+ * The step clock: given when the next step is due, the time now and the period (ms), whether
+ * a step is due and when the one after it is. Steps keep the period on average whatever the
+ * frame rate and the worker's answer time (the next is due a period after the last was due,
+ * not after its answer came); more than a period behind (a slow decision, a hidden tab), the
+ * clock starts afresh instead of catching up.
+ */
+export function pace(dueAt, now, period) {
+  if (now < dueAt) return { due: false, dueAt };
+  const next = dueAt + period;
+  return { due: true, dueAt: next <= now ? now + period : next };
+}

@@ -1,0 +1,61 @@
+// The page's pure modules under node, no browser: the undo history and the step clock.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { EditHistory } from '../../www/history.js';
+import { pace } from '../../www/ui.js';
+
+test('a stroke is kept as the cells it changed, undone, redone, and dropped by a new stroke', () => {
+  const h = new EditHistory();
+  assert.equal(h.canUndo, false);
+  // A 3-wide map: the stroke blocks (1, 0) and frees (2, 1).
+  assert.equal(h.record(3, [0, 0, 0, 0, 0, 1], [0, 1, 0, 0, 0, 0]), true);
+  assert.equal(h.record(3, [0, 1, 0], [0, 1, 0]), false, 'nothing changed, nothing kept');
+  assert.deepEqual(h.undo(), [[1, 0, false], [2, 1, true]]);
+  assert.equal(h.canUndo, false);
+  assert.equal(h.undo(), null);
+  assert.deepEqual(h.redo(), [[1, 0, true], [2, 1, false]]);
+  assert.equal(h.redo(), null);
+  h.undo();
+  h.record(3, [0, 0, 0], [1, 0, 0]);
+  assert.equal(h.canRedo, false, 'a new stroke drops what was undone');
+  assert.deepEqual(h.undo(), [[0, 0, false]]);
+  h.clear();
+  assert.equal(h.canUndo || h.canRedo, false);
+});
+
+test('the history keeps at most its limit of strokes, the newest', () => {
+  const h = new EditHistory(2);
+  for (let i = 0; i < 3; i++) h.record(3, [0, 0, 0], [0, 0, 0].map((_, j) => (j === i ? 1 : 0)));
+  assert.deepEqual(h.undo(), [[2, 0, false]]);
+  assert.deepEqual(h.undo(), [[1, 0, false]]);
+  assert.equal(h.undo(), null);
+});
+
+/** Steps the clock over frames every `frame` ms for `ms` ms; returns how many steps were due. */
+function stepsOver(period, frame, ms, answer = 0) {
+  let dueAt = 0, steps = 0, busyUntil = -1;
+  for (let now = 0; now < ms; now += frame) {
+    if (now < busyUntil) continue; // the worker has not answered yet
+    const p = pace(dueAt, now, period);
+    dueAt = p.dueAt;
+    if (p.due) { steps++; busyUntil = now + answer; }
+  }
+  return steps;
+}
+
+test('the step clock keeps the speed at 60 frames a second, with a worker that answers in 5 ms', () => {
+  // Before it, a step was due a period after the last answer, which came a frame later:
+  // 60 steps/s gave 30, 30 gave 20 in the page.
+  for (const rate of [10, 15, 30, 60]) {
+    const steps = stepsOver(1000 / rate, 1000 / 60, 10_000, 5);
+    assert.ok(Math.abs(steps - rate * 10) <= 1, `${rate} steps/s: ${steps} in 10 s`);
+  }
+});
+
+test('after a stall the step clock starts afresh instead of catching up', () => {
+  let p = pace(0, 0, 100);
+  assert.deepEqual(p, { due: true, dueAt: 100 });
+  p = pace(p.dueAt, 5_000, 100); // five seconds late
+  assert.deepEqual(p, { due: true, dueAt: 5_100 });
+  assert.equal(pace(p.dueAt, 5_050, 100).due, false);
+});
