@@ -189,8 +189,11 @@ function frame(now) {
   requestAnimationFrame(frame);
 }
 
+/** Sends an edit; `after` runs once it is made, its error is shown. Returns the call. */
 function edit(op, args, after) {
-  call(op, args).then(after).catch((e) => { if (e.message !== INTERRUPTED) showError(e.message); });
+  const done = call(op, args);
+  done.then(after).catch((e) => { if (e.message !== INTERRUPTED) showError(e.message); });
+  return done;
 }
 
 function showHistory() {
@@ -372,9 +375,8 @@ async function main() {
       return near(s.goal) ? 'goal' : near(s.agent) ? 'robot' : null;
     },
     paint: (c, r, wall) => {
-      const p = call('paint', { x: c.x, y: c.y, radius: r, wall });
-      stroke?.calls.push(p);
-      p.then(refreshExpertPath).catch((e) => { if (e.message !== INTERRUPTED) showError(e.message); });
+      const done = edit('paint', { x: c.x, y: c.y, radius: r, wall }, refreshExpertPath);
+      stroke?.calls.push(done);
     },
     strokeStart: () => { stroke = cells ? { before: cells.slice(), calls: [] } : null; },
     strokeEnd: endStroke,

@@ -232,8 +232,8 @@ test('a painted stroke is undone and redone (buttons and Ctrl+Z), and a new map 
   // A new map starts with nothing to undo.
   await uploadText(page, 'open30.map', openMap(30));
   await waitFor(page, (s) => s.width === 30);
-  assert.equal(await page.isDisabled('#undo'), true);
-  assert.equal(await page.isDisabled('#redo'), true);
+  // (The history is cleared once the load is done, a moment after the new map's first view.)
+  await page.waitForFunction(() => document.getElementById('undo').disabled && document.getElementById('redo').disabled, null, { timeout: 5000 });
   assert.deepEqual(errors, []);
   await page.close();
 });
