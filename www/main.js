@@ -23,6 +23,7 @@ let playing = true, inFlight = false, optimal = 0, expertPath = null;
 let source = { kind: 'builtin', name: 'default' };
 let lastLoadError = '';
 let rebuilding = false;
+let stoppedAtGoal = false;
 const edits = new EditHistory();
 let stroke = null;        // the stroke being painted: the cells before it and its paint calls
 
@@ -109,6 +110,7 @@ async function load(src, extra = {}) {
     view.resize();
     await refreshOptimal();
     if (!rebuilding) { edits.clear(); showHistory(); }
+    if (stoppedAtGoal) setPlaying(true);
     $('error').hidden = true;
     statusLine();
     return true;
@@ -132,7 +134,7 @@ async function step(n = 1) {
     lastStepAt = performance.now();
     plot.push(r.ms);
     statusLine();
-    if (snap.state.status === 'arrived') setPlaying(false);
+    if (snap.state.status === 'arrived') { setPlaying(false); stoppedAtGoal = true; }
   } catch (e) {
     if (e.message !== INTERRUPTED) showError(e.message);
   } finally {
@@ -157,7 +159,9 @@ function blockedAtDecision() {
   return OFFSETS.map(([dx, dy]) => wall(x + dx, y + dy) || (nocut && dx !== 0 && dy !== 0 && (wall(x + dx, y) || wall(x, y + dy))));
 }
 
-function setPlaying(on) { playing = on; $('play').textContent = on ? 'Pause' : 'Play'; }
+/** Plays or pauses. A pause that came from reaching the goal (`stoppedAtGoal`) ends with the
+ * next map: a new map drives at once unless the user paused. */
+function setPlaying(on) { playing = on; stoppedAtGoal = false; $('play').textContent = on ? 'Pause' : 'Play'; }
 
 function frame(now) {
   if (snap) {

@@ -104,6 +104,27 @@ test('uploading a MovingAI .map works', async () => {
   await page.close();
 });
 
+test('a map uploaded after the robot reached the goal drives at once; one uploaded while paused waits', async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open20.map', openMap(20));
+  await waitFor(page, (s) => s.width === 20);
+  await setSpeed(page, 60);
+  await waitFor(page, (s) => s.status === 'arrived');
+  assert.equal(await page.textContent('#play'), 'Play');
+  await uploadText(page, 'open24.map', openMap(24));
+  await waitFor(page, (s) => s.width === 24 && s.steps >= 3, 10000);
+  assert.equal(await page.textContent('#play'), 'Pause');
+  // Paused by the user: the next map waits for Play.
+  await page.click('#play');
+  await uploadText(page, 'open28.map', openMap(28));
+  await waitFor(page, (s) => s.width === 28);
+  await page.waitForTimeout(500);
+  assert.equal((await state(page)).steps, 0);
+  assert.equal(await page.textContent('#play'), 'Play');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('a bad upload shows the line and reason and keeps the current map', async () => {
   const { page } = await open(env);
   const before = await state(page);
