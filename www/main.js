@@ -68,15 +68,22 @@ async function dropSlowDecision() {
     worker.restart();
     const text = toMovingAi(s.width, s.height, cells);
     if (!(await load({ kind: 'movingai', text }, { robot: s.agent, goal: s.goal }))) return false;
-    say($('status'), `stopped ${slow.policy}'s decision after ${slow.seconds.toFixed(0)} s; a new episode starts where the robot stood`, 'warn');
+    notice = { text: `stopped ${slow.policy}'s decision after ${slow.seconds.toFixed(0)} s; a new episode starts where the robot stood`, until: performance.now() + NOTICE_MS };
+    statusLine();
     return true;
   } finally {
     rebuilding = false;
   }
 }
 
+/** A notice the status line keeps for a few seconds over "driving to the goal". */
+let notice = null;
+const NOTICE_MS = 4000;
+
 function statusLine() {
   const s = snap.state;
+  if (notice && s.status === 'moving' && performance.now() < notice.until) return say($('status'), notice.text, 'warn');
+  notice = null;
   const looping = s.status === 'moving' && view.visitsAt(s.agent.x, s.agent.y) >= 6;
   if (looping) return say($('status'), 'stuck? the robot keeps coming back to the same cells', 'warn');
   say($('status'), s.message, { arrived: 'ok', no_path: 'warn', boxed: 'error' }[s.status] ?? 'info');

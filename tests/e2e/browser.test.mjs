@@ -204,6 +204,7 @@ test('a slow VIN plan is dropped when the policy changes; a wall painted and a c
   await page.evaluate(() => { window.waited = window.goselo.call('movingai'); });
   const t = Date.now();
   await page.selectOption('#policy', 'cnn');
+  await page.waitForFunction(() => /^stopped vin's decision after \d+ s; a new episode starts where the robot stood$/.test(document.getElementById('status').textContent), null, { timeout: 10000 });
   const s1 = await waitFor(page, (s) => s.policy === 'cnn' && s.steps >= 3, 10000);
   assert.ok(Date.now() - t < 10000, 'GOSELO drives without waiting for the plan');
   assert.equal(s1.width, 384);
@@ -212,7 +213,6 @@ test('a slow VIN plan is dropped when the policy changes; a wall painted and a c
   const rows = text.trim().split('\n').slice(4);
   assert.equal(rows.length, 384);
   assert.equal(rows[cell.y][cell.x], '@', 'the wall painted during the plan is on the map');
-  assert.doesNotMatch(await page.textContent('#status'), /deciding/);
   assert.deepEqual(errors, []);
   await page.close();
 });
