@@ -26,6 +26,9 @@ let rebuilding = false;
 let stoppedAtGoal = false;
 const edits = new EditHistory();
 let stroke = null;        // the stroke being painted: the cells before it and its paint calls
+/** A notice the status line keeps for a few seconds over "driving to the goal". */
+let notice = null;
+const NOTICE_MS = 4000;
 
 const worker = new DecisionWorker({ onView: accept, onError: (m) => showError(`The decision worker failed: ${m}`) });
 const call = (op, args) => worker.call(op, args);
@@ -75,10 +78,6 @@ async function dropSlowDecision() {
     rebuilding = false;
   }
 }
-
-/** A notice the status line keeps for a few seconds over "driving to the goal". */
-let notice = null;
-const NOTICE_MS = 4000;
 
 function statusLine() {
   const s = snap.state;
