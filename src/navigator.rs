@@ -15,6 +15,9 @@ use crate::sensor::Unknown;
 use serde::{Deserialize, Serialize};
 
 mod avoid;
+mod resume;
+
+pub use resume::ResumeError;
 
 /// Where the navigator stands after a step.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

@@ -31,6 +31,14 @@ impl Default for Laser {
     }
 }
 
+/// What the robot knows of a cell, as the wasm API (`Navigator.known`, `Navigator.resume`)
+/// and the page exchange it: not seen yet (planned on as free).
+pub const UNSEEN: u8 = 0;
+/// Seen, free.
+pub const SEEN_FREE: u8 = 1;
+/// Seen, an obstacle.
+pub const SEEN_OBSTACLE: u8 = 2;
+
 /// Ray-marching step, cells.
 const MARCH: f64 = 0.25;
 

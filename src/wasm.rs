@@ -10,6 +10,7 @@ use crate::navigator::Navigator;
 use crate::planner::CostField;
 use crate::policy::{ExpertPolicy, GreedyPolicy, Policy, PolicyKind};
 use crate::scenarios::far_pair;
+use crate::sensor::{SEEN_FREE, SEEN_OBSTACLE, UNSEEN};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -279,9 +280,9 @@ impl WasmNavigator {
         seen.iter()
             .zip(self.nav.grid().cells())
             .map(|(&s, &b)| match (s, b) {
-                (false, _) => 0,
-                (true, false) => 1,
-                (true, true) => 2,
+                (false, _) => UNSEEN,
+                (true, false) => SEEN_FREE,
+                (true, true) => SEEN_OBSTACLE,
             })
             .collect()
     }
@@ -300,6 +301,22 @@ impl WasmNavigator {
     pub fn set_corner_rule(&mut self, name: &str) -> Result<(), JsError> {
         self.nav.set_rule(name.parse().map_err(js_err)?);
         Ok(())
+    }
+
+    /// Takes up an episode where it was: `path` is the robot's way so far as `[x0, y0, x1, y1,
+    /// ...]` (each cell one move from the one before, the last where the robot stands), as
+    /// `path()` gave it; in unknown terrain `known` is what it had seen, as `known()` gave it
+    /// (omit it to keep what this navigator has seen). Visits, steps, path length and heading
+    /// follow from the path. On an error nothing changes.
+    pub fn resume(&mut self, path: &[u32], known: Option<Vec<u8>>) -> Result<(), JsError> {
+        if path.len() % 2 != 0 {
+            return Err(JsError::new(&format!(
+                "the path has {} numbers; it needs x, y pairs",
+                path.len()
+            )));
+        }
+        let cells: Vec<Cell> = path.chunks(2).map(|p| Cell::new(p[0], p[1])).collect();
+        self.nav.resume(&cells, known.as_deref()).map_err(js_err)
     }
 
     /// Clears visits and the path; the robot stays.

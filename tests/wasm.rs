@@ -162,6 +162,33 @@ fn edits_validate_cells() {
 }
 
 #[wasm_bindgen_test]
+fn an_episode_is_resumed_from_its_path_and_what_was_seen() {
+    let mut a = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    a.set_unknown_terrain(true);
+    for _ in 0..3 {
+        a.step().unwrap();
+    }
+    let mut b = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    b.set_unknown_terrain(true);
+    b.resume(&a.path(), Some(a.known())).unwrap();
+    assert_eq!(b.path(), a.path());
+    assert_eq!(b.known(), a.known());
+    assert_eq!(state(&b)["steps"], 3);
+    assert_eq!(state(&b)["agent"], state(&a)["agent"]);
+    // Bad memories are errors, and the navigator keeps its episode.
+    for (path, known, why) in [
+        (vec![0, 0, 1], None, "it needs x, y pairs"),
+        (vec![0, 0, 2, 0], None, "is not one move"),
+        (vec![9, 0], None, "outside the 6x4 map"),
+        (vec![0, 0], Some(vec![0; 5]), "has 5 cells, the map 24"),
+    ] {
+        let m = message(b.resume(&path, known).err().unwrap());
+        assert!(m.contains(why), "{m}");
+    }
+    assert_eq!(b.path(), a.path());
+}
+
+#[wasm_bindgen_test]
 fn policy_and_corner_rule_names_are_checked() {
     let mut n = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
     assert!(n.set_policy("greedy").is_ok());

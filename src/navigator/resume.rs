@@ -1,0 +1,136 @@
+//! Taking up an episode where it was: the robot's way so far and, in unknown terrain, what it
+//! had seen, handed to a fresh navigator (the page does so when it drops a slow decision and
+//! rebuilds its worker).
+
+use super::{EditError, Navigator};
+use crate::grid::{Cell, Dir};
+#[cfg(doc)]
+use crate::sensor::SEEN_FREE;
+use crate::sensor::{SEEN_OBSTACLE, UNSEEN};
+
+/// Why [`Navigator::resume`] refused; the navigator is then unchanged.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ResumeError {
+    #[error("the path is empty (it needs at least the robot's cell)")]
+    EmptyPath,
+    #[error("path cell {index}: {source}")]
+    Cell { index: usize, source: EditError },
+    #[error("path cell {index}, ({x}, {y}), is not one move from the cell before it")]
+    NotAMove { index: usize, x: u32, y: u32 },
+    #[error("the robot's cell ({0}, {1}), the path's last, is an obstacle")]
+    RobotBlocked(u32, u32),
+    #[error(
+        "what the robot knew is given, but the terrain is known (turn unknown terrain on first)"
+    )]
+    TerrainKnown,
+    #[error("what the robot knew has {got} cells, the map {expected}")]
+    KnownSize { got: usize, expected: usize },
+    #[error(
+        "what the robot knew of cell {index} reads {value} (expected 0 unseen, 1 free, 2 obstacle)"
+    )]
+    KnownValue { index: usize, value: u8 },
+}
+
+impl Navigator {
+    /// Takes up an episode: `path` is the robot's way from the episode's start to where it
+    /// stands (each cell one move, of any of the eight directions, from the one before; the
+    /// cells may have been walled over since, the last may not); `known` is, in unknown
+    /// terrain, what it had seen of each cell, row-major ([`UNSEEN`], [`SEEN_FREE`],
+    /// [`SEEN_OBSTACLE`], as [`crate::wasm`]'s `known()` gives it), `None` to keep what this
+    /// navigator has seen.
+    ///
+    /// The robot stands at the path's end facing along its last move; each cell it left counts
+    /// one visit per time it left it, the steps are the path's moves and the path length their
+    /// sum. Steps that bumped into an unseen obstacle are not on a path, so their visits are
+    /// not restored. On an error nothing changes.
+    ///
+    /// ```
+    /// use goselo::{Cell, CornerRule, GreedyPolicy, Grid, Navigator};
+    /// let mut nav = Navigator::new(Grid::new(8, 8).unwrap(), Cell::new(0, 0), Cell::new(7, 0),
+    ///     CornerRule::NoCut, Box::new(GreedyPolicy), 8).unwrap();
+    /// let way = [Cell::new(0, 0), Cell::new(1, 1), Cell::new(2, 1)];
+    /// nav.resume(&way, None).unwrap();
+    /// assert_eq!((nav.agent(), nav.steps()), (Cell::new(2, 1), 2));
+    /// assert_eq!(nav.visits()[nav.grid().index(Cell::new(1, 1))], 1);
+    /// assert!(nav.resume(&[Cell::new(0, 0), Cell::new(2, 0)], None).is_err());
+    /// ```
+    pub fn resume(&mut self, path: &[Cell], known: Option<&[u8]>) -> Result<(), ResumeError> {
+        self.check_resume(path, known)?;
+        if let Some(known) = known {
+            self.restore_known(known);
+        }
+        let robot = *path.last().expect("checked: not empty");
+        self.agent = robot;
+        self.new_episode();
+        for &c in &path[..path.len() - 1] {
+            let i = self.grid.index(c);
+            self.visits[i] = self.visits[i].saturating_add(1);
+            self.encoder.set_visits(c, self.visits[i]);
+        }
+        self.path = path.to_vec();
+        let moves: Vec<Dir> = path
+            .windows(2)
+            .map(|w| Dir::between(w[0], w[1]).expect("checked: one move"))
+            .collect();
+        self.path_length = moves.iter().map(|d| d.cost()).sum();
+        self.steps = moves.len() as u64;
+        self.heading = moves
+            .last()
+            .copied()
+            .unwrap_or_else(|| self.initial_heading());
+        self.status = self.current_status();
+        Ok(())
+    }
+
+    fn check_resume(&self, path: &[Cell], known: Option<&[u8]>) -> Result<(), ResumeError> {
+        let robot = *path.last().ok_or(ResumeError::EmptyPath)?;
+        for (index, &c) in path.iter().enumerate() {
+            self.check_inside(c.x as i64, c.y as i64)
+                .map_err(|source| ResumeError::Cell { index, source })?;
+            if index > 0 && Dir::between(path[index - 1], c).is_none() {
+                return Err(ResumeError::NotAMove {
+                    index,
+                    x: c.x,
+                    y: c.y,
+                });
+            }
+        }
+        if self.truth().is_blocked(robot) {
+            return Err(ResumeError::RobotBlocked(robot.x, robot.y));
+        }
+        let Some(known) = known else {
+            return Ok(());
+        };
+        if self.unknown.is_none() {
+            return Err(ResumeError::TerrainKnown);
+        }
+        if known.len() != self.grid.len() {
+            return Err(ResumeError::KnownSize {
+                got: known.len(),
+                expected: self.grid.len(),
+            });
+        }
+        match known.iter().position(|&v| v > SEEN_OBSTACLE) {
+            Some(index) => Err(ResumeError::KnownValue {
+                index,
+                value: known[index],
+            }),
+            None => Ok(()),
+        }
+    }
+
+    /// Unknown terrain: the known map and the seen cells become `known` (checked).
+    fn restore_known(&mut self, known: &[u8]) {
+        let Some(u) = self.unknown.as_mut() else {
+            return;
+        };
+        for (i, &v) in known.iter().enumerate() {
+            u.seen[i] = v != UNSEEN;
+            let c = self.grid.cell(i);
+            if self.grid.set_blocked(c, v == SEEN_OBSTACLE) {
+                self.encoder.set_blocked(c, v == SEEN_OBSTACLE);
+                self.map_version += 1;
+            }
+        }
+    }
+}
