@@ -58,20 +58,32 @@ function slowDecision() {
 /**
  * If a decision has run past SLOW_MS, drops it: a fresh worker gets the map as it is now, the
  * robot where it stands and the page's policy, corner rule and terrain, and then the calls
- * that were waiting behind the decision (the walls painted meanwhile, say). A new episode
- * starts there (as Reset does): visits and, in unknown terrain, what the laser had seen start
- * afresh. Resolves to whether it did.
+ * that were waiting behind the decision (the walls painted meanwhile, say). With `resume`
+ * (a change of policy or corner rule) the episode goes on: the fresh worker takes up the
+ * robot's path so far and, in unknown terrain, what it had seen; otherwise a new episode
+ * starts where the robot stands (as Reset does). Resolves to whether it dropped one.
  */
-async function dropSlowDecision() {
+async function dropSlowDecision({ resume = false } = {}) {
   const slow = slowDecision();
   if (!slow || rebuilding) return false;
   rebuilding = true;
   try {
     const s = snap.state;
+    const memory = { path: snap.path, known: s.unknownTerrain ? known : null };
     worker.restart();
     const text = toMovingAi(s.width, s.height, cells);
     if (!(await load({ kind: 'movingai', text }, { robot: s.agent, goal: s.goal }))) return false;
-    notice = { text: `stopped ${slow.policy}'s decision after ${slow.seconds.toFixed(0)} s; a new episode starts where the robot stood`, until: performance.now() + NOTICE_MS };
+    let outcome = 'a new episode starts where the robot stood';
+    if (resume) {
+      try {
+        await call('resume', memory);
+        await refreshOptimal();
+        outcome = 'the robot goes on from where it stood';
+      } catch (e) {
+        outcome += ` (the episode could not be taken up: ${e.message})`;
+      }
+    }
+    notice = { text: `stopped ${slow.policy}'s decision after ${slow.seconds.toFixed(0)} s; ${outcome}`, until: performance.now() + NOTICE_MS };
     statusLine();
     return true;
   } finally {
@@ -234,7 +246,8 @@ function undoRedo(redo) {
  * slow decision is running (the fresh worker takes the page's settings), else sent to the
  * worker behind what it is doing. */
 async function setting(op, args, after) {
-  if (await dropSlowDecision()) after?.();
+  // A new policy or corner rule goes on with the episode; new terrain and Reset start afresh.
+  if (await dropSlowDecision({ resume: op === 'policy' || op === 'corner' })) after?.();
   else edit(op, args, after);
 }
 

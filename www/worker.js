@@ -48,6 +48,8 @@ const ops = {
   corner({ name }) { nav.setCornerRule(name); },
   unknown({ on }) { nav.setUnknownTerrain(on); },
   reset() { nav.newEpisode(); },
+  // Takes up an episode from its path ([x0, y0, ...]) and, in unknown terrain, what was seen.
+  resume({ path, known }) { nav.resume(path, known ?? undefined); },
   expertPath() { return nav.expertPath(); },
   optimal() { return nav.optimalLength() ?? 0; },
   movingai() { return nav.toMovingAi(); },

@@ -187,11 +187,11 @@ test('VIN drives in the page and unknown terrain shows the known map against the
   await page.close();
 });
 
-test('a slow VIN plan is dropped when the policy changes; a wall painted and a call made meanwhile go through', async () => {
+test('a slow VIN plan is dropped when the policy changes and the episode goes on; a wall painted and a call made meanwhile go through', async () => {
   const { page, errors } = await open(env);
   // On a 384² map VIN's value iteration (480 iterations over 147 456 cells) takes about 30 s.
   await uploadText(page, 'open384.map', openMap(384));
-  const s0 = await waitFor(page, (s) => s.width === 384);
+  const s0 = await waitFor(page, (s) => s.width === 384 && s.steps >= 5);
   await page.selectOption('#policy', 'vin');
   await waitFor(page, (s) => s.policy === 'vin');
   await page.waitForFunction(() => /vin is deciding: \d+ s so far/.test(document.getElementById('status').textContent), null, { timeout: 10000 });
@@ -202,13 +202,19 @@ test('a slow VIN plan is dropped when the policy changes; a wall painted and a c
   await page.mouse.click(at.x, at.y);
   // A call made meanwhile waits behind the plan; it is answered by the fresh worker.
   await page.evaluate(() => { window.waited = window.goselo.call('movingai'); });
+  // The episode as the page last saw it, before VIN's first decision.
+  const way = await path(page), stepsBefore = (await state(page)).steps;
+  assert.ok(stepsBefore >= 5);
   const t = Date.now();
   await page.selectOption('#policy', 'cnn');
-  await page.waitForFunction(() => /^stopped vin's decision after \d+ s; a new episode starts where the robot stood$/.test(document.getElementById('status').textContent), null, { timeout: 10000 });
-  const s1 = await waitFor(page, (s) => s.policy === 'cnn' && s.steps >= 3, 10000);
+  await page.waitForFunction(() => /^stopped vin's decision after \d+ s; the robot goes on from where it stood$/.test(document.getElementById('status').textContent), null, { timeout: 10000 });
+  const s1 = await waitFor(page, (s) => s.policy === 'cnn' && s.steps >= stepsBefore + 3, 10000);
   assert.ok(Date.now() - t < 10000, 'GOSELO drives without waiting for the plan');
   assert.equal(s1.width, 384);
   assert.deepEqual(s1.goal, s0.goal);
+  // The same episode: its path so far is kept, the visits drawn from it too.
+  assert.deepEqual((await path(page)).slice(0, way.length), way);
+  assert.equal(await page.evaluate(([x, y]) => window.goselo.view.visitsAt(x, y), way), 1, 'the start is still visited');
   const text = await page.evaluate(() => window.waited);
   const rows = text.trim().split('\n').slice(4);
   assert.equal(rows.length, 384);
