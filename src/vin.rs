@@ -100,6 +100,35 @@ impl<B: Backend> Vin<B> {
         self.fc.forward(q)
     }
 
+    /// The logits of [`Vin::forward_dense`] for one map (`x`: `[1, 2, H, W]`), as a flat
+    /// `[H · W · 8]` row per cell, with the recurrence and the last layer in plain Rust
+    /// ([`value_iteration`]) rather than as `k` burn convolutions of one channel each. The
+    /// same numbers up to float rounding (test `the_plain_iteration_gives_burns_logits`), at
+    /// a fraction of the time (README, "The scalability table"). Inference only: training
+    /// needs burn's graph.
+    pub fn plan_dense(&self, x: Tensor<B, 4>, k: usize) -> Vec<f32> {
+        let [_, _, h, w] = x.dims();
+        let qr = floats(self.q.forward(self.reward(x)));
+        let kernels: Vec<[f32; 9]> = floats(self.w.weight.val())
+            .chunks_exact(9)
+            .map(|c| c.try_into().expect("3x3 kernels"))
+            .collect();
+        let q = value_iteration(&qr, &kernels, w, h, k);
+        // The last layer, 10 Q channels to 8 moves (burn's Linear weight is `[in, out]`).
+        let fc = floats(self.fc.weight.val());
+        let (a_n, cells) = (kernels.len(), w * h);
+        let mut out = vec![0.0; cells * 8];
+        for (cell, row) in out.chunks_exact_mut(8).enumerate() {
+            for a in 0..a_n {
+                let qa = q[a * cells + cell];
+                for (o, f) in row.iter_mut().zip(&fc[a * 8..a * 8 + 8]) {
+                    *o += qa * f;
+                }
+            }
+        }
+        out
+    }
+
     /// The reward map `[N, 1, H, W]`. On big maps the hidden layer (`h_channels` planes of
     /// the whole map: 600 MB at 1024²) is computed in strips of rows with a one-row halo,
     /// which gives the same numbers.
@@ -137,6 +166,91 @@ impl<B: Backend> Vin<B> {
             .map_err(|e| format!("cannot read the VIN weights: {e}"))?;
         Ok(config.init::<B>(device).load_record(record))
     }
+}
+
+fn floats<B: Backend, const D: usize>(t: Tensor<B, D>) -> Vec<f32> {
+    t.into_data()
+        .convert::<f32>()
+        .into_vec()
+        .unwrap_or_default()
+}
+
+/// `k` steps of value iteration on a `w x h` map: `V = max_a Q`, `Q = QR + conv3x3(V)` with
+/// one 3x3 kernel per Q channel (row-major, cross-correlation as burn's convolution, zero
+/// padding), starting from `Q = QR`. `qr` and the result are channel-planar, `[A · H · W]`;
+/// `A = kernels.len()`. The recurrence of [`Vin::forward_dense`]: the cost of one step is
+/// `9 · A` multiply-adds per cell, so a plan costs `O(k · W · H)`.
+///
+/// ```
+/// use goselo::vin::value_iteration;
+/// // One channel, a kernel that adds the left neighbour's value: 1, 2, 3 along the row.
+/// let right = [[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]];
+/// assert_eq!(value_iteration(&[1.0, 1.0, 1.0], &right, 3, 1, 3), vec![1.0, 2.0, 3.0]);
+/// ```
+pub fn value_iteration(qr: &[f32], kernels: &[[f32; 9]], w: usize, h: usize, k: usize) -> Vec<f32> {
+    let cells = w * h;
+    assert_eq!(qr.len(), kernels.len() * cells, "qr must be A x H x W");
+    if k == 0 || cells == 0 {
+        return qr.to_vec();
+    }
+    // V with a border of zeros (the convolution's padding), row stride `pw`.
+    let pw = w + 2;
+    let mut v = vec![0.0f32; pw * (h + 2)];
+    let mut best = vec![f32::NEG_INFINITY; w];
+    let inner = |v: &mut [f32], y: usize, row: &[f32]| {
+        v[(y + 1) * pw + 1..(y + 1) * pw + 1 + w].copy_from_slice(row);
+    };
+    // The first V: the max over the channels of QR.
+    for y in 0..h {
+        best.fill(f32::NEG_INFINITY);
+        for a in 0..kernels.len() {
+            for (b, &q) in best
+                .iter_mut()
+                .zip(&qr[a * cells + y * w..a * cells + (y + 1) * w])
+            {
+                *b = b.max(q);
+            }
+        }
+        inner(&mut v, y, &best);
+    }
+    // `conv` adds kernel `kern` over V around row `y` to `acc` (one row of W values).
+    let conv = |v: &[f32], y: usize, kern: &[f32; 9], acc: &mut [f32]| {
+        for (ky, r) in v[y * pw..(y + 3) * pw].chunks_exact(pw).enumerate() {
+            let (k0, k1, k2) = (kern[3 * ky], kern[3 * ky + 1], kern[3 * ky + 2]);
+            for (x, o) in acc.iter_mut().enumerate() {
+                *o += k0 * r[x] + k1 * r[x + 1] + k2 * r[x + 2];
+            }
+        }
+    };
+    let mut next = v.clone();
+    let mut acc = vec![0.0f32; w];
+    for _ in 1..k {
+        for y in 0..h {
+            best.fill(f32::NEG_INFINITY);
+            for (a, kern) in kernels.iter().enumerate() {
+                acc.copy_from_slice(&qr[a * cells + y * w..a * cells + (y + 1) * w]);
+                conv(&v, y, kern, &mut acc);
+                for (b, &q) in best.iter_mut().zip(&acc) {
+                    *b = b.max(q);
+                }
+            }
+            inner(&mut next, y, &best);
+        }
+        std::mem::swap(&mut v, &mut next);
+    }
+    // The last Q = QR + conv(V).
+    let mut q = qr.to_vec();
+    for (a, kern) in kernels.iter().enumerate() {
+        for y in 0..h {
+            conv(
+                &v,
+                y,
+                kern,
+                &mut q[a * cells + y * w..a * cells + (y + 1) * w],
+            );
+        }
+    }
+    q
 }
 
 /// The two input planes of one map and goal, row-major: obstacles, then the goal.
@@ -194,11 +308,7 @@ impl<B: Backend> VinPolicy<B> {
             &self.device,
         );
         let k = iterations(grid.width(), grid.height());
-        self.net
-            .forward_dense(x, k)
-            .into_data()
-            .into_vec()
-            .unwrap_or_else(|_| vec![0.0; w * h * 8])
+        self.net.plan_dense(x, k)
     }
 }
 
@@ -252,6 +362,48 @@ mod tests {
             &device,
         );
         assert_eq!(net.forward_dense(x, 3).dims(), [15, 8]);
+    }
+
+    #[test]
+    fn the_plain_iteration_gives_burns_logits() {
+        let net = shipped().unwrap();
+        for (kind, w, h, seed) in [
+            (crate::generate::MapKind::Vin, 28, 28, 1),
+            (crate::generate::MapKind::Noise, 37, 23, 2),
+            (crate::generate::MapKind::Rooms, 64, 48, 3),
+        ] {
+            let g = crate::generate::generate(kind, w, h, seed).unwrap();
+            let goal = g.free_cells().last().unwrap();
+            let x = || {
+                Tensor::<crate::model::Cpu, 4>::from_data(
+                    TensorData::new(input_planes(&g, goal), [1, 2, h as usize, w as usize]),
+                    &Default::default(),
+                )
+            };
+            for k in [0, 1, 2, iterations(w, h)] {
+                let burn: Vec<f32> = net.forward_dense(x(), k).into_data().into_vec().unwrap();
+                let plain = net.plan_dense(x(), k);
+                assert_eq!(burn.len(), plain.len());
+                let scale = burn.iter().fold(0.0f32, |m, v| m.max(v.abs()));
+                let worst = burn
+                    .iter()
+                    .zip(&plain)
+                    .fold(0.0f32, |m, (a, b)| m.max((a - b).abs()));
+                assert!(
+                    worst <= 1e-4 * scale.max(1.0),
+                    "{kind:?} k {k}: {worst} of {scale}"
+                );
+                // The same move at every free cell, ties aside.
+                let best = |l: &[f32]| (0..8).max_by(|&i, &j| l[i].total_cmp(&l[j])).unwrap();
+                for c in g.free_cells() {
+                    let i = g.index(c) * 8;
+                    let (a, b) = (&burn[i..i + 8], &plain[i..i + 8]);
+                    if (a[best(a)] - a[best(b)]).abs() > 1e-4 * scale.max(1.0) {
+                        panic!("{kind:?} k {k} at {c:?}: {a:?} against {b:?}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]
