@@ -36,7 +36,7 @@ export function stopComparison() {
   pending.clear();
 }
 
-/** The policies compared, fastest first: VIN plans over the whole map (about 50 s at 512²). */
+/** The policies compared, fastest first: VIN plans over the whole map (about 13 s at 512²). */
 export const POLICIES = ['cnn', 'expert', 'greedy', 'vin'];
 
 /**

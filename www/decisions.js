@@ -1,7 +1,7 @@
 // The page's link to its decision worker (worker.js): numbered calls answered in order, and a
 // restart that drops a call still running. A worker cannot be interrupted inside a wasm call,
-// and VIN's value iteration over a 512² map takes about 50 s, so a restart is the only way
-// to stop it.
+// and VIN's value iteration over a 512² map takes about 13 s in the page, so a restart is the
+// only way to stop it.
 
 /** The message of the error that the call dropped by a restart rejects with. */
 export const INTERRUPTED = 'interrupted';

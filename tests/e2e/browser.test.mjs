@@ -189,9 +189,10 @@ test('VIN drives in the page and unknown terrain shows the known map against the
 
 test('a slow VIN plan is dropped when the policy changes and the episode goes on; a wall painted and a call made meanwhile go through', async () => {
   const { page, errors } = await open(env);
-  // On a 384² map VIN's value iteration (480 iterations over 147 456 cells) takes about 30 s.
-  await uploadText(page, 'open384.map', openMap(384));
-  const s0 = await waitFor(page, (s) => s.width === 384 && s.steps >= 5);
+  // On a 512² map VIN's value iteration (640 iterations over 262 144 cells) takes about 13 s;
+  // the policy changes about a second into it.
+  await uploadText(page, 'open512.map', openMap(512));
+  const s0 = await waitFor(page, (s) => s.width === 512 && s.steps >= 5);
   await page.selectOption('#policy', 'vin');
   await waitFor(page, (s) => s.policy === 'vin');
   await page.waitForFunction(() => /vin is deciding: \d+ s so far/.test(document.getElementById('status').textContent), null, { timeout: 10000 });
@@ -210,14 +211,14 @@ test('a slow VIN plan is dropped when the policy changes and the episode goes on
   await page.waitForFunction(() => /^stopped vin's decision after \d+ s; the robot goes on from where it stood$/.test(document.getElementById('status').textContent), null, { timeout: 10000 });
   const s1 = await waitFor(page, (s) => s.policy === 'cnn' && s.steps >= stepsBefore + 3, 10000);
   assert.ok(Date.now() - t < 10000, 'GOSELO drives without waiting for the plan');
-  assert.equal(s1.width, 384);
+  assert.equal(s1.width, 512);
   assert.deepEqual(s1.goal, s0.goal);
   // The same episode: its path so far is kept, the visits drawn from it too.
   assert.deepEqual((await path(page)).slice(0, way.length), way);
   assert.equal(await page.evaluate(([x, y]) => window.goselo.view.visitsAt(x, y), way), 1, 'the start is still visited');
   const text = await page.evaluate(() => window.waited);
   const rows = text.trim().split('\n').slice(4);
-  assert.equal(rows.length, 384);
+  assert.equal(rows.length, 512);
   assert.equal(rows[cell.y][cell.x], '@', 'the wall painted during the plan is on the map');
   assert.deepEqual(errors, []);
   await page.close();
