@@ -37,15 +37,30 @@ impl Default for ResultsConfig {
         ResultsConfig {
             count: 200,
             per_map: 20,
-            vin_per_map: 2,
+            // VIN runs the same sets as the others since its recurrence became a plain loop
+            // (README: 2 and 50 before).
+            vin_per_map: 20,
             unknown_per_map: 4,
-            vin_unknown_count: 50,
+            vin_unknown_count: 200,
             seed: 11000,
             budget: 2.0,
             maps: None,
             jobs: 1,
         }
     }
+}
+
+/// The header's sentence on VIN's smaller sets, if it has any.
+fn vin_sets(cfg: &ResultsConfig) -> String {
+    if cfg.vin_per_map == cfg.per_map && cfg.vin_unknown_count >= cfg.count {
+        return String::new();
+    }
+    format!(
+        " VIN, whose value iteration covers the whole map, runs {} scenarios per MovingAI map \
+         and {} worlds per size in unknown terrain.",
+        cfg.vin_per_map,
+        cfg.vin_unknown_count.min(cfg.count)
+    )
 }
 
 /// The rows, in order, with the CNN policies' options (ignored by the others).
@@ -217,16 +232,13 @@ pub fn markdown(rows: &[Row], cfg: &ResultsConfig, command: &str) -> String {
          (±50° around the heading, 100 cells) reveals the map, every policy plans on what it \
          has seen; a move into an unseen obstacle is a bump (the step is spent, the cell \
          learned); there every policy runs {} scenarios per MovingAI map (the expert plans \
-         again over the whole map at almost every step). VIN, whose value iteration covers the \
-         whole map, runs {} scenarios per MovingAI map and {} worlds per size in unknown \
-         terrain.\n\n",
+         again over the whole map at almost every step).{}\n\n",
         cfg.budget,
         cfg.seed,
         cfg.count,
         cfg.per_map,
         cfg.unknown_per_map,
-        cfg.vin_per_map,
-        cfg.vin_unknown_count
+        vin_sets(cfg),
     ));
     for (t, title) in ["Known terrain", "Unknown terrain"].iter().enumerate() {
         out.push_str(&format!("## {title}\n\n"));

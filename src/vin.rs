@@ -181,6 +181,8 @@ fn floats<B: Backend, const D: usize>(t: Tensor<B, D>) -> Vec<f32> {
 /// `A = kernels.len()`. The recurrence of [`Vin::forward_dense`]: the cost of one step is
 /// `9 · A` multiply-adds per cell, so a plan costs `O(k · W · H)`.
 ///
+/// Panics if `qr` does not hold `A · W · H` values.
+///
 /// ```
 /// use goselo::vin::value_iteration;
 /// // One channel, a kernel that adds the left neighbour's value: 1, 2, 3 along the row.
