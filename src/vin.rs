@@ -100,8 +100,8 @@ impl<B: Backend> Vin<B> {
         self.fc.forward(q)
     }
 
-    /// The logits of [`Vin::forward_dense`] for one map (`x`: `[1, 2, H, W]`), as a flat
-    /// `[H · W · 8]` row per cell, with the recurrence and the last layer in plain Rust
+    /// The logits of [`Vin::forward_dense`] for one map (`x`: `[1, 2, H, W]`), flat: 8 per
+    /// cell, cells row-major. It runs the recurrence and the last layer in plain Rust
     /// ([`value_iteration`]) rather than as `k` burn convolutions of one channel each. The
     /// same numbers up to float rounding (test `the_plain_iteration_gives_burns_logits`), at
     /// a fraction of the time (README, "The scalability table"). Inference only: training
@@ -186,8 +186,8 @@ fn floats<B: Backend, const D: usize>(t: Tensor<B, D>) -> Vec<f32> {
 /// ```
 /// use goselo::vin::value_iteration;
 /// // One channel, a kernel that adds the left neighbour's value: 1, 2, 3 along the row.
-/// let right = [[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]];
-/// assert_eq!(value_iteration(&[1.0, 1.0, 1.0], &right, 3, 1, 3), vec![1.0, 2.0, 3.0]);
+/// let from_left = [[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]];
+/// assert_eq!(value_iteration(&[1.0, 1.0, 1.0], &from_left, 3, 1, 3), vec![1.0, 2.0, 3.0]);
 /// ```
 pub fn value_iteration(qr: &[f32], kernels: &[[f32; 9]], w: usize, h: usize, k: usize) -> Vec<f32> {
     let cells = w * h;
