@@ -10,7 +10,6 @@ use crate::navigator::Navigator;
 use crate::planner::CostField;
 use crate::policy::{ExpertPolicy, GreedyPolicy, Policy, PolicyKind};
 use crate::scenarios::far_pair;
-use crate::sensor::{SEEN_FREE, SEEN_OBSTACLE, UNSEEN};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -274,17 +273,7 @@ impl WasmNavigator {
     /// In unknown terrain, what the robot knows of each cell, row-major: 0 unseen, 1 seen
     /// free, 2 seen obstacle; empty when the terrain is known.
     pub fn known(&self) -> Vec<u8> {
-        let Some(seen) = self.nav.seen() else {
-            return Vec::new();
-        };
-        seen.iter()
-            .zip(self.nav.grid().cells())
-            .map(|(&s, &b)| match (s, b) {
-                (false, _) => UNSEEN,
-                (true, false) => SEEN_FREE,
-                (true, true) => SEEN_OBSTACLE,
-            })
-            .collect()
+        self.nav.known().unwrap_or_default()
     }
 
     /// Chooses the policy: `cnn` (GOSELO), `vin`, `expert` or `greedy`.

@@ -4,9 +4,7 @@
 
 use super::{EditError, Navigator};
 use crate::grid::{Cell, Dir};
-#[cfg(doc)]
-use crate::sensor::SEEN_FREE;
-use crate::sensor::{SEEN_OBSTACLE, UNSEEN};
+use crate::sensor::{SEEN_FREE, SEEN_OBSTACLE, UNSEEN};
 
 /// Why [`Navigator::resume`] refused; the navigator is then unchanged.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -36,7 +34,7 @@ impl Navigator {
     /// stands (each cell one move, of any of the eight directions, from the one before; the
     /// cells may have been walled over since, the last may not); `known` is, in unknown
     /// terrain, what it had seen of each cell, row-major ([`UNSEEN`], [`SEEN_FREE`],
-    /// [`SEEN_OBSTACLE`], as [`crate::wasm`]'s `known()` gives it), `None` to keep what this
+    /// [`SEEN_OBSTACLE`], as [`Navigator::known`] gives it), `None` to keep what this
     /// navigator has seen.
     ///
     /// The robot stands at the path's end facing along its last move; each cell it left counts
@@ -117,6 +115,19 @@ impl Navigator {
             }),
             None => Ok(()),
         }
+    }
+
+    /// In unknown terrain, what the robot knows of each cell, row-major: [`UNSEEN`],
+    /// [`SEEN_FREE`] or [`SEEN_OBSTACLE`] (what [`Navigator::resume`] takes back); `None` when
+    /// the terrain is known.
+    pub fn known(&self) -> Option<Vec<u8>> {
+        let seen = self.seen()?;
+        let code = |(&s, &b): (&bool, &bool)| match (s, b) {
+            (false, _) => UNSEEN,
+            (true, false) => SEEN_FREE,
+            (true, true) => SEEN_OBSTACLE,
+        };
+        Some(seen.iter().zip(self.grid.cells()).map(code).collect())
     }
 
     /// Unknown terrain: the known map and the seen cells become `known` (checked).

@@ -341,17 +341,7 @@ fn a_resumed_episode_in_unknown_terrain_keeps_what_the_robot_had_seen() {
     // On this map the robot sees every obstacle before it would bump into one, so the visits
     // too come back whole (a bump's visit is on no path).
     assert_eq!((0..30).filter(|_| a.step().bumped).count(), 0);
-    let known: Vec<u8> = a
-        .seen()
-        .unwrap()
-        .iter()
-        .zip(a.grid().cells())
-        .map(|(&s, &b)| match (s, b) {
-            (false, _) => crate::sensor::UNSEEN,
-            (true, false) => crate::sensor::SEEN_FREE,
-            (true, true) => crate::sensor::SEEN_OBSTACLE,
-        })
-        .collect();
+    let known = a.known().unwrap();
     assert!(
         known.contains(&crate::sensor::SEEN_OBSTACLE) && known.contains(&crate::sensor::UNSEEN)
     );
