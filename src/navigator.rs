@@ -74,6 +74,15 @@ pub enum EditError {
     Blocked(u32, u32),
 }
 
+/// Why a new task (start and goal) was refused: which of the two, and why.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum TaskError {
+    #[error("the start: {0}")]
+    Start(EditError),
+    #[error("the goal: {0}")]
+    Goal(EditError),
+}
+
 pub use avoid::{AVOIDANCE_ORDER, LOOP_TOP, LOOP_VISITS};
 
 /// The robot and its world.
@@ -353,10 +362,7 @@ impl Navigator {
 
     /// Moves the goal (a free cell). Starts a new episode: visits and the path so far reset.
     pub fn set_goal(&mut self, c: Cell) -> Result<(), EditError> {
-        self.check_inside(c.x as i64, c.y as i64)?;
-        if self.truth().is_blocked(c) {
-            return Err(EditError::Blocked(c.x, c.y));
-        }
+        self.check_free(c)?;
         self.goal = c;
         self.new_episode();
         Ok(())
@@ -364,13 +370,45 @@ impl Navigator {
 
     /// Moves the robot (to a free cell). Starts a new episode.
     pub fn set_robot(&mut self, c: Cell) -> Result<(), EditError> {
+        self.check_free(c)?;
+        self.agent = c;
+        self.heading = self.initial_heading();
+        self.new_episode();
+        Ok(())
+    }
+
+    /// A new task: the robot to `start` and the goal to `goal` (free cells of the true map,
+    /// the same cell allowed), one new episode. Both are checked first: on an error nothing
+    /// changes.
+    ///
+    /// ```
+    /// # use goselo::{Cell, CornerRule, Grid, Navigator, policy::GreedyPolicy};
+    /// let mut grid = Grid::new(8, 8).unwrap();
+    /// grid.set_blocked(Cell::new(6, 6), true);
+    /// let mut nav = Navigator::new(grid, Cell::new(1, 1), Cell::new(5, 1), CornerRule::NoCut,
+    ///     Box::new(GreedyPolicy), 16).unwrap();
+    /// nav.set_task(Cell::new(2, 6), Cell::new(6, 2)).unwrap();
+    /// assert_eq!((nav.agent(), nav.goal()), (Cell::new(2, 6), Cell::new(6, 2)));
+    /// let err = nav.set_task(Cell::new(1, 1), Cell::new(6, 6)).unwrap_err();
+    /// assert_eq!(err.to_string(), "the goal: cell (6, 6) is an obstacle");
+    /// assert_eq!(nav.agent(), Cell::new(2, 6));
+    /// ```
+    pub fn set_task(&mut self, start: Cell, goal: Cell) -> Result<(), TaskError> {
+        self.check_free(start).map_err(TaskError::Start)?;
+        self.check_free(goal).map_err(TaskError::Goal)?;
+        self.goal = goal;
+        self.agent = start;
+        self.heading = self.initial_heading();
+        self.new_episode();
+        Ok(())
+    }
+
+    /// Whether `c` is a free cell of the true map.
+    fn check_free(&self, c: Cell) -> Result<(), EditError> {
         self.check_inside(c.x as i64, c.y as i64)?;
         if self.truth().is_blocked(c) {
             return Err(EditError::Blocked(c.x, c.y));
         }
-        self.agent = c;
-        self.heading = self.initial_heading();
-        self.new_episode();
         Ok(())
     }
 

@@ -32,6 +32,13 @@ export interface NavState {
   /** Unknown terrain: the robot sees with its laser and plans on what it has seen. */
   unknownTerrain: boolean;
 }
+/** One line of a MovingAI `.scen` file (`Navigator.parseScenarios`): the map it was made for
+ * (its path as written and its size), start, goal and the optimal length with no corner
+ * cutting, as the file gives it. */
+export interface MovingAiScenario {
+  bucket: number; map: string; width: number; height: number; start: Cell; goal: Cell;
+  optimal: number;
+}
 /** One policy's run of the current task (`Navigator.compare`). */
 export interface Comparison {
   policy: "cnn" | "vin" | "expert" | "greedy"; reached: boolean; steps: number;
@@ -66,8 +73,13 @@ fn whole(name: &str, v: f64, lo: f64, hi: f64) -> Result<u32, JsError> {
 }
 
 fn cell(x: f64, y: f64) -> Result<Cell, JsError> {
+    named_cell(["x", "y"], x, y)
+}
+
+/// A cell from JS numbers, the coordinates named as given in errors.
+fn named_cell([nx, ny]: [&str; 2], x: f64, y: f64) -> Result<Cell, JsError> {
     let m = (MAX_SIDE - 1) as f64;
-    Ok(Cell::new(whole("x", x, 0.0, m)?, whole("y", y, 0.0, m)?))
+    Ok(Cell::new(whole(nx, x, 0.0, m)?, whole(ny, y, 0.0, m)?))
 }
 
 fn make_policy(kind: PolicyKind) -> Result<Box<dyn Policy>, JsError> {
@@ -290,6 +302,29 @@ impl WasmNavigator {
     pub fn set_corner_rule(&mut self, name: &str) -> Result<(), JsError> {
         self.nav.set_rule(name.parse().map_err(js_err)?);
         Ok(())
+    }
+
+    /// A new task: the robot to (`start_x`, `start_y`) and the goal to (`goal_x`, `goal_y`),
+    /// both free cells, one new episode. On an error (which of the two, and why) nothing
+    /// changes.
+    #[wasm_bindgen(js_name = setTask)]
+    pub fn set_task(
+        &mut self,
+        start_x: f64,
+        start_y: f64,
+        goal_x: f64,
+        goal_y: f64,
+    ) -> Result<(), JsError> {
+        let start = named_cell(["start x", "start y"], start_x, start_y)?;
+        let goal = named_cell(["goal x", "goal y"], goal_x, goal_y)?;
+        self.nav.set_task(start, goal).map_err(js_err)
+    }
+
+    /// The scenarios of a MovingAI `.scen` text, in file order; an error names the line and
+    /// the reason. Which map they fit is the caller's to check (their `width` and `height`).
+    #[wasm_bindgen(js_name = parseScenarios, unchecked_return_type = "MovingAiScenario[]")]
+    pub fn parse_scenarios(text: &str) -> Result<JsValue, JsError> {
+        to_js(&formats::parse_movingai_scen(text).map_err(js_err)?)
     }
 
     /// Takes up an episode where it was: `path` is the robot's way so far as `[x0, y0, x1, y1,

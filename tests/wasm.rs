@@ -189,6 +189,58 @@ fn an_episode_is_resumed_from_its_path_and_what_was_seen() {
 }
 
 #[wasm_bindgen_test]
+fn a_scen_file_is_parsed_and_its_task_set_or_refused_whole() {
+    let text = "version 1\n0\tmaps/x.map\t6\t4\t0\t0\t5\t3\t5.82842712\n\
+                1\tmaps/x.map\t6\t4\t0\t3\t5\t0\t6.2\n";
+    let list = json(&WasmNavigator::parse_scenarios(text).unwrap());
+    assert_eq!(list.as_array().unwrap().len(), 2);
+    assert_eq!(list[1]["bucket"], 1);
+    assert_eq!(list[1]["map"], "maps/x.map");
+    assert_eq!(
+        (&list[1]["width"], &list[1]["height"]),
+        (&6.into(), &4.into())
+    );
+    assert_eq!(list[1]["start"], serde_json::json!({ "x": 0, "y": 3 }));
+    assert_eq!(list[1]["goal"], serde_json::json!({ "x": 5, "y": 0 }));
+    assert_eq!(list[1]["optimal"], 6.2);
+    let bad = "version 1\n0\tm\t6\t4\t0\t0\t5\t3\t5.8\n0\tm\t6\t4\t0\n";
+    let m = message(WasmNavigator::parse_scenarios(bad).err().unwrap());
+    assert_eq!(m, "line 3: expected 9 tab-separated fields, got 5");
+
+    let mut n = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    n.step().unwrap();
+    n.set_task(0.0, 3.0, 5.0, 0.0).unwrap();
+    let s = state(&n);
+    assert_eq!(
+        (&s["agent"], &s["goal"]),
+        (&list[1]["start"], &list[1]["goal"])
+    );
+    assert_eq!(s["steps"], 0);
+    // (1, 1) is a wall: refused, and the task stays.
+    for (args, why) in [
+        (
+            [1.0, 1.0, 5.0, 0.0],
+            "the start: cell (1, 1) is an obstacle",
+        ),
+        ([0.0, 0.0, 1.0, 1.0], "the goal: cell (1, 1) is an obstacle"),
+        (
+            [0.0, 0.0, 6.0, 0.0],
+            "the goal: cell (6, 0) is outside the 6x4 map",
+        ),
+        ([-1.0, 0.0, 5.0, 0.0], "start x must be a whole number"),
+    ] {
+        let m = message(
+            n.set_task(args[0], args[1], args[2], args[3])
+                .err()
+                .unwrap(),
+        );
+        assert!(m.starts_with(why), "{m}");
+        assert_eq!(state(&n)["agent"], list[1]["start"]);
+        assert_eq!(state(&n)["goal"], list[1]["goal"]);
+    }
+}
+
+#[wasm_bindgen_test]
 fn policy_and_corner_rule_names_are_checked() {
     let mut n = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
     assert!(n.set_policy("greedy").is_ok());

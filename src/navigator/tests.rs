@@ -426,3 +426,64 @@ fn a_bad_memory_is_refused_and_changes_nothing() {
     );
     assert_eq!(nav.seen().unwrap(), &seen[..]);
 }
+
+#[test]
+fn a_new_task_moves_robot_and_goal_at_once_or_changes_nothing() {
+    let mut g = open(12, 10);
+    g.set_blocked(Cell::new(6, 6), true);
+    let mut nav = Navigator::new(
+        g,
+        Cell::new(1, 1),
+        Cell::new(10, 1),
+        CornerRule::NoCut,
+        Box::new(GreedyPolicy),
+        16,
+    )
+    .unwrap();
+    for _ in 0..3 {
+        nav.step();
+    }
+    let (agent, path) = (nav.agent(), nav.path().to_vec());
+    let bad = [
+        (
+            Cell::new(6, 6),
+            Cell::new(2, 2),
+            "the start: cell (6, 6) is an obstacle",
+        ),
+        (
+            Cell::new(2, 2),
+            Cell::new(6, 6),
+            "the goal: cell (6, 6) is an obstacle",
+        ),
+        (
+            Cell::new(12, 2),
+            Cell::new(2, 2),
+            "the start: cell (12, 2) is outside the 12x10 map",
+        ),
+        (
+            Cell::new(2, 2),
+            Cell::new(2, 10),
+            "the goal: cell (2, 10) is outside the 12x10 map",
+        ),
+    ];
+    for (s, t, why) in bad {
+        assert_eq!(nav.set_task(s, t).unwrap_err().to_string(), why);
+        assert_eq!(
+            (nav.agent(), nav.goal(), nav.path()),
+            (agent, Cell::new(10, 1), &path[..])
+        );
+    }
+    nav.set_task(Cell::new(2, 8), Cell::new(10, 8)).unwrap();
+    assert_eq!(
+        (nav.agent(), nav.goal()),
+        (Cell::new(2, 8), Cell::new(10, 8))
+    );
+    assert_eq!(nav.path(), &[Cell::new(2, 8)]);
+    assert_eq!(nav.steps(), 0);
+    assert_eq!(nav.heading(), Dir::E, "facing the new goal");
+    assert!(
+        nav.visits().iter().all(|&v| v == 0),
+        "the old visits are gone"
+    );
+    assert_eq!(nav.run(100), Status::Arrived);
+}
