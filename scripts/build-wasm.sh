@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the wasm package into pkg/ (ES module for browsers and node, TypeScript types), and
-# copies the MovingAI sample maps, when ../shared has them, to www/maps/ for the demo.
+# copies the MovingAI sample maps and their .scen files, when ../shared has them, to www/maps/
+# for the demo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 wasm-pack build --profile wasm-release --target web --mode no-install --out-dir pkg "$@"
@@ -18,6 +19,8 @@ names=()
 if [ -d "$SAMPLES" ]; then
   for f in "$SAMPLES"/*.map; do
     cp "$f" www/maps/
+    # Its scenario file, for the page's scenario picker.
+    if [ -f "$f.scen" ]; then cp "$f.scen" www/maps/; fi
     names+=("\"$(basename "$f")\"")
   done
 fi

@@ -6,6 +6,7 @@ import { compareTask, showComparison, stopComparison } from './compare.js';
 import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from './share.js';
 import { DecisionWorker, INTERRUPTED } from './decisions.js';
 import { EditHistory } from './history.js';
+import { ScenarioSet } from './scen.js';
 
 const $ = (id) => document.getElementById(id);
 const DIRS = ['E', 'SE', 'S', 'SW', 'W', 'NW', 'N', 'NE'];
@@ -26,6 +27,7 @@ let rebuilding = false;
 let stoppedAtGoal = false;
 const edits = new EditHistory();
 let stroke = null;        // the stroke being painted: the cells before it and its paint calls
+let scens = null;         // the MovingAI scenarios of the map on the page (a ScenarioSet)
 /** A notice the status line keeps for a few seconds over "driving to the goal". */
 let notice = null;
 const NOTICE_MS = 4000;
@@ -116,10 +118,13 @@ async function refreshOptimal() {
   expertPath = await call('expertPath');
 }
 
-async function load(src, extra = {}) {
+/** Loads a map (`extra`: robot and goal). A new map forgets the scenario file unless
+ * `keepScenarios` (the same map, cleared or rebuilt). */
+async function load(src, extra = {}, { keepScenarios = rebuilding } = {}) {
   try {
     if (!rebuilding) await dropSlowDecision();
     await call('load', { source: src, policy: $('policy').value, corner: $('corner').value, unknown: $('unknown').checked, ...extra });
+    if (!keepScenarios) showScenarios(null);
     source = src;
     prev = null;
     resetTiming();
@@ -251,9 +256,49 @@ async function setting(op, args, after) {
   else edit(op, args, after);
 }
 
+/** Shows the scenario picker for `set` (a ScenarioSet), or hides it (null). */
+function showScenarios(set) {
+  scens = set;
+  $('scen-row').hidden = $('scen-info').hidden = !set;
+  if (!set) return;
+  $('scen-n').max = String(set.size);
+  $('scen-n').value = '1';
+  $('scen-total').textContent = `of ${set.size}`;
+  say($('scen-info'), `${set.name}: ${set.size} scenarios; pick one`);
+}
+
+/** The scenarios of a `.scen` text for the map on the page; throws when they do not fit it. */
+async function scenariosFor(name, text) {
+  const list = await call('scenarios', { text });
+  return new ScenarioSet(name, list, snap.state.width, snap.state.height);
+}
+
+/** Sets scenario `n` of the file as the task: the robot to its start, the goal to its goal. */
+async function runScenario(n) {
+  if (!scens) return;
+  const k = scens.clamp(n);
+  $('scen-n').value = String(k);
+  const { start, goal } = scens.at(k);
+  await dropSlowDecision();
+  try {
+    await call('task', { start, goal });
+  } catch (e) {
+    if (e.message !== INTERRUPTED) showError(`Scenario ${k}: ${e.message} (the task is unchanged)`);
+    return;
+  }
+  prev = null;
+  view.resetVisits();
+  say($('scen-info'), scens.describe(k));
+  await refreshOptimal();
+  setPlaying(true);
+}
+
 async function upload(file) {
   try {
-    if (/\.png$/i.test(file.name) || file.type === 'image/png') {
+    if (/\.scen$/i.test(file.name)) {
+      showScenarios(await scenariosFor(file.name, await file.text()));
+      say($('status'), `loaded ${file.name}`, 'ok');
+    } else if (/\.png$/i.test(file.name) || file.type === 'image/png') {
       const bmp = await createImageBitmap(file);
       const c = document.createElement('canvas');
       c.width = bmp.width; c.height = bmp.height;
@@ -337,7 +382,13 @@ async function main() {
     if (kind === 'builtin') await load({ kind: 'builtin', name });
     else {
       const r = await fetch(`www/maps/${name}`);
-      await load({ kind: 'movingai', text: await r.text() });
+      if (await load({ kind: 'movingai', text: await r.text() })) {
+        // Its scenario file, where the build copied one.
+        const scen = await fetch(`www/maps/${name}.scen`).catch(() => null);
+        if (scen?.ok) {
+          try { showScenarios(await scenariosFor(`${name}.scen`, await scen.text())); } catch (e) { showError(`${name}.scen: ${e.message}`); }
+        }
+      }
     }
     setPlaying(true);
   };
@@ -347,7 +398,7 @@ async function main() {
   };
   $('clear').onclick = () => {
     const s = snap.state;
-    load({ kind: 'movingai', text: toMovingAi(s.width, s.height, new Uint8Array(s.width * s.height)) }, { robot: s.agent, goal: s.goal });
+    load({ kind: 'movingai', text: toMovingAi(s.width, s.height, new Uint8Array(s.width * s.height)) }, { robot: s.agent, goal: s.goal }, { keepScenarios: true });
   };
   $('upload').onchange = (e) => { const f = e.target.files[0]; if (f) upload(f); e.target.value = ''; };
   $('policy').onchange = () => setting('policy', { name: $('policy').value }, resetTiming);
@@ -369,6 +420,8 @@ async function main() {
     history.replaceState(null, '', url);
     try { await navigator.clipboard.writeText(url); say($('status'), 'link copied', 'ok'); } catch { say($('status'), 'link in the address bar', 'ok'); }
   };
+  $('scen-n').onchange = () => runScenario($('scen-n').value);
+  $('scen-next').onclick = () => runScenario(Number($('scen-n').value) % scens.size + 1);
   $('undo').onclick = () => undoRedo(false);
   $('redo').onclick = () => undoRedo(true);
   showHistory();
@@ -384,6 +437,7 @@ async function main() {
     else if (e.key === 's') $('step').click();
     else if (e.key === 'r') $('reset').click();
     else if (e.key === 'c') $('compare').click();
+    else if (e.key === 'n' && scens) $('scen-next').click();
     else if (e.key === 'e') document.querySelector('input[value=erase]').click();
     else if (e.key === 'w') document.querySelector('input[value=wall]').click();
   });

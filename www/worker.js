@@ -48,6 +48,9 @@ const ops = {
   corner({ name }) { nav.setCornerRule(name); },
   unknown({ on }) { nav.setUnknownTerrain(on); },
   reset() { nav.newEpisode(); },
+  // A new task (a MovingAI scenario): robot and goal at once, or neither.
+  task({ start, goal }) { nav.setTask(start.x, start.y, goal.x, goal.y); },
+  scenarios({ text }) { return Navigator.parseScenarios(text); },
   // Takes up an episode from its path ([x0, y0, ...]) and, in unknown terrain, what was seen.
   resume({ path, known }) { nav.resume(path, known ?? undefined); },
   expertPath() { return nav.expertPath(); },

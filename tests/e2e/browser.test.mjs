@@ -159,6 +159,72 @@ test('a scenario exported as a link opens the same map, robot and goal', async (
   await page.close();
 });
 
+test('a MovingAI .scen file sets its tasks on the map; one for another map or onto a wall is refused', async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open20.map', openMap(20));
+  await waitFor(page, (s) => s.width === 20);
+  assert.equal(await page.isHidden('#scen-row'), true, 'no picker before a scenario file');
+  const line = (b, sx, sy, gx, gy, opt, w = 20) => `${b}\tmaps/open20.map\t${w}\t${w}\t${sx}\t${sy}\t${gx}\t${gy}\t${opt}`;
+  const scen = ['version 1', line(0, 2, 2, 17, 17, 21.21320344), line(1, 2, 17, 17, 2, 21.21320344), line(2, 0, 0, 5, 5, 7.1)].join('\n') + '\n';
+  await uploadText(page, 'open20.map.scen', scen);
+  await page.waitForSelector('#scen-row:not([hidden])', { timeout: 5000 });
+  assert.equal(await page.textContent('#scen-total'), 'of 3');
+  // Scenario 2 by number.
+  await page.fill('#scen-n', '2');
+  await page.dispatchEvent('#scen-n', 'change');
+  let s = await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 2);
+  assert.deepEqual((await path(page)).slice(0, 2), [2, 17], 'the episode starts at its start');
+  assert.match(await page.textContent('#scen-info'), /scenario 2 of 3, bucket 1, optimal 21\.2 by the file/);
+  s = await waitFor(page, (s) => s.status === 'arrived');
+  assert.equal((await page.textContent('#stats')).includes('21.2'), true, 'the page\'s optimal is the file\'s');
+  // Next goes to 3, whose start is the border wall: refused, the task stays.
+  await page.click('#scen-next');
+  await page.waitForSelector('#error:not([hidden])', { timeout: 5000 });
+  assert.match(await page.textContent('#error'), /Scenario 3: the start: cell \(0, 0\) is an obstacle \(the task is unchanged\)/);
+  s = await state(page);
+  assert.deepEqual([s.goal, (await path(page)).slice(0, 2)], [{ x: 17, y: 2 }, [2, 17]]);
+  // Next wraps round to 1.
+  await page.click('#scen-next');
+  await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 17);
+  assert.equal(await page.inputValue('#scen-n'), '1');
+  // A file for another map size: refused, the picker keeps the first file.
+  await uploadText(page, 'other.map.scen', ['version 1', line(0, 2, 2, 5, 5, 4.2, 30)].join('\n'));
+  await page.waitForFunction(() => document.getElementById('error').textContent.includes('other.map.scen'));
+  assert.match(await page.textContent('#error'), /other\.map\.scen: scenario 1 is for a 30×30 map \(maps\/open20\.map\), the current map is 20×20; load that map first \(the current map is unchanged\)/);
+  assert.equal(await page.textContent('#scen-total'), 'of 3');
+  // A bad line is named.
+  await uploadText(page, 'bad.scen', 'version 1\n0\tm\t20\n');
+  await page.waitForFunction(() => document.getElementById('error').textContent.includes('bad.scen'));
+  assert.match(await page.textContent('#error'), /bad\.scen: line 2: expected 9 tab-separated fields, got 3/);
+  // Clear keeps the file (the same map); a new map drops it.
+  await page.click('#clear');
+  await page.waitForTimeout(300);
+  assert.equal(await page.isHidden('#scen-row'), false);
+  await uploadText(page, 'open24.map', openMap(24));
+  await waitFor(page, (s) => s.width === 24);
+  assert.equal(await page.isHidden('#scen-row'), true);
+  await page.screenshot({ path: `${OUT}/scenario-file.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a MovingAI sample map from the list brings its scenario file', { skip: !existsSync(new URL('../../www/maps/arena.map.scen', import.meta.url)) && 'no sample maps in www/maps' }, async () => {
+  const { page, errors } = await open(env);
+  await page.selectOption('#map', 'movingai:arena.map');
+  await waitFor(page, (s) => s.width === 49);
+  await page.waitForSelector('#scen-row:not([hidden])', { timeout: 5000 });
+  const lines = readFileSync(new URL('../../www/maps/arena.map.scen', import.meta.url), 'utf8').trim().split('\n').slice(1);
+  assert.equal(await page.textContent('#scen-total'), `of ${lines.length}`);
+  const f = lines[lines.length - 1].split('\t');
+  await page.fill('#scen-n', String(lines.length));
+  await page.dispatchEvent('#scen-n', 'change');
+  const s = await waitFor(page, (s) => s.goal.x === Number(f[6]) && s.goal.y === Number(f[7]));
+  assert.deepEqual((await path(page)).slice(0, 2), [Number(f[4]), Number(f[5])]);
+  assert.equal(s.width, Number(f[2]));
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('VIN drives in the page and unknown terrain shows the known map against the true one', async () => {
   const { page, errors } = await open(env);
   await page.selectOption('#map', 'builtin:vin16');

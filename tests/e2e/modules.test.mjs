@@ -1,8 +1,10 @@
-// The page's pure modules under node, no browser: the undo history and the step clock.
+// The page's pure modules under node, no browser: the undo history, the step clock and the
+// scenario files.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { EditHistory } from '../../www/history.js';
 import { pace } from '../../www/ui.js';
+import { ScenarioSet } from '../../www/scen.js';
 
 test('a stroke is kept as the cells it changed, undone, redone, and dropped by a new stroke', () => {
   const h = new EditHistory();
@@ -58,4 +60,18 @@ test('after a stall the step clock starts afresh instead of catching up', () => 
   p = pace(p.dueAt, 5_000, 100); // five seconds late
   assert.deepEqual(p, { due: true, dueAt: 5_100 });
   assert.equal(pace(p.dueAt, 5_050, 100).due, false);
+});
+
+test('a scenario file is checked against the map and read one scenario at a time', () => {
+  const sc = (bucket, w, h, optimal) => ({ bucket, map: 'maps/x.map', width: w, height: h, start: { x: 0, y: 0 }, goal: { x: bucket, y: 1 }, optimal });
+  assert.throws(() => new ScenarioSet('x.scen', [], 8, 8), /no scenario/);
+  assert.throws(() => new ScenarioSet('x.scen', [sc(0, 8, 8, 1), sc(1, 9, 8, 2)], 8, 8),
+    /scenario 2 is for a 9×8 map \(maps\/x\.map\), the current map is 8×8; load that map first/);
+  const set = new ScenarioSet('x.scen', [sc(0, 8, 6, 1), sc(1, 8, 6, 2.25), sc(2, 8, 6, 3)], 8, 6);
+  assert.equal(set.size, 3);
+  assert.equal(set.fits(8, 6), true);
+  assert.equal(set.fits(6, 8), false);
+  assert.deepEqual([set.clamp(0), set.clamp(2.4), set.clamp(7), set.clamp('x')], [1, 2, 3, 1]);
+  assert.deepEqual(set.at(2).goal, { x: 1, y: 1 });
+  assert.equal(set.describe(2), 'x.scen: scenario 2 of 3, bucket 1, optimal 2.3 by the file (no corner cutting)');
 });
