@@ -1,5 +1,6 @@
 // Drives a robot to the goal on a MovingAI map with the GOSELO CNN, from the npm package.
-// Usage: node drive.mjs path/to/map.map [policy]
+// Usage: node drive.mjs path/to/map.map [policy] [path/to/file.scen [n]]
+// (with a MovingAI scenario file, its n-th scenario, 1 by default, is the task)
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { initSync, Navigator } from 'goselo';
@@ -7,10 +8,17 @@ import { initSync, Navigator } from 'goselo';
 const require = createRequire(import.meta.url);
 initSync({ module: readFileSync(require.resolve('goselo/goselo_bg.wasm')) });
 
-const [file, policy = 'cnn'] = process.argv.slice(2);
-if (!file) { console.error('usage: node drive.mjs map.map [cnn|expert|greedy]'); process.exit(2); }
+const [file, policy = 'cnn', scenFile, n = '1'] = process.argv.slice(2);
+if (!file) { console.error('usage: node drive.mjs map.map [cnn|vin|expert|greedy] [file.scen [n]]'); process.exit(2); }
 const nav = Navigator.fromMovingAi(readFileSync(file, 'utf8'));
 nav.setPolicy(policy);
+let scenario = null;
+if (scenFile) {
+  const list = Navigator.parseScenarios(readFileSync(scenFile, 'utf8'));
+  scenario = list[Number(n) - 1];
+  if (!scenario) { console.error(`${scenFile} has ${list.length} scenarios, not a number ${n}`); process.exit(2); }
+  nav.setTask(scenario.start.x, scenario.start.y, scenario.goal.x, scenario.goal.y);
+}
 const start = nav.state();
 const optimal = nav.expertPath().length / 2 - 1;
 const budget = 2 * Math.max(1, optimal);
@@ -22,5 +30,6 @@ for (let i = 0; i < budget && s.status !== 'arrived' && s.status !== 'boxed'; i+
 console.log(JSON.stringify({
   map: file, policy, start: start.agent, goal: s.goal, status: s.status,
   steps: s.steps, pathLength: Number(s.pathLength.toFixed(3)), optimalMoves: optimal,
+  ...(scenario && { scenario: Number(n), optimalByFile: scenario.optimal }),
 }));
 process.exit(s.status === 'arrived' ? 0 : 1);

@@ -29,6 +29,14 @@ test('npm pack, install into a fresh folder, drive to the goal on a MovingAI map
   console.log(JSON.stringify(res));
   assert.equal(res.status, 'arrived');
   assert.ok(existsSync(join(dir, 'node_modules/goselo/LICENSE')), 'the licence ships');
+  // A MovingAI scenario as the task (the sample's own file, else one written for the open map).
+  const scen = existsSync(`${sample}.scen`) ? `${sample}.scen` : join(dir, 'open.map.scen');
+  if (!existsSync(`${sample}.scen`)) writeFileSync(scen, 'version 1\n0\topen.map\t20\t20\t2\t3\t17\t15\t19.97056275\n');
+  const [, , , , sx, sy, gx, gy, opt] = readFileSync(scen, 'utf8').split('\n')[1].split('\t');
+  const byScen = JSON.parse(execFileSync('node', ['drive.mjs', map, 'expert', scen, '1'], { cwd: dir }).toString());
+  assert.deepEqual([byScen.start, byScen.goal], [{ x: Number(sx), y: Number(sy) }, { x: Number(gx), y: Number(gy) }]);
+  assert.equal(byScen.status, 'arrived');
+  assert.ok(Math.abs(byScen.pathLength - Number(opt)) < 1e-3, `the expert's ${byScen.pathLength} against the file's ${opt}`);
   // The comparison from node: every web policy on the same task, timed by performance.now().
   copyFileSync(join(root, 'examples/node/compare.mjs'), join(dir, 'compare.mjs'));
   const runs = execFileSync('node', ['compare.mjs', map], { cwd: dir }).toString().trim().split('\n').map((l) => JSON.parse(l));
