@@ -267,6 +267,11 @@ function showScenarios(set) {
   say($('scen-info'), `${set.name}: ${set.size} scenarios; pick one`);
 }
 
+/** After the goal or the robot was dragged: the task is no longer the file's. */
+function leftScenario() {
+  if (scens) say($('scen-info'), `${scens.name}: ${scens.size} scenarios; the task on the map is your own (robot or goal moved)`);
+}
+
 /** The scenarios of a `.scen` text for the map on the page; throws when they do not fit it. */
 async function scenariosFor(name, text) {
   const list = await call('scenarios', { text });
@@ -457,8 +462,8 @@ async function main() {
     },
     strokeStart: () => { stroke = cells ? { before: cells.slice(), calls: [] } : null; },
     strokeEnd: endStroke,
-    moveGoal: (c) => call('goal', c).then(() => { view.resetVisits(); refreshOptimal(); setPlaying(true); }).catch(() => {}),
-    moveRobot: (c) => call('robot', c).then(() => { prev = null; view.resetVisits(); refreshOptimal(); }).catch(() => {}),
+    moveGoal: (c) => call('goal', c).then(() => { view.resetVisits(); leftScenario(); refreshOptimal(); setPlaying(true); }).catch(() => {}),
+    moveRobot: (c) => call('robot', c).then(() => { prev = null; view.resetVisits(); leftScenario(); refreshOptimal(); }).catch(() => {}),
     brush: () => Number($('brush').value),
     tool: () => document.querySelector('input[name=tool]:checked').value,
   });

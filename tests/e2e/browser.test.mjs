@@ -187,6 +187,15 @@ test('a MovingAI .scen file sets its tasks on the map; one for another map or on
   await page.click('#scen-next');
   await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 17);
   assert.equal(await page.inputValue('#scen-n'), '1');
+  // Dragging the goal makes the task the user's own.
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  const from = await cellPoint(page, 17, 17), to = await cellPoint(page, 10, 15);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(to.x, to.y, { steps: 5 });
+  await page.mouse.up();
+  await waitFor(page, (s) => s.goal.x === 10 && s.goal.y === 15);
+  assert.match(await page.textContent('#scen-info'), /3 scenarios; the task on the map is your own/);
   // A file for another map size: refused, the picker keeps the first file.
   await uploadText(page, 'other.map.scen', ['version 1', line(0, 2, 2, 5, 5, 4.2, 30)].join('\n'));
   await page.waitForFunction(() => document.getElementById('error').textContent.includes('other.map.scen'));
