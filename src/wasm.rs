@@ -82,6 +82,16 @@ fn named_cell([nx, ny]: [&str; 2], x: f64, y: f64) -> Result<Cell, JsError> {
     Ok(Cell::new(whole(nx, x, 0.0, m)?, whole(ny, y, 0.0, m)?))
 }
 
+/// A step budget, in times the optimal number of moves.
+fn check_budget(budget: f64) -> Result<(), JsError> {
+    if !budget.is_finite() || !(0.1..=100.0).contains(&budget) {
+        return Err(JsError::new(&format!(
+            "budget must be a number between 0.1 and 100 (times the optimal number of moves), got {budget}"
+        )));
+    }
+    Ok(())
+}
+
 fn make_policy(kind: PolicyKind) -> Result<Box<dyn Policy>, JsError> {
     match kind {
         PolicyKind::Expert => Ok(Box::new(ExpertPolicy::new())),
@@ -425,11 +435,7 @@ impl WasmNavigator {
     /// with `performance.now()`.
     #[wasm_bindgen(unchecked_return_type = "Comparison[]")]
     pub fn compare(&self, policies: Vec<String>, budget: f64) -> Result<JsValue, JsError> {
-        if !budget.is_finite() || !(0.1..=100.0).contains(&budget) {
-            return Err(JsError::new(&format!(
-                "budget must be a number between 0.1 and 100 (times the optimal number of moves), got {budget}"
-            )));
-        }
+        check_budget(budget)?;
         let kinds: Vec<PolicyKind> = if policies.is_empty() {
             WEB_POLICIES.to_vec()
         } else {
@@ -470,6 +476,20 @@ impl WasmNavigator {
         let start = self.nav.path().first().copied().unwrap_or(self.nav.agent());
         let f = CostField::new(truth, self.nav.goal(), self.nav.rule());
         f.reachable(start).then(|| f.distance(start))
+    }
+
+    /// The most moves this episode may take by the benchmarks' rule: `budget` times the
+    /// optimal number of moves from where it started to the goal, on the true map under the
+    /// current rule (2 as VIN and `goselo eval` score); `undefined` when the goal cannot be
+    /// reached from there.
+    #[wasm_bindgen(js_name = budgetSteps)]
+    pub fn budget_steps(&self, budget: f64) -> Result<Option<f64>, JsError> {
+        check_budget(budget)?;
+        let truth = self.nav.truth();
+        let start = self.nav.path().first().copied().unwrap_or(self.nav.agent());
+        let f = CostField::new(truth, self.nav.goal(), self.nav.rule());
+        Ok(f.path(truth, start)
+            .map(|p| crate::eval::budget_steps(p.len() - 1, budget) as f64))
     }
 
     /// The map as MovingAI `.map` text.

@@ -305,6 +305,31 @@ fn walled_off_goal_reports_no_path() {
 }
 
 #[wasm_bindgen_test]
+fn the_step_budget_is_the_comparisons_from_the_episodes_start() {
+    let mut n = WasmNavigator::from_builtin("vin28").unwrap();
+    let runs = json(&n.compare(vec!["expert".into()], 2.0).unwrap());
+    let budget = n.budget_steps(2.0).unwrap().unwrap();
+    assert_eq!(budget, runs[0]["budgetSteps"].as_f64().unwrap());
+    assert_eq!(
+        budget,
+        2.0 * runs[0]["steps"].as_f64().unwrap(),
+        "the expert's moves, twice"
+    );
+    n.step().unwrap();
+    assert_eq!(
+        n.budget_steps(2.0).unwrap(),
+        Some(budget),
+        "counted from the start"
+    );
+    assert_eq!(n.budget_steps(4.0).unwrap(), Some(2.0 * budget));
+    assert!(message(n.budget_steps(0.0).unwrap_err()).contains("budget"));
+    let text = "type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n";
+    let mut walled = WasmNavigator::from_movingai(text).unwrap();
+    walled.set_task(0.0, 1.0, 4.0, 1.0).unwrap();
+    assert_eq!(walled.budget_steps(2.0).unwrap(), None);
+}
+
+#[wasm_bindgen_test]
 fn compare_runs_the_web_policies_on_this_task_and_checks_its_arguments() {
     let mut n = WasmNavigator::from_builtin("vin16").unwrap();
     n.step().unwrap();

@@ -21,6 +21,8 @@ let snap = null;          // the worker's latest view
 let cells = null, known = null;
 let prev = null, cur = null, lastStepAt = 0, stepDueAt = 0, lastDir = null, lastMs = null, decidedAt = null;
 let playing = true, inFlight = false, optimal = 0, expertPath = null;
+/** Twice the optimal number of moves from the episode's start (the benchmarks' budget). */
+let budget = null;
 let source = { kind: 'builtin', name: 'default' };
 let lastLoadError = '';
 let rebuilding = false;
@@ -115,6 +117,7 @@ function refreshExpertPath() {
 /** The episode's optimal length (from where it started: the robot may have stepped since). */
 async function refreshOptimal() {
   optimal = await call('optimal');
+  budget = await call('budget', { times: 2 });
   expertPath = await call('expertPath');
 }
 
@@ -211,7 +214,7 @@ function frame(now) {
     // Before the first step of an episode there are no scores to show.
     const stepped = snap.state.steps > 0;
     drawRose($('rose').getContext('2d'), stepped ? snap.state.scores : Array(8).fill(-Infinity), stepped ? lastDir : null, { probabilities: ['cnn', 'vin'].includes(snap.state.policy), blocked: blockedAtDecision() });
-    showStats($('stats'), snap.state, { optimal, ms: lastMs, medianMs: plot.median() });
+    showStats($('stats'), snap.state, { optimal, budget, ms: lastMs, medianMs: plot.median() });
   }
   requestAnimationFrame(frame);
 }

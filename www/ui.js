@@ -10,11 +10,23 @@ export function showStats(el, s, extra) {
   const rows = [
     ['steps', s.steps], ['path length', s.pathLength.toFixed(1)],
     ['optimal', extra.optimal > 0 ? extra.optimal.toFixed(1) : '–'], ['ratio to optimal', ratio],
+    ['2× budget', budgetUse(s, extra.budget)],
     ['ms / decision', extra.medianMs == null ? '–' : `${extra.medianMs.toFixed(2)} median`],
     ['last decision', extra.ms == null ? '–' : `${extra.ms.toFixed(2)} ms`], ['policy', s.policy], ['map', `${s.width}×${s.height}`],
     ['terrain', s.unknownTerrain ? 'unknown (laser)' : 'known'],
   ];
   el.innerHTML = rows.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join('');
+}
+
+/**
+ * The moves so far against the benchmarks' budget (twice the optimal number of moves from the
+ * episode's start): "12 of 40", with "reached within" or "over" once that is decided.
+ */
+export function budgetUse(s, budget) {
+  if (budget == null) return '–';
+  const used = `${s.steps} of ${budget}`;
+  if (s.steps > budget) return `${used}: over`;
+  return s.status === 'arrived' ? `${used}: reached within` : used;
 }
 
 export class Plot {

@@ -55,6 +55,7 @@ const ops = {
   resume({ path, known }) { nav.resume(path, known ?? undefined); },
   expertPath() { return nav.expertPath(); },
   optimal() { return nav.optimalLength() ?? 0; },
+  budget({ times = 2 }) { return nav.budgetSteps(times) ?? null; },
   movingai() { return nav.toMovingAi(); },
   compare({ policies = [], budget = 2 }) { return nav.compare(policies, budget); },
 };

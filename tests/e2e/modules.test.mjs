@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { EditHistory } from '../../www/history.js';
-import { pace } from '../../www/ui.js';
+import { pace, budgetUse } from '../../www/ui.js';
 import { ScenarioSet } from '../../www/scen.js';
 
 test('a stroke is kept as the cells it changed, undone, redone, and dropped by a new stroke', () => {
@@ -74,4 +74,12 @@ test('a scenario file is checked against the map and read one scenario at a time
   assert.deepEqual([set.clamp(0), set.clamp(2.4), set.clamp(7), set.clamp('x')], [1, 2, 3, 1]);
   assert.deepEqual(set.at(2).goal, { x: 1, y: 1 });
   assert.equal(set.describe(2), 'x.scen: scenario 2 of 3, bucket 1, optimal 2.3 by the file (no corner cutting)');
+});
+
+test('the moves are shown against the 2x budget, with the verdict once it is known', () => {
+  assert.equal(budgetUse({ steps: 3, status: 'moving' }, null), '–');
+  assert.equal(budgetUse({ steps: 3, status: 'moving' }, 40), '3 of 40');
+  assert.equal(budgetUse({ steps: 40, status: 'arrived' }, 40), '40 of 40: reached within');
+  assert.equal(budgetUse({ steps: 41, status: 'moving' }, 40), '41 of 40: over');
+  assert.equal(budgetUse({ steps: 41, status: 'arrived' }, 40), '41 of 40: over');
 });
