@@ -62,7 +62,15 @@ pub enum InputKind {
     /// reads as a wall (0.32); pixels that are all free or all wall keep 0 and 1.
     #[serde(rename = "goselo-sqrt")]
     GoseloSqrt,
+    /// A departure from the paper: the GOSELO map of a goal at most [`NEAR_L`] cells away on
+    /// the straight line to the real one (the same frame orientation, so the same moves), so
+    /// that the `L + 4` crop keeps about two cells a pixel however far away the goal is.
+    #[serde(rename = "goselo-near")]
+    GoseloNear,
 }
+
+/// The longest `L` of [`InputKind::GoseloNear`]'s crops, in cells: sides of 68, 256 and 512.
+pub const NEAR_L: f64 = 64.0;
 
 impl InputKind {
     /// Channels of this input: [`CHANNELS`], plus [`LOCAL_CHANNELS`] for the local view.
@@ -87,10 +95,11 @@ pub const LOCAL_CHANNELS: usize = 2;
 pub const LOCAL_SIDE: f64 = 32.0;
 
 impl InputKind {
-    pub const ALL: [InputKind; 5] = [
+    pub const ALL: [InputKind; 6] = [
         InputKind::Goselo,
         InputKind::GoseloLocal,
         InputKind::GoseloSqrt,
+        InputKind::GoseloNear,
         InputKind::NoVisits,
         InputKind::Reactive,
     ];
@@ -103,6 +112,7 @@ impl InputKind {
             InputKind::Reactive => "reactive",
             InputKind::GoseloLocal => "goselo-local",
             InputKind::GoseloSqrt => "goselo-sqrt",
+            InputKind::GoseloNear => "goselo-near",
         }
     }
 }
@@ -186,6 +196,22 @@ impl Frame {
             right: right.to_array(),
             down: down.to_array(),
             sides: [l as f64 + 4.0, 4.0 * lm, 8.0 * lm],
+        }
+    }
+
+    /// This frame with `L` at most `max_l`: when the goal is farther, the crops are those of a
+    /// goal `max_l` cells from the agent on the line to the real one (centre on that line,
+    /// sides `max_l + 4`, `4 max_l`, `8 max_l`); orientation, `l` and the goal stay.
+    pub fn nearer(self, max_l: f64) -> Frame {
+        if self.l as f64 <= max_l {
+            return self;
+        }
+        let p = self.agent.centre();
+        let up = -DVec2::from(self.down);
+        Frame {
+            centre: (p + up * (max_l / 2.0)).to_array(),
+            sides: [max_l + 4.0, 4.0 * max_l, 8.0 * max_l],
+            ..self
         }
     }
 
@@ -350,6 +376,16 @@ impl Encoder {
                 let (obst, vis) = e.data[CHANNELS * plane..].split_at_mut(plane);
                 self.encode_crop(&local, 0, obst, vis);
                 e
+            }
+            InputKind::GoseloNear => {
+                let frame = Frame::new(agent, goal, heading).nearer(NEAR_L);
+                let mut data = vec![0.0; CHANNELS * plane];
+                self.encode_into(&frame, &mut data);
+                Encoding {
+                    size: n,
+                    frame,
+                    data,
+                }
             }
             InputKind::GoseloSqrt => {
                 let mut e = self.encode(agent, goal, heading);
@@ -532,6 +568,31 @@ mod tests {
         }
         let lifted_wall = (0..1024).map(|k| lifted.data[k]).fold(0.0, f32::max);
         assert!(lifted_wall > 0.2, "lifted to {lifted_wall}");
+    }
+
+    #[test]
+    fn the_near_input_is_goselo_up_to_near_l_and_a_nearer_goals_beyond() {
+        let g = crate::generate::generate(crate::generate::MapKind::Rooms, 300, 300, 3).unwrap();
+        let visits = vec![0; g.len()];
+        let e = Encoder::new(&g, &visits, 32).unwrap();
+        let p = Cell::new(20, 150);
+        // Within NEAR_L: the GOSELO map itself.
+        let close = Cell::new(60, 170);
+        assert_eq!(
+            e.encode_as(InputKind::GoseloNear, p, close, Dir::E).data,
+            e.encode(p, close, Dir::E).data
+        );
+        // Beyond: the map of the cell NEAR_L away on the line (here along a row), same frame
+        // orientation and goal.
+        let far = Cell::new(280, 150);
+        let near = e.encode_as(InputKind::GoseloNear, p, far, Dir::E);
+        let stand_in = e.encode(p, Cell::new(20 + NEAR_L as u32, 150), Dir::E);
+        assert_eq!(near.frame.goal, far);
+        assert_eq!(near.frame.down, e.encode(p, far, Dir::E).frame.down);
+        assert_eq!(near.frame.sides, [NEAR_L + 4.0, 4.0 * NEAR_L, 8.0 * NEAR_L]);
+        assert_eq!(near.frame.centre, stand_in.frame.centre);
+        assert_eq!(near.data, stand_in.data);
+        assert_ne!(near.data, e.encode(p, far, Dir::E).data);
     }
 
     #[test]

@@ -44,8 +44,9 @@ mod cli {
             #[arg(long, default_value_t = goselo::train::TrainConfig::default().anneal)]
             anneal: bool,
             /// The network's input: goselo, a baseline's (novisits, reactive), goselo-local
-            /// (GOSELO plus a local view) or goselo-sqrt (the obstacle means' square roots);
-            /// the last two tried, not shipped.
+            /// (GOSELO plus a local view), goselo-sqrt (the obstacle means' square roots) or
+            /// goselo-near (the crops of a goal at most 64 cells away on the way to the real
+            /// one); the last three tried, not shipped.
             #[arg(long, default_value = "goselo")]
             input: goselo::encoder::InputKind,
             /// The training maps: small (the shipped weights' and the baselines': standard with

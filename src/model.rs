@@ -272,6 +272,7 @@ impl<B: Backend> Policy for CnnPolicy<B> {
             InputKind::Reactive => "reactive",
             InputKind::GoseloLocal => "cnn-local",
             InputKind::GoseloSqrt => "cnn-sqrt",
+            InputKind::GoseloNear => "cnn-near",
         }
     }
 
