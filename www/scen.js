@@ -17,14 +17,9 @@ export class ScenarioSet {
     }
     this.name = name;
     this.list = list;
-    this.width = width;
-    this.height = height;
   }
 
   get size() { return this.list.length; }
-
-  /** Whether the scenarios were made for a `width`×`height` map. */
-  fits(width, height) { return width === this.width && height === this.height; }
 
   /** The 1-based number `n` brought into 1..size (whole). */
   clamp(n) { return Math.min(this.size, Math.max(1, Math.round(Number(n) || 1))); }

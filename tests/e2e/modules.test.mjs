@@ -69,8 +69,6 @@ test('a scenario file is checked against the map and read one scenario at a time
     /scenario 2 is for a 9×8 map \(maps\/x\.map\), the current map is 8×8; load that map first/);
   const set = new ScenarioSet('x.scen', [sc(0, 8, 6, 1), sc(1, 8, 6, 2.25), sc(2, 8, 6, 3)], 8, 6);
   assert.equal(set.size, 3);
-  assert.equal(set.fits(8, 6), true);
-  assert.equal(set.fits(6, 8), false);
   assert.deepEqual([set.clamp(0), set.clamp(2.4), set.clamp(7), set.clamp('x')], [1, 2, 3, 1]);
   assert.deepEqual(set.at(2).goal, { x: 1, y: 1 });
   assert.equal(set.describe(2), 'x.scen: scenario 2 of 3, bucket 1, optimal 2.3 by the file (no corner cutting)');
