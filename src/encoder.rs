@@ -346,7 +346,11 @@ impl Encoder {
 
     /// Encodes the state `agent`, `goal`, `heading`.
     pub fn encode(&self, agent: Cell, goal: Cell, heading: Dir) -> Encoding {
-        let frame = Frame::new(agent, goal, heading);
+        self.encode_frame(Frame::new(agent, goal, heading))
+    }
+
+    /// The GOSELO channels of `frame`.
+    fn encode_frame(&self, frame: Frame) -> Encoding {
         let mut data = vec![0.0; CHANNELS * self.size * self.size];
         self.encode_into(&frame, &mut data);
         Encoding {
@@ -378,14 +382,7 @@ impl Encoder {
                 e
             }
             InputKind::GoseloNear => {
-                let frame = Frame::new(agent, goal, heading).nearer(NEAR_L);
-                let mut data = vec![0.0; CHANNELS * plane];
-                self.encode_into(&frame, &mut data);
-                Encoding {
-                    size: n,
-                    frame,
-                    data,
-                }
+                self.encode_frame(Frame::new(agent, goal, heading).nearer(NEAR_L))
             }
             InputKind::GoseloSqrt => {
                 let mut e = self.encode(agent, goal, heading);

@@ -403,7 +403,7 @@ impl Navigator {
         Ok(())
     }
 
-    /// Whether `c` is a free cell of the true map.
+    /// Checks that `c` is a free cell of the true map.
     fn check_free(&self, c: Cell) -> Result<(), EditError> {
         self.check_inside(c.x as i64, c.y as i64)?;
         if self.truth().is_blocked(c) {

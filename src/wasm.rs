@@ -193,6 +193,14 @@ impl WasmNavigator {
         Ok(WasmNavigator { nav, policy })
     }
 
+    /// Where this episode started, and the cost-to-go field of the true map to the goal
+    /// under the current rule.
+    fn episode_start_field(&self) -> (Cell, CostField) {
+        let start = self.nav.path().first().copied().unwrap_or(self.nav.agent());
+        let f = CostField::new(self.nav.truth(), self.nav.goal(), self.nav.rule());
+        (start, f)
+    }
+
     fn on_grid(grid: Grid) -> Result<WasmNavigator, JsError> {
         let (s, g) = far_pair(&grid, CornerRule::NoCut)
             .ok_or_else(|| JsError::new("the map has no two connected free cells"))?;
@@ -472,9 +480,7 @@ impl WasmNavigator {
     /// cannot be reached from there.
     #[wasm_bindgen(js_name = optimalLength)]
     pub fn optimal_length(&self) -> Option<f64> {
-        let truth = self.nav.truth();
-        let start = self.nav.path().first().copied().unwrap_or(self.nav.agent());
-        let f = CostField::new(truth, self.nav.goal(), self.nav.rule());
+        let (start, f) = self.episode_start_field();
         f.reachable(start).then(|| f.distance(start))
     }
 
@@ -485,10 +491,8 @@ impl WasmNavigator {
     #[wasm_bindgen(js_name = budgetSteps)]
     pub fn budget_steps(&self, budget: f64) -> Result<Option<f64>, JsError> {
         check_budget(budget)?;
-        let truth = self.nav.truth();
-        let start = self.nav.path().first().copied().unwrap_or(self.nav.agent());
-        let f = CostField::new(truth, self.nav.goal(), self.nav.rule());
-        Ok(f.path(truth, start)
+        let (start, f) = self.episode_start_field();
+        Ok(f.path(self.nav.truth(), start)
             .map(|p| crate::eval::budget_steps(p.len() - 1, budget) as f64))
     }
 
