@@ -9,10 +9,14 @@
 
 use crate::encoder::{Encoder, Encoding, InputKind, SizeError};
 use crate::grid::{Cell, CornerRule, Dir, Grid};
-use crate::planner;
 use crate::policy::{Observation, Policy};
 use crate::sensor::Unknown;
+use crate::{generate, planner, scenarios};
 use serde::{Deserialize, Serialize};
+
+/// How far [`Navigator::random_goal`] draws a goal at least: this share of the map's shorter
+/// side (octile distance), so that a tour's tasks are not a few steps long.
+pub const RANDOM_GOAL_SPREAD: f64 = 0.25;
 
 mod avoid;
 mod resume;
@@ -401,6 +405,34 @@ impl Navigator {
         self.heading = self.initial_heading();
         self.new_episode();
         Ok(())
+    }
+
+    /// A new random goal from `seed` ([`scenarios::random_goal`] on the true map, at least
+    /// [`RANDOM_GOAL_SPREAD`] of the map's shorter side from the robot where the map allows),
+    /// one new episode: the page's tour draws each next goal so. `None` when no other cell is
+    /// connected to the robot's; nothing changes then.
+    ///
+    /// ```
+    /// # use goselo::{Cell, CornerRule, Grid, Navigator, policy::GreedyPolicy};
+    /// let mut nav = Navigator::new(Grid::new(16, 16).unwrap(), Cell::new(1, 1), Cell::new(5, 1),
+    ///     CornerRule::NoCut, Box::new(GreedyPolicy), 16).unwrap();
+    /// let goal = nav.random_goal(7).unwrap();
+    /// assert_eq!(nav.goal(), goal);
+    /// assert!(goal.octile(Cell::new(1, 1)) >= 4.0);
+    /// ```
+    pub fn random_goal(&mut self, seed: u64) -> Option<Cell> {
+        let side = self.grid.width().min(self.grid.height()) as f64;
+        let min_distance = (side * RANDOM_GOAL_SPREAD).max(1.0);
+        let goal = scenarios::random_goal(
+            self.truth(),
+            self.agent,
+            self.rule,
+            min_distance,
+            &mut generate::rng(seed),
+        )?;
+        self.goal = goal;
+        self.new_episode();
+        Some(goal)
     }
 
     /// Checks that `c` is a free cell of the true map.

@@ -40,6 +40,44 @@ pub fn random_task<R: Rng>(
     None
 }
 
+/// A random goal for a robot at `from`: uniform over the free cells connected to it at
+/// octile distance at least `min_distance`, or, where none is that far, over all the cells
+/// connected to it. `None` when no other cell is (the robot is walled in alone, or `from` is
+/// an obstacle).
+///
+/// ```
+/// use goselo::{generate::rng, scenarios::random_goal, Cell, CornerRule, Grid};
+/// let grid = Grid::new(16, 16).unwrap();
+/// let goal = random_goal(&grid, Cell::new(0, 0), CornerRule::NoCut, 8.0, &mut rng(3)).unwrap();
+/// assert!(goal.octile(Cell::new(0, 0)) >= 8.0);
+/// ```
+pub fn random_goal<R: Rng>(
+    grid: &Grid,
+    from: Cell,
+    rule: CornerRule,
+    min_distance: f64,
+    rng: &mut R,
+) -> Option<Cell> {
+    if grid.is_blocked(from) {
+        return None;
+    }
+    let reach = planner::flood(grid, from, rule);
+    let connected: Vec<Cell> = grid
+        .free_cells()
+        .filter(|&c| c != from && reach[grid.index(c)])
+        .collect();
+    let far: Vec<Cell> = connected
+        .iter()
+        .copied()
+        .filter(|c| c.octile(from) >= min_distance)
+        .collect();
+    let pool = if far.is_empty() { &connected } else { &far };
+    if pool.is_empty() {
+        return None;
+    }
+    Some(pool[rng.random_range(0..pool.len())])
+}
+
 /// How much longer a way of length `optimal` is than the straight line of length `straight`
 /// (the octile distance between its ends): 1 when nothing stands in the way, and 1 when the
 /// ends coincide.
@@ -73,4 +111,59 @@ pub fn far_pair(grid: &Grid, rule: CornerRule) -> Option<(Cell, Cell)> {
         .filter(|&c| reach[grid.index(c)] && c != start)
         .min_by(|a, b| corner(*a, w, h).total_cmp(&corner(*b, w, h)))?;
     Some((start, goal))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generate::rng;
+
+    /// A 20×10 map split by a full wall at x = 10: the left half cannot reach the right.
+    fn halves() -> Grid {
+        let mut g = Grid::new(20, 10).unwrap();
+        for y in 0..10 {
+            g.set_blocked(Cell::new(10, y), true);
+        }
+        g
+    }
+
+    #[test]
+    fn a_random_goal_is_connected_far_enough_and_repeats_with_its_seed() {
+        let g = halves();
+        let from = Cell::new(2, 5);
+        let draw = |seed| random_goal(&g, from, CornerRule::NoCut, 5.0, &mut rng(seed)).unwrap();
+        let goals: Vec<Cell> = (0..50).map(draw).collect();
+        for c in &goals {
+            assert!(c.x < 10, "{c:?} is beyond the wall");
+            assert!(g.is_free(*c) && c.octile(from) >= 5.0, "{c:?}");
+        }
+        assert_eq!(goals, (0..50).map(draw).collect::<Vec<_>>(), "same seeds");
+        let distinct: std::collections::HashSet<_> = goals.iter().collect();
+        assert!(distinct.len() > 10, "{} distinct goals", distinct.len());
+    }
+
+    #[test]
+    fn a_random_goal_comes_nearer_when_none_is_far_and_none_when_walled_in() {
+        let mut g = Grid::new(10, 10).unwrap();
+        // A 2×1 pocket at (1..=2, 1), walled all round.
+        for y in 0..3 {
+            for x in 0..4 {
+                if y != 1 || x == 0 || x == 3 {
+                    g.set_blocked(Cell::new(x, y), true);
+                }
+            }
+        }
+        let goal = random_goal(&g, Cell::new(1, 1), CornerRule::Cut, 5.0, &mut rng(1));
+        assert_eq!(goal, Some(Cell::new(2, 1)), "the only other cell");
+        g.set_blocked(Cell::new(2, 1), true);
+        assert_eq!(
+            random_goal(&g, Cell::new(1, 1), CornerRule::Cut, 5.0, &mut rng(1)),
+            None
+        );
+        assert_eq!(
+            random_goal(&g, Cell::new(0, 0), CornerRule::Cut, 1.0, &mut rng(1)),
+            None,
+            "from an obstacle"
+        );
+    }
 }

@@ -6,7 +6,7 @@ mod common;
 use goselo::encoder::{Encoder, Frame, InputKind, CHANNELS};
 use goselo::generate::{generate, MapKind};
 use goselo::grid::rotate_cell_cw;
-use goselo::{Cell, Dir, Grid};
+use goselo::{Cell, CornerRule, Dir, Grid};
 
 fn encoder(grid: &Grid, visits: &[u32], size: usize) -> Encoder {
     Encoder::new(grid, visits, size).unwrap()
@@ -221,4 +221,26 @@ fn generated_maps_match_their_fingerprints() {
         })
         .collect();
     assert_eq!(got, common::GENERATED_40X30_SEED7, "{got:#x?}");
+}
+
+#[test]
+fn random_goals_match_the_recorded_draws() {
+    let g = generate(MapKind::Rooms, 40, 30, 7).unwrap();
+    let (start, goal) = goselo::scenarios::far_pair(&g, CornerRule::NoCut).unwrap();
+    let mut nav = goselo::Navigator::new(
+        g,
+        start,
+        goal,
+        CornerRule::NoCut,
+        Box::new(goselo::GreedyPolicy),
+        16,
+    )
+    .unwrap();
+    let got: Vec<(u32, u32)> = (0..6)
+        .map(|seed| {
+            let c = nav.random_goal(seed).unwrap();
+            (c.x, c.y)
+        })
+        .collect();
+    assert_eq!(got, common::ROOMS_40X30_SEED7_RANDOM_GOALS);
 }

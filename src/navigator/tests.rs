@@ -487,3 +487,68 @@ fn a_new_task_moves_robot_and_goal_at_once_or_changes_nothing() {
     );
     assert_eq!(nav.run(100), Status::Arrived);
 }
+
+#[test]
+fn a_random_goal_starts_an_episode_on_the_true_map_or_changes_nothing() {
+    // In unknown terrain the robot has seen nothing yet: the goal is drawn on the true map,
+    // so never beyond the wall at x = 8.
+    let mut g = open(16, 16);
+    for y in 0..16 {
+        g.set_blocked(Cell::new(8, y), true);
+    }
+    let mut nav = Navigator::new(
+        g,
+        Cell::new(2, 2),
+        Cell::new(6, 12),
+        CornerRule::NoCut,
+        Box::new(GreedyPolicy),
+        16,
+    )
+    .unwrap();
+    nav.set_unknown_terrain(true);
+    for _ in 0..3 {
+        nav.step();
+    }
+    let goal = nav.random_goal(11).unwrap();
+    assert!(goal.x < 8 && goal.octile(nav.agent()) >= 4.0, "{goal:?}");
+    assert_eq!((nav.goal(), nav.steps()), (goal, 0));
+    assert_eq!(nav.path(), &[nav.agent()]);
+    assert!(nav.visits().iter().all(|&v| v == 0));
+    assert!(nav.unknown_terrain(), "the terrain stays as it was");
+    let mut again = Navigator::new(
+        nav.truth().clone(),
+        nav.agent(),
+        Cell::new(6, 12),
+        CornerRule::NoCut,
+        Box::new(GreedyPolicy),
+        16,
+    )
+    .unwrap();
+    assert_eq!(again.random_goal(11), Some(goal), "the seed decides");
+
+    // Walled in alone: no goal, nothing changes.
+    let mut cell = open(5, 5);
+    for (x, y) in [
+        (1, 2),
+        (3, 2),
+        (2, 1),
+        (2, 3),
+        (1, 1),
+        (3, 1),
+        (1, 3),
+        (3, 3),
+    ] {
+        cell.set_blocked(Cell::new(x, y), true);
+    }
+    let mut boxed = Navigator::new(
+        cell,
+        Cell::new(2, 2),
+        Cell::new(0, 0),
+        CornerRule::Cut,
+        Box::new(GreedyPolicy),
+        16,
+    )
+    .unwrap();
+    assert_eq!(boxed.random_goal(1), None);
+    assert_eq!(boxed.goal(), Cell::new(0, 0));
+}

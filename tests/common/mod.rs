@@ -61,3 +61,9 @@ pub const GENERATED_40X30_SEED7: [(&str, u64); 6] = [
     ("caves", 0x459b_2948_68a2_2fa2),
     ("offices", 0x264c_ffe0_bd36_4486),
 ];
+
+/// `Navigator::random_goal` with seeds 0 to 5 on the rooms map of `GENERATED_40X30_SEED7`, the
+/// robot at `far_pair`'s start, no corner cutting, as drawn natively (tests/encoder.rs checks
+/// them natively, tests/wasm.rs in wasm).
+pub const ROOMS_40X30_SEED7_RANDOM_GOALS: [(u32, u32); 6] =
+    [(27, 19), (9, 17), (38, 6), (20, 4), (26, 28), (8, 8)];
