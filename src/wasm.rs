@@ -338,6 +338,22 @@ impl WasmNavigator {
         self.nav.set_task(start, goal).map_err(js_err)
     }
 
+    /// A new random goal from `seed`, connected to the robot's cell on the true map and at
+    /// least a quarter of the map's shorter side away where the map allows; one new episode.
+    /// Returns the goal; an error when no other cell is connected (nothing changes then).
+    #[wasm_bindgen(js_name = randomGoal, unchecked_return_type = "Cell")]
+    pub fn random_goal(&mut self, seed: f64) -> Result<JsValue, JsError> {
+        let seed = whole("seed", seed, 0.0, u32::MAX as f64)?;
+        let goal = self.nav.random_goal(seed as u64).ok_or_else(|| {
+            let at = self.nav.agent();
+            js_err(format!(
+                "no free cell is connected to the robot's cell ({}, {})",
+                at.x, at.y
+            ))
+        })?;
+        to_js(&goal)
+    }
+
     /// The scenarios of a MovingAI `.scen` text, in file order; an error names the line and
     /// the reason. Which map they fit is the caller's to check (their `width` and `height`).
     #[wasm_bindgen(js_name = parseScenarios, unchecked_return_type = "MovingAiScenario[]")]

@@ -531,3 +531,27 @@ fn generated_maps_equal_the_native_ones() {
         assert_eq!(got, want, "{name}");
     }
 }
+
+#[wasm_bindgen_test]
+fn random_goals_equal_the_native_ones_and_a_walled_in_robot_gets_an_error() {
+    let mut n = WasmNavigator::generate_map("rooms", 40.0, 30.0, 7.0).unwrap();
+    for (seed, (x, y)) in common::ROOMS_40X30_SEED7_RANDOM_GOALS
+        .into_iter()
+        .enumerate()
+    {
+        let goal = json(&n.random_goal(seed as f64).unwrap());
+        assert_eq!(goal, serde_json::json!({ "x": x, "y": y }), "seed {seed}");
+        let s = state(&n);
+        assert_eq!((&s["goal"], &s["steps"]), (&goal, &0.into()));
+    }
+    assert!(message(n.random_goal(-1.0).err().unwrap()).starts_with("seed must be"));
+
+    // (4, 2) is walled in: no goal, and the goal stays where it was.
+    let map = "type octile\nheight 3\nwidth 5\nmap\n.....\n...@@\n...@.\n";
+    let mut n = WasmNavigator::from_movingai(map).unwrap();
+    let goal = state(&n)["goal"].clone();
+    n.set_robot(4.0, 2.0).unwrap();
+    let m = message(n.random_goal(1.0).err().unwrap());
+    assert_eq!(m, "no free cell is connected to the robot's cell (4, 2)");
+    assert_eq!(state(&n)["goal"], goal);
+}
