@@ -7,6 +7,7 @@ import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from 
 import { DecisionWorker, INTERRUPTED } from './decisions.js';
 import { EditHistory } from './history.js';
 import { ScenarioSet } from './scen.js';
+import { Tour, episodeEnd } from './tour.js';
 
 const $ = (id) => document.getElementById(id);
 const DIRS = ['E', 'SE', 'S', 'SW', 'W', 'NW', 'N', 'NE'];
@@ -33,6 +34,11 @@ let scens = null;         // the MovingAI scenarios of the map on the page (a Sc
 /** A notice the status line keeps for a few seconds over "driving to the goal". */
 let notice = null;
 const NOTICE_MS = 4000;
+const tour = new Tour();
+/** On the tour, between an episode's end and its next goal's episode: no step is taken. */
+let tourWait = false;
+/** How long the tour shows an ended episode before it draws the next goal. */
+const TOUR_PAUSE_MS = 700;
 
 const worker = new DecisionWorker({ onView: accept, onError: (m) => showError(`The decision worker failed: ${m}`) });
 const call = (op, args) => worker.call(op, args);
@@ -160,12 +166,57 @@ async function step(n = 1) {
     lastStepAt = performance.now();
     plot.push(r.ms);
     statusLine();
-    if (snap.state.status === 'arrived') { setPlaying(false); stoppedAtGoal = true; }
+    if ($('tour').checked) tourAfterStep();
+    else if (snap.state.status === 'arrived') stopAtGoal();
   } catch (e) {
     if (e.message !== INTERRUPTED) showError(e.message);
   } finally {
     inFlight = false;
   }
+}
+
+function stopAtGoal() { setPlaying(false); stoppedAtGoal = true; }
+
+/** On the tour: once the episode has ended, scores it and, a moment later, draws the next
+ * goal (unless the user has set a task of their own meanwhile, or left the tour). */
+function tourAfterStep() {
+  if (tourWait) return;
+  const end = episodeEnd(snap.state, budget);
+  if (!end) return;
+  tour.record(end);
+  showTour();
+  tourWait = true;
+  setTimeout(async () => {
+    const stillEnded = episodeEnd(snap.state, budget) != null;
+    if ($('tour').checked && stillEnded) await randomGoal();
+    else if (snap.state.status === 'arrived') stopAtGoal();
+    tourWait = false;
+  }, TOUR_PAUSE_MS);
+}
+
+/** Draws a goal connected to the robot (from the tour's next seed): a new episode. */
+async function randomGoal() {
+  await dropSlowDecision();
+  try {
+    await call('randomGoal', { seed: tour.nextSeed() });
+  } catch (e) {
+    if (e.message === INTERRUPTED) return;
+    $('tour').checked = false;
+    showError(`No random goal: ${e.message}`);
+    return;
+  }
+  view.resetVisits();
+  leftScenario();
+  await refreshOptimal();
+  showTour();
+  setPlaying(true);
+}
+
+function showTour() {
+  const el = $('tour-info');
+  el.hidden = !$('tour').checked && tour.episodes === 0;
+  const seed = tour.lastSeed == null ? '' : `; this goal's seed ${tour.lastSeed}`;
+  say(el, tour.describe() + seed);
 }
 
 /** A new map or policy starts a new series of decision times. */
@@ -193,7 +244,7 @@ function frame(now) {
   if (snap) {
     const rate = Number($('speed').value);
     const period = 1000 / rate;
-    if (playing && !inFlight && !rebuilding) {
+    if (playing && !inFlight && !rebuilding && !tourWait) {
       const p = pace(stepDueAt, now, period);
       stepDueAt = p.dueAt;
       if (p.due) step();
@@ -430,22 +481,38 @@ async function main() {
   };
   $('scen-n').onchange = () => runScenario($('scen-n').value);
   $('scen-next').onclick = () => runScenario(Number($('scen-n').value) % scens.size + 1);
+  $('random-goal').onclick = randomGoal;
+  $('tour').onchange = () => {
+    if (!$('tour').checked) return showTour();
+    tour.clear();
+    showTour();
+    // An episode that has already ended is not scored: the tour starts with a new goal.
+    if (episodeEnd(snap.state, budget)) randomGoal();
+    else setPlaying(true);
+  };
   $('undo').onclick = () => undoRedo(false);
   $('redo').onclick = () => undoRedo(true);
   showHistory();
   window.addEventListener('keydown', (e) => {
-    if (['INPUT', 'SELECT', 'TEXTAREA'].includes(e.target.tagName)) return;
+    // Keys typed into a field are the field's; a focused checkbox or slider leaves the letters
+    // to the page (and the space bar to itself).
+    const t = e.target;
+    const field = t.tagName === 'INPUT' && !['checkbox', 'radio', 'range'].includes(t.type);
+    if (field || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA') return;
     const key = e.key.toLowerCase();
     if ((e.ctrlKey || e.metaKey) && (key === 'z' || key === 'y')) {
       undoRedo(key === 'y' || e.shiftKey);
       e.preventDefault();
     } else if (e.ctrlKey || e.metaKey || e.altKey) {
       // The browser's own shortcuts (Ctrl+R is not Reset).
-    } else if (e.key === ' ') { $('play').click(); e.preventDefault(); }
+    } else if (e.key === ' ') {
+      if (t.tagName !== 'INPUT') { $('play').click(); e.preventDefault(); }
+    }
     else if (e.key === 's') $('step').click();
     else if (e.key === 'r') $('reset').click();
     else if (e.key === 'c') $('compare').click();
     else if (e.key === 'n' && scens) $('scen-next').click();
+    else if (e.key === 'g') $('random-goal').click();
     else if (e.key === 'e') document.querySelector('input[value=erase]').click();
     else if (e.key === 'w') document.querySelector('input[value=wall]').click();
   });

@@ -50,6 +50,8 @@ const ops = {
   reset() { nav.newEpisode(); },
   // A new task (a MovingAI scenario): robot and goal at once, or neither.
   task({ start, goal }) { nav.setTask(start.x, start.y, goal.x, goal.y); },
+  // A random goal connected to the robot, from a seed (the tour, Random goal); a new episode.
+  randomGoal({ seed }) { return nav.randomGoal(seed); },
   scenarios({ text }) { return Navigator.parseScenarios(text); },
   // Takes up an episode from its path ([x0, y0, ...]) and, in unknown terrain, what was seen.
   resume({ path, known }) { nav.resume(path, known ?? undefined); },

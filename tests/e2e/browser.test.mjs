@@ -235,6 +235,61 @@ test('a MovingAI sample map from the list brings its scenario file', { skip: !ex
   await page.close();
 });
 
+/** The tour's first `n` goals on an open 20² map, the robot driving from far_pair's start. */
+async function tourGoals(n) {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open20.map', openMap(20));
+  await waitFor(page, (s) => s.width === 20);
+  await setSpeed(page, 60);
+  assert.equal(await page.isHidden('#tour-info'), true, 'no tally before the tour');
+  await page.check('#tour');
+  const goals = [];
+  let s = await state(page);
+  while (goals.length < n) {
+    s = await waitFor(page, (t) => t.goal.x !== s.goal.x || t.goal.y !== s.goal.y, 20000);
+    goals.push(s.goal);
+    const from = await path(page);
+    const start = { x: from[0], y: from[1] };
+    assert.ok(Math.max(Math.abs(s.goal.x - start.x), Math.abs(s.goal.y - start.y)) >= 5, `goal ${JSON.stringify(s.goal)} at least a quarter of the side from ${JSON.stringify(start)}`);
+  }
+  return { page, errors, goals };
+}
+
+test('the tour draws a random goal each time one is reached, the same ones for the same page, and tallies them', async () => {
+  const first = await tourGoals(3);
+  const { page, errors, goals } = first;
+  await page.waitForFunction(() => /tour: [3-9] episodes: [3-9] reached within 2× budget/.test(document.getElementById('tour-info').textContent));
+  assert.match(await page.textContent('#tour-info'), /\(100\.0 %\), 0 over, 0 cut off; this goal's seed \d+/);
+  const second = await tourGoals(3);
+  assert.deepEqual(second.goals, goals, 'the goals come from seeds: the same on a fresh page');
+  assert.deepEqual(second.errors, []);
+  await second.page.close();
+  // Off the tour the robot stops at its goal; g draws one more.
+  await page.uncheck('#tour');
+  await waitFor(page, (s) => s.status === 'arrived');
+  await page.waitForTimeout(1000);
+  let s = await state(page);
+  assert.equal(s.status, 'arrived', 'no new goal off the tour');
+  await page.keyboard.press('g');
+  s = await waitFor(page, (t) => t.goal.x !== s.goal.x || t.goal.y !== s.goal.y);
+  // On the tour again, with the robot walled in: the episode is cut off, no goal can be drawn,
+  // and the tour ends with the reason.
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await page.waitForTimeout(200);
+  s = await state(page);
+  const walls = [];
+  for (let dy = -1; dy <= 1; dy++) for (let dx = -1; dx <= 1; dx++) if (dx || dy) walls.push([s.agent.x + dx, s.agent.y + dy, true]);
+  await page.evaluate((changes) => window.goselo.call('cells', { changes: changes.filter(([x, y]) => x > 0 && y > 0 && x < 19 && y < 19) }), walls);
+  await page.check('#tour');
+  await page.waitForSelector('#error:not([hidden])', { timeout: 5000 });
+  assert.match(await page.textContent('#error'), new RegExp(`No random goal: no free cell is connected to the robot's cell \\(${s.agent.x}, ${s.agent.y}\\)`));
+  assert.equal(await page.isChecked('#tour'), false);
+  assert.match(await page.textContent('#tour-info'), /tour: 1 episode: 0 reached within 2× budget \(0\.0 %\), 0 over, 1 cut off/);
+  await page.screenshot({ path: `${OUT}/tour.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('VIN drives in the page and unknown terrain shows the known map against the true one', async () => {
   const { page, errors } = await open(env);
   await page.selectOption('#map', 'builtin:vin16');

@@ -1,10 +1,11 @@
-// The page's pure modules under node, no browser: the undo history, the step clock and the
-// scenario files.
+// The page's pure modules under node, no browser: the undo history, the step clock, the
+// scenario files and the tour's scoring.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { EditHistory } from '../../www/history.js';
 import { pace, budgetUse } from '../../www/ui.js';
 import { ScenarioSet } from '../../www/scen.js';
+import { Tour, episodeEnd } from '../../www/tour.js';
 
 test('a stroke is kept as the cells it changed, undone, redone, and dropped by a new stroke', () => {
   const h = new EditHistory();
@@ -80,4 +81,26 @@ test('the moves are shown against the 2x budget, with the verdict once it is kno
   assert.equal(budgetUse({ steps: 40, status: 'arrived' }, 40), '40 of 40: reached within');
   assert.equal(budgetUse({ steps: 41, status: 'moving' }, 40), '41 of 40: over');
   assert.equal(budgetUse({ steps: 41, status: 'arrived' }, 40), '41 of 40: over');
+});
+
+test('a tour episode ends on the goal, past the 2x budget or cut off, and is tallied', () => {
+  const at = (status, steps) => ({ status, steps });
+  assert.equal(episodeEnd(at('moving', 40), 40), null, 'the last move of the budget is still to come');
+  assert.equal(episodeEnd(at('arrived', 40), 40), 'within');
+  assert.equal(episodeEnd(at('moving', 41), 40), 'over');
+  assert.equal(episodeEnd(at('arrived', 41), 40), 'over');
+  assert.equal(episodeEnd(at('no_path', 3), 40), 'cut off');
+  assert.equal(episodeEnd(at('boxed', 0), null), 'cut off');
+  assert.equal(episodeEnd(at('moving', 999), null), null, 'no budget without a path at the start');
+  const t = new Tour(5);
+  assert.equal(t.describe(), 'tour: no episode decided yet');
+  assert.deepEqual([t.nextSeed(), t.nextSeed()], [5, 6]);
+  assert.equal(t.lastSeed, 6);
+  for (const e of ['within', 'within', 'over']) t.record(e);
+  assert.equal(t.episodes, 3);
+  assert.equal(t.describe(), 'tour: 3 episodes: 2 reached within 2× budget (66.7 %), 1 over, 0 cut off');
+  assert.throws(() => t.record('late'), /not an end of an episode: late/);
+  t.clear();
+  assert.equal(t.episodes, 0);
+  assert.equal(t.nextSeed(), 7, 'a new tally, the seeds go on');
 });
