@@ -31,6 +31,7 @@ let stoppedAtGoal = false;
 const edits = new EditHistory();
 let stroke = null;        // the stroke being painted: the cells before it and its paint calls
 let scens = null;         // the MovingAI scenarios of the map on the page (a ScenarioSet)
+let onScenario = false;   // whether the task on the map is one of them
 /** A notice the status line keeps for a few seconds over "driving to the goal". */
 let notice = null;
 const NOTICE_MS = 4000;
@@ -177,8 +178,10 @@ async function step(n = 1) {
 
 function stopAtGoal() { setPlaying(false); stoppedAtGoal = true; }
 
-/** On the tour: once the episode has ended, scores it and, a moment later, draws the next
- * goal (unless the user has set a task of their own meanwhile, or left the tour). */
+/** On the tour: once the episode has ended, scores it and, a moment later, sets the next task
+ * (unless the user has set one of their own meanwhile, or left the tour): the scenario file's
+ * next one while its tasks are on the map, else a random goal. When no task can be set the
+ * tour ends (an episode is never scored twice). */
 function tourAfterStep() {
   if (tourWait) return;
   const end = episodeEnd(snap.state, budget);
@@ -188,35 +191,42 @@ function tourAfterStep() {
   tourWait = true;
   setTimeout(async () => {
     const stillEnded = episodeEnd(snap.state, budget) != null;
-    if ($('tour').checked && stillEnded) await randomGoal();
+    if ($('tour').checked && stillEnded) await nextTourTask();
     else if (snap.state.status === 'arrived') stopAtGoal();
     tourWait = false;
   }, TOUR_PAUSE_MS);
 }
 
-/** Draws a goal connected to the robot (from the tour's next seed): a new episode. */
+async function nextTourTask() {
+  const ok = onScenario ? await runScenario(Number($('scen-n').value) % scens.size + 1) : await randomGoal();
+  if (!ok) $('tour').checked = false;
+  showTour();
+}
+
+/** Draws a goal connected to the robot (from the tour's next seed): a new episode. Resolves
+ * to whether it did. */
 async function randomGoal() {
   await dropSlowDecision();
   try {
     await call('randomGoal', { seed: tour.nextSeed() });
   } catch (e) {
-    if (e.message === INTERRUPTED) return;
-    $('tour').checked = false;
-    showError(`No random goal: ${e.message}`);
-    return;
+    if (e.message !== INTERRUPTED) showError(`No random goal: ${e.message}`);
+    return false;
   }
   view.resetVisits();
   leftScenario();
   await refreshOptimal();
   showTour();
   setPlaying(true);
+  return true;
 }
 
 function showTour() {
   const el = $('tour-info');
   el.hidden = !$('tour').checked && tour.episodes === 0;
-  const seed = tour.lastSeed == null ? '' : `; this goal's seed ${tour.lastSeed}`;
-  say(el, tour.describe() + seed);
+  const from = onScenario ? `; scenario ${$('scen-n').value} of ${scens.name}`
+    : tour.lastSeed == null ? '' : `; this goal's seed ${tour.lastSeed}`;
+  say(el, tour.describe() + from);
 }
 
 /** A new map or policy starts a new series of decision times. */
@@ -313,16 +323,20 @@ async function setting(op, args, after) {
 /** Shows the scenario picker for `set` (a ScenarioSet), or hides it (null). */
 function showScenarios(set) {
   scens = set;
+  onScenario = false;
   $('scen-row').hidden = $('scen-info').hidden = !set;
   if (!set) return;
   $('scen-n').max = String(set.size);
   $('scen-n').value = '1';
+  $('scen-bucket').max = String(set.lastBucket);
+  $('scen-bucket').value = String(set.at(1).bucket);
   $('scen-total').textContent = `of ${set.size}`;
   say($('scen-info'), `${set.name}: ${set.size} scenarios; pick one`);
 }
 
 /** After the goal or the robot was dragged: the task is no longer the file's. */
 function leftScenario() {
+  onScenario = false;
   if (scens) say($('scen-info'), `${scens.name}: ${scens.size} scenarios; the task on the map is your own (robot or goal moved)`);
 }
 
@@ -332,24 +346,29 @@ async function scenariosFor(name, text) {
   return new ScenarioSet(name, list, snap.state.width, snap.state.height);
 }
 
-/** Sets scenario `n` of the file as the task: the robot to its start, the goal to its goal. */
+/** Sets scenario `n` of the file as the task: the robot to its start, the goal to its goal.
+ * Resolves to whether it did. */
 async function runScenario(n) {
-  if (!scens) return;
+  if (!scens) return false;
   const k = scens.clamp(n);
   $('scen-n').value = String(k);
-  const { start, goal } = scens.at(k);
+  const { start, goal, bucket } = scens.at(k);
+  $('scen-bucket').value = String(bucket);
   await dropSlowDecision();
   try {
     await call('task', { start, goal });
   } catch (e) {
     if (e.message !== INTERRUPTED) showError(`Scenario ${k}: ${e.message} (the task is unchanged)`);
-    return;
+    return false;
   }
   prev = null;
+  onScenario = true;
   view.resetVisits();
   say($('scen-info'), scens.describe(k));
   await refreshOptimal();
+  showTour();
   setPlaying(true);
+  return true;
 }
 
 async function upload(file) {
@@ -480,6 +499,7 @@ async function main() {
     try { await navigator.clipboard.writeText(url); say($('status'), 'link copied', 'ok'); } catch { say($('status'), 'link in the address bar', 'ok'); }
   };
   $('scen-n').onchange = () => runScenario($('scen-n').value);
+  $('scen-bucket').onchange = () => runScenario(scens.firstOfBucket($('scen-bucket').value));
   $('scen-next').onclick = () => runScenario(Number($('scen-n').value) % scens.size + 1);
   $('random-goal').onclick = randomGoal;
   $('tour').onchange = () => {
@@ -487,7 +507,7 @@ async function main() {
     tour.clear();
     showTour();
     // An episode that has already ended is not scored: the tour starts with a new goal.
-    if (episodeEnd(snap.state, budget)) randomGoal();
+    if (episodeEnd(snap.state, budget)) nextTourTask();
     else setPlaying(true);
   };
   $('undo').onclick = () => undoRedo(false);

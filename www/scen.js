@@ -27,6 +27,16 @@ export class ScenarioSet {
   /** Scenario `n` (1-based). */
   at(n) { return this.list[this.clamp(n) - 1]; }
 
+  /** The highest bucket of the file. */
+  get lastBucket() { return this.list.reduce((m, s) => Math.max(m, s.bucket), 0); }
+
+  /** The number of the first scenario of bucket `b` or, where the file has none, of the
+   * next bucket above it (the last scenario past the last bucket). */
+  firstOfBucket(b) {
+    const i = this.list.findIndex((s) => s.bucket >= Number(b));
+    return i < 0 ? this.size : i + 1;
+  }
+
   /** What the page says of scenario `n`. */
   describe(n) {
     const s = this.at(n);

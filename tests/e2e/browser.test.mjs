@@ -188,6 +188,28 @@ test('a MovingAI .scen file sets its tasks on the map; one for another map or on
   await page.click('#scen-next');
   await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 17);
   assert.equal(await page.inputValue('#scen-n'), '1');
+  assert.equal(await page.inputValue('#scen-bucket'), '0');
+  // A bucket picks its first scenario.
+  await page.fill('#scen-bucket', '1');
+  await page.dispatchEvent('#scen-bucket', 'change');
+  await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 2);
+  assert.equal(await page.inputValue('#scen-n'), '2');
+  await page.fill('#scen-bucket', '0');
+  await page.dispatchEvent('#scen-bucket', 'change');
+  await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 17);
+  // The tour goes through the file's tasks in turn: 1 is reached, then 2, and 3 (its start is
+  // the border wall) ends the tour with the reason.
+  await page.click('#error');
+  await setSpeed(page, 60);
+  await page.check('#tour');
+  await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 2);
+  await page.waitForSelector('#error:not([hidden])', { timeout: 20000 });
+  assert.match(await page.textContent('#error'), /Scenario 3: the start: cell \(0, 0\) is an obstacle/);
+  assert.equal(await page.isChecked('#tour'), false);
+  assert.match(await page.textContent('#tour-info'), /tour: 2 episodes: 2 reached within 2× budget \(100\.0 %\), 0 over, 0 cut off; scenario 3 of open20\.map\.scen/);
+  await page.fill('#scen-n', '1');
+  await page.dispatchEvent('#scen-n', 'change');
+  await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 17);
   // Dragging the goal makes the task the user's own.
   await page.evaluate(() => window.goselo.setPlaying(false));
   const from = await cellPoint(page, 17, 17), to = await cellPoint(page, 10, 15);

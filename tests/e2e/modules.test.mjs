@@ -73,6 +73,10 @@ test('a scenario file is checked against the map and read one scenario at a time
   assert.deepEqual([set.clamp(0), set.clamp(2.4), set.clamp(7), set.clamp('x')], [1, 2, 3, 1]);
   assert.deepEqual(set.at(2).goal, { x: 1, y: 1 });
   assert.equal(set.describe(2), 'x.scen: scenario 2 of 3, bucket 1, optimal 2.3 by the file (no corner cutting)');
+  // Buckets 0, 0, 2, 5: a bucket the file lacks gives the next one above it.
+  const gaps = new ScenarioSet('y.scen', [0, 0, 2, 5].map((b) => sc(b, 8, 6, b + 1)), 8, 6);
+  assert.equal(gaps.lastBucket, 5);
+  assert.deepEqual([0, 1, 2, 3, 5, 9].map((b) => gaps.firstOfBucket(b)), [1, 3, 3, 4, 4, 4]);
 });
 
 test('the moves are shown against the 2x budget, with the verdict once it is known', () => {
