@@ -6,8 +6,7 @@ import { compareTask, showComparison, stopComparison } from './compare.js';
 import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from './share.js';
 import { DecisionWorker, INTERRUPTED } from './decisions.js';
 import { EditHistory } from './history.js';
-import { ScenarioSet } from './scen.js';
-import { Tour, episodeEnd } from './tour.js';
+import { Tasks } from './tasks.js';
 
 const $ = (id) => document.getElementById(id);
 const DIRS = ['E', 'SE', 'S', 'SW', 'W', 'NW', 'N', 'NE'];
@@ -30,19 +29,17 @@ let rebuilding = false;
 let stoppedAtGoal = false;
 const edits = new EditHistory();
 let stroke = null;        // the stroke being painted: the cells before it and its paint calls
-let scens = null;         // the MovingAI scenarios of the map on the page (a ScenarioSet)
-let onScenario = false;   // whether the task on the map is one of them
 /** A notice the status line keeps for a few seconds over "driving to the goal". */
 let notice = null;
 const NOTICE_MS = 4000;
-const tour = new Tour();
-/** On the tour, between an episode's end and its next goal's episode: no step is taken. */
-let tourWait = false;
-/** How long the tour shows an ended episode before it draws the next goal. */
-const TOUR_PAUSE_MS = 700;
 
 const worker = new DecisionWorker({ onView: accept, onError: (m) => showError(`The decision worker failed: ${m}`) });
 const call = (op, args) => worker.call(op, args);
+const tasks = new Tasks({
+  call, dropSlowDecision, showError, snap: () => snap, budget: () => budget,
+  started: async () => { prev = null; view.resetVisits(); await refreshOptimal(); setPlaying(true); },
+  play: () => setPlaying(true), stopAtGoal,
+});
 
 function accept(v) {
   snap = v;
@@ -134,7 +131,7 @@ async function load(src, extra = {}, { keepScenarios = rebuilding } = {}) {
   try {
     if (!rebuilding) await dropSlowDecision();
     await call('load', { source: src, policy: $('policy').value, corner: $('corner').value, unknown: $('unknown').checked, ...extra });
-    if (!keepScenarios) showScenarios(null);
+    if (!keepScenarios) tasks.show(null);
     source = src;
     prev = null;
     resetTiming();
@@ -167,8 +164,7 @@ async function step(n = 1) {
     lastStepAt = performance.now();
     plot.push(r.ms);
     statusLine();
-    if ($('tour').checked) tourAfterStep();
-    else if (snap.state.status === 'arrived') stopAtGoal();
+    tasks.afterStep();
   } catch (e) {
     if (e.message !== INTERRUPTED) showError(e.message);
   } finally {
@@ -177,57 +173,6 @@ async function step(n = 1) {
 }
 
 function stopAtGoal() { setPlaying(false); stoppedAtGoal = true; }
-
-/** On the tour: once the episode has ended, scores it and, a moment later, sets the next task
- * (unless the user has set one of their own meanwhile, or left the tour): the scenario file's
- * next one while its tasks are on the map, else a random goal. When no task can be set the
- * tour ends (an episode is never scored twice). */
-function tourAfterStep() {
-  if (tourWait) return;
-  const end = episodeEnd(snap.state, budget);
-  if (!end) return;
-  tour.record(end);
-  showTour();
-  tourWait = true;
-  setTimeout(async () => {
-    const stillEnded = episodeEnd(snap.state, budget) != null;
-    if ($('tour').checked && stillEnded) await nextTourTask();
-    else if (snap.state.status === 'arrived') stopAtGoal();
-    tourWait = false;
-  }, TOUR_PAUSE_MS);
-}
-
-async function nextTourTask() {
-  const ok = onScenario ? await runScenario(Number($('scen-n').value) % scens.size + 1) : await randomGoal();
-  if (!ok) $('tour').checked = false;
-  showTour();
-}
-
-/** Draws a goal connected to the robot (from the tour's next seed): a new episode. Resolves
- * to whether it did. */
-async function randomGoal() {
-  await dropSlowDecision();
-  try {
-    await call('randomGoal', { seed: tour.nextSeed() });
-  } catch (e) {
-    if (e.message !== INTERRUPTED) showError(`No random goal: ${e.message}`);
-    return false;
-  }
-  view.resetVisits();
-  leftScenario();
-  await refreshOptimal();
-  showTour();
-  setPlaying(true);
-  return true;
-}
-
-function showTour() {
-  const el = $('tour-info');
-  el.hidden = !$('tour').checked && tour.episodes === 0;
-  const from = onScenario ? `; scenario ${$('scen-n').value} of ${scens.name}`
-    : tour.lastSeed == null ? '' : `; this goal's seed ${tour.lastSeed}`;
-  say(el, tour.describe() + from);
-}
 
 /** A new map or policy starts a new series of decision times. */
 function resetTiming() { plot.clear(); lastMs = null; }
@@ -254,7 +199,7 @@ function frame(now) {
   if (snap) {
     const rate = Number($('speed').value);
     const period = 1000 / rate;
-    if (playing && !inFlight && !rebuilding && !tourWait) {
+    if (playing && !inFlight && !rebuilding && !tasks.waiting) {
       const p = pace(stepDueAt, now, period);
       stepDueAt = p.dueAt;
       if (p.due) step();
@@ -320,61 +265,10 @@ async function setting(op, args, after) {
   else edit(op, args, after);
 }
 
-/** Shows the scenario picker for `set` (a ScenarioSet), or hides it (null). */
-function showScenarios(set) {
-  scens = set;
-  onScenario = false;
-  $('scen-row').hidden = $('scen-info').hidden = !set;
-  if (!set) return;
-  $('scen-n').max = String(set.size);
-  $('scen-n').value = '1';
-  $('scen-bucket').max = String(set.lastBucket);
-  $('scen-bucket').value = String(set.at(1).bucket);
-  $('scen-total').textContent = `of ${set.size}`;
-  say($('scen-info'), `${set.name}: ${set.size} scenarios; pick one`);
-}
-
-/** After the goal or the robot was dragged: the task is no longer the file's. */
-function leftScenario() {
-  onScenario = false;
-  if (scens) say($('scen-info'), `${scens.name}: ${scens.size} scenarios; the task on the map is your own (robot or goal moved)`);
-}
-
-/** The scenarios of a `.scen` text for the map on the page; throws when they do not fit it. */
-async function scenariosFor(name, text) {
-  const list = await call('scenarios', { text });
-  return new ScenarioSet(name, list, snap.state.width, snap.state.height);
-}
-
-/** Sets scenario `n` of the file as the task: the robot to its start, the goal to its goal.
- * Resolves to whether it did. */
-async function runScenario(n) {
-  if (!scens) return false;
-  const k = scens.clamp(n);
-  $('scen-n').value = String(k);
-  const { start, goal, bucket } = scens.at(k);
-  $('scen-bucket').value = String(bucket);
-  await dropSlowDecision();
-  try {
-    await call('task', { start, goal });
-  } catch (e) {
-    if (e.message !== INTERRUPTED) showError(`Scenario ${k}: ${e.message} (the task is unchanged)`);
-    return false;
-  }
-  prev = null;
-  onScenario = true;
-  view.resetVisits();
-  say($('scen-info'), scens.describe(k));
-  await refreshOptimal();
-  showTour();
-  setPlaying(true);
-  return true;
-}
-
 async function upload(file) {
   try {
     if (/\.scen$/i.test(file.name)) {
-      showScenarios(await scenariosFor(file.name, await file.text()));
+      tasks.show(await tasks.fromFile(file.name, await file.text()));
       say($('status'), `loaded ${file.name}`, 'ok');
     } else if (/\.png$/i.test(file.name) || file.type === 'image/png') {
       const bmp = await createImageBitmap(file);
@@ -464,7 +358,7 @@ async function main() {
         // Its scenario file, where the build copied one.
         const scen = await fetch(`www/maps/${name}.scen`).catch(() => null);
         if (scen?.ok) {
-          try { showScenarios(await scenariosFor(`${name}.scen`, await scen.text())); } catch (e) { showError(`${name}.scen: ${e.message}`); }
+          try { tasks.show(await tasks.fromFile(`${name}.scen`, await scen.text())); } catch (e) { showError(`${name}.scen: ${e.message}`); }
         }
       }
     }
@@ -498,18 +392,6 @@ async function main() {
     history.replaceState(null, '', url);
     try { await navigator.clipboard.writeText(url); say($('status'), 'link copied', 'ok'); } catch { say($('status'), 'link in the address bar', 'ok'); }
   };
-  $('scen-n').onchange = () => runScenario($('scen-n').value);
-  $('scen-bucket').onchange = () => runScenario(scens.firstOfBucket($('scen-bucket').value));
-  $('scen-next').onclick = () => runScenario(Number($('scen-n').value) % scens.size + 1);
-  $('random-goal').onclick = randomGoal;
-  $('tour').onchange = () => {
-    if (!$('tour').checked) return showTour();
-    tour.clear();
-    showTour();
-    // An episode that has already ended is not scored: the tour starts with a new goal.
-    if (episodeEnd(snap.state, budget)) nextTourTask();
-    else setPlaying(true);
-  };
   $('undo').onclick = () => undoRedo(false);
   $('redo').onclick = () => undoRedo(true);
   showHistory();
@@ -531,7 +413,7 @@ async function main() {
     else if (e.key === 's') $('step').click();
     else if (e.key === 'r') $('reset').click();
     else if (e.key === 'c') $('compare').click();
-    else if (e.key === 'n' && scens) $('scen-next').click();
+    else if (e.key === 'n' && tasks.scens) $('scen-next').click();
     else if (e.key === 'g') $('random-goal').click();
     else if (e.key === 'e') document.querySelector('input[value=erase]').click();
     else if (e.key === 'w') document.querySelector('input[value=wall]').click();
@@ -552,8 +434,8 @@ async function main() {
     },
     strokeStart: () => { stroke = cells ? { before: cells.slice(), calls: [] } : null; },
     strokeEnd: endStroke,
-    moveGoal: (c) => call('goal', c).then(() => { view.resetVisits(); leftScenario(); refreshOptimal(); setPlaying(true); }).catch(() => {}),
-    moveRobot: (c) => call('robot', c).then(() => { prev = null; view.resetVisits(); leftScenario(); refreshOptimal(); }).catch(() => {}),
+    moveGoal: (c) => call('goal', c).then(() => { view.resetVisits(); tasks.left(); refreshOptimal(); setPlaying(true); }).catch(() => {}),
+    moveRobot: (c) => call('robot', c).then(() => { prev = null; view.resetVisits(); tasks.left(); refreshOptimal(); }).catch(() => {}),
     brush: () => Number($('brush').value),
     tool: () => document.querySelector('input[name=tool]:checked').value,
   });

@@ -250,9 +250,14 @@ test('a MovingAI sample map from the list brings its scenario file', { skip: !ex
   const f = lines[lines.length - 1].split('\t');
   await page.fill('#scen-n', String(lines.length));
   await page.dispatchEvent('#scen-n', 'change');
-  const s = await waitFor(page, (s) => s.goal.x === Number(f[6]) && s.goal.y === Number(f[7]));
-  assert.deepEqual((await path(page)).slice(0, 2), [Number(f[4]), Number(f[5])]);
-  assert.equal(s.width, Number(f[2]));
+  // The episode starts at the scenario's start with its goal (the map's own first goal may
+  // be the same cell, so both are waited for).
+  const [sx, sy, gx, gy] = [4, 5, 6, 7].map((i) => Number(f[i]));
+  await page.waitForFunction(([sx, sy, gx, gy]) => {
+    const v = window.goselo.snap;
+    return v.path[0] === sx && v.path[1] === sy && v.state.goal.x === gx && v.state.goal.y === gy;
+  }, [sx, sy, gx, gy], { timeout: 10000 });
+  assert.equal((await state(page)).width, Number(f[2]));
   assert.deepEqual(errors, []);
   await page.close();
 });
@@ -293,15 +298,18 @@ test('the tour draws a random goal each time one is reached, the same ones for t
   let s = await state(page);
   assert.equal(s.status, 'arrived', 'no new goal off the tour');
   await page.keyboard.press('g');
-  s = await waitFor(page, (t) => t.goal.x !== s.goal.x || t.goal.y !== s.goal.y);
-  // On the tour again, with the robot walled in: the episode is cut off, no goal can be drawn,
-  // and the tour ends with the reason.
+  // Moving towards it: the new episode has been set up and is driven.
+  s = await waitFor(page, (t) => (t.goal.x !== s.goal.x || t.goal.y !== s.goal.y) && t.steps > 0);
+  // On the tour again, on a fresh map with the robot walled in at its start (1, 1) before its
+  // first step: the episode is cut off, no goal can be drawn, and the tour ends with the reason.
+  // Paused twice: a step still in flight at the first may reach the goal, and a map loaded
+  // after a stop at the goal drives at once.
   await page.evaluate(() => window.goselo.setPlaying(false));
   await page.waitForTimeout(200);
-  s = await state(page);
-  const walls = [];
-  for (let dy = -1; dy <= 1; dy++) for (let dx = -1; dx <= 1; dx++) if (dx || dy) walls.push([s.agent.x + dx, s.agent.y + dy, true]);
-  await page.evaluate((changes) => window.goselo.call('cells', { changes: changes.filter(([x, y]) => x > 0 && y > 0 && x < 19 && y < 19) }), walls);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await uploadText(page, 'open20b.map', openMap(20));
+  s = await waitFor(page, (t) => t.agent.x === 1 && t.agent.y === 1 && t.steps === 0);
+  await page.evaluate(() => window.goselo.call('cells', { changes: [[2, 1, true], [1, 2, true], [2, 2, true]] }));
   await page.check('#tour');
   await page.waitForSelector('#error:not([hidden])', { timeout: 5000 });
   assert.match(await page.textContent('#error'), new RegExp(`No random goal: no free cell is connected to the robot's cell \\(${s.agent.x}, ${s.agent.y}\\)`));
