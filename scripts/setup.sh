@@ -31,8 +31,9 @@ if ! command -v node >/dev/null 2>&1; then
   apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q nodejs npm
 fi
 
-# npm packages: binaryen (wasm-opt for the demo build), playwright-core (browser tests).
-if [ ! -x node_modules/.bin/wasm-opt ] || [ ! -d node_modules/playwright-core ]; then
+# npm packages: binaryen (wasm-opt for the demo build), playwright-core (browser tests),
+# typescript (the package's types checked).
+if [ ! -x node_modules/.bin/wasm-opt ] || [ ! -d node_modules/playwright-core ] || [ ! -x node_modules/.bin/tsc ]; then
   log "installing npm packages"
   npm ci --no-audit --no-fund
 fi
