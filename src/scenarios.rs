@@ -26,11 +26,9 @@ pub fn random_task<R: Rng>(
     }
     for _ in 0..20 {
         let goal = free[rng.random_range(0..free.len())];
-        let reach = planner::flood(grid, goal, rule);
-        let starts: Vec<Cell> = free
-            .iter()
-            .copied()
-            .filter(|&c| c != goal && reach[grid.index(c)] && c.octile(goal) >= min_distance)
+        let starts: Vec<Cell> = connected(grid, goal, rule)
+            .into_iter()
+            .filter(|c| c.octile(goal) >= min_distance)
             .collect();
         if !starts.is_empty() {
             let start = starts[rng.random_range(0..starts.len())];
@@ -61,11 +59,7 @@ pub fn random_goal<R: Rng>(
     if grid.is_blocked(from) {
         return None;
     }
-    let reach = planner::flood(grid, from, rule);
-    let connected: Vec<Cell> = grid
-        .free_cells()
-        .filter(|&c| c != from && reach[grid.index(c)])
-        .collect();
+    let connected = connected(grid, from, rule);
     let far: Vec<Cell> = connected
         .iter()
         .copied()
@@ -76,6 +70,14 @@ pub fn random_goal<R: Rng>(
         return None;
     }
     Some(pool[rng.random_range(0..pool.len())])
+}
+
+/// The free cells other than `from` that a robot at `from` can reach, in row-major order.
+fn connected(grid: &Grid, from: Cell, rule: CornerRule) -> Vec<Cell> {
+    let reach = planner::flood(grid, from, rule);
+    grid.free_cells()
+        .filter(|&c| c != from && reach[grid.index(c)])
+        .collect()
 }
 
 /// How much longer a way of length `optimal` is than the straight line of length `straight`
