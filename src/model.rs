@@ -25,7 +25,8 @@ pub const SHIPPED_WEIGHTS: &[u8] = include_bytes!("../weights/goselo.bin");
 /// The network's shape.
 #[derive(Config, Debug)]
 pub struct GoseloNetConfig {
-    /// Input channels: [`CHANNELS`] for the GOSELO map, more for [`InputKind::GoseloLocal`].
+    /// Input channels: [`CHANNELS`](crate::encoder::CHANNELS) for the GOSELO map, more for
+    /// [`InputKind::GoseloLocal`].
     #[config(default = 6)]
     pub in_channels: usize,
     /// Input side S.
