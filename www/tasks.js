@@ -86,6 +86,7 @@ export class Tasks {
   /** Draws a goal connected to the robot (from the tour's next seed): a new episode.
    * Resolves to whether it did. */
   async randomGoal() {
+    if (!this.page.snap()) return false;  // before the first map
     await this.page.dropSlowDecision();
     try {
       await this.page.call('randomGoal', { seed: this.tour.nextSeed() });
@@ -136,7 +137,7 @@ export class Tasks {
   }
 
   tourToggled() {
-    if (!$('tour').checked) return this.showTour();
+    if (!$('tour').checked || !this.page.snap()) return this.showTour();
     this.tour.clear();
     this.showTour();
     // An episode that has already ended is not scored: the tour starts with a new task.
