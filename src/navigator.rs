@@ -173,6 +173,13 @@ impl Navigator {
     pub fn policy_name(&self) -> &'static str {
         self.policy.name()
     }
+    /// Unknown terrain: where the rays of a laser scan from the robot's cell and heading end
+    /// ([`crate::sensor::Laser::fan`]), what the next step's scan will reveal up to; `None`
+    /// when the terrain is known.
+    pub fn laser_fan(&self) -> Option<Vec<glam::DVec2>> {
+        let u = self.unknown.as_ref()?;
+        Some(u.laser.fan(&u.truth, self.agent, self.heading.degrees()))
+    }
     /// Cells visited so far, the start first.
     pub fn path(&self) -> &[Cell] {
         &self.path

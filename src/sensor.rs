@@ -48,37 +48,79 @@ impl Laser {
     /// than once; `from` itself is not included.
     pub fn scan(&self, truth: &Grid, from: Cell, heading_deg: f64) -> Vec<(Cell, bool)> {
         let mut out = Vec::new();
-        let o = from.centre();
-        let (w, h) = (truth.width() as f64, truth.height() as f64);
+        for a in self.angles(heading_deg) {
+            self.cast(truth, from, a, |c, blocked| out.push((c, blocked)));
+        }
+        out
+    }
+
+    /// Where each ray of a scan from `from` ends, in map coordinates (cells; a cell's centre
+    /// at + 0.5): in the first obstacle it meets, at the map's edge or at its range. The
+    /// page draws the field of view with them.
+    ///
+    /// ```
+    /// use goselo::{sensor::Laser, Cell, Grid};
+    /// let mut g = Grid::new(60, 60).unwrap();
+    /// g.set_blocked(Cell::new(30, 10), true);
+    /// let ends = Laser::default().fan(&g, Cell::new(10, 10), 0.0);
+    /// assert_eq!(ends.len(), 201);
+    /// assert!((30.0..30.5).contains(&ends[100].x), "the middle ray stops in the wall");
+    /// ```
+    pub fn fan(&self, truth: &Grid, from: Cell, heading_deg: f64) -> Vec<DVec2> {
+        self.angles(heading_deg)
+            .map(|a| {
+                let d = self.cast(truth, from, a, |_, _| {});
+                from.centre() + DVec2::from_angle(a.to_radians()) * d
+            })
+            .collect()
+    }
+
+    /// The rays' directions, degrees, spread evenly over the field of view.
+    fn angles(&self, heading_deg: f64) -> impl Iterator<Item = f64> + '_ {
         let n = self.rays.max(1);
-        for k in 0..n {
-            let a = if n == 1 {
+        (0..n).map(move |k| {
+            if n == 1 {
                 heading_deg
             } else {
                 heading_deg - self.half_fov_deg
                     + 2.0 * self.half_fov_deg * k as f64 / (n - 1) as f64
-            };
-            let d = DVec2::from_angle(a.to_radians());
-            let mut last = from;
-            let steps = (self.range / MARCH) as usize;
-            for s in 1..=steps {
-                let p = o + d * (s as f64 * MARCH);
-                if p.x < 0.0 || p.y < 0.0 || p.x >= w || p.y >= h {
-                    break;
-                }
-                let c = Cell::new(p.x as u32, p.y as u32);
-                if c == last {
-                    continue;
-                }
-                last = c;
-                let blocked = truth.is_blocked(c);
-                out.push((c, blocked));
-                if blocked {
-                    break;
-                }
+            }
+        })
+    }
+
+    /// Marches one ray from the centre of `from` at `angle_deg`, calling `visit` with each
+    /// cell it enters (and whether it is blocked) up to and including the first obstacle.
+    /// Returns how far it went, cells.
+    fn cast(
+        &self,
+        truth: &Grid,
+        from: Cell,
+        angle_deg: f64,
+        mut visit: impl FnMut(Cell, bool),
+    ) -> f64 {
+        let o = from.centre();
+        let (w, h) = (truth.width() as f64, truth.height() as f64);
+        let d = DVec2::from_angle(angle_deg.to_radians());
+        let mut last = from;
+        let steps = (self.range / MARCH) as usize;
+        for s in 1..=steps {
+            let t = s as f64 * MARCH;
+            let p = o + d * t;
+            if p.x < 0.0 || p.y < 0.0 || p.x >= w || p.y >= h {
+                return t - MARCH;
+            }
+            let c = Cell::new(p.x as u32, p.y as u32);
+            if c == last {
+                continue;
+            }
+            last = c;
+            let blocked = truth.is_blocked(c);
+            visit(c, blocked);
+            if blocked {
+                return t;
             }
         }
-        out
+        steps as f64 * MARCH
     }
 }
 

@@ -306,6 +306,15 @@ impl WasmNavigator {
         self.nav.known().unwrap_or_default()
     }
 
+    /// In unknown terrain, where the laser's rays from the robot end, `[x0, y0, x1, y1, ...]`
+    /// in cells (a cell's centre at + 0.5; 201 rays over ±50° of the heading, each to the
+    /// first obstacle, the map's edge or 100 cells); empty when the terrain is known.
+    #[wasm_bindgen(js_name = laserFan)]
+    pub fn laser_fan(&self) -> Vec<f32> {
+        let ends = self.nav.laser_fan().unwrap_or_default();
+        ends.iter().flat_map(|p| [p.x as f32, p.y as f32]).collect()
+    }
+
     /// Chooses the policy: `cnn` (GOSELO), `vin`, `expert` or `greedy`.
     #[wasm_bindgen(js_name = setPolicy)]
     pub fn set_policy(&mut self, name: &str) -> Result<(), JsError> {

@@ -555,3 +555,15 @@ fn random_goals_equal_the_native_ones_and_a_walled_in_robot_gets_an_error() {
     assert_eq!(m, "no free cell is connected to the robot's cell (4, 2)");
     assert_eq!(state(&n)["goal"], goal);
 }
+
+#[wasm_bindgen_test]
+fn the_laser_fan_comes_in_unknown_terrain_only() {
+    let mut n = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    assert!(n.laser_fan().is_empty());
+    n.set_unknown_terrain(true);
+    let fan = n.laser_fan();
+    assert_eq!(fan.len(), 2 * 201);
+    assert!(fan
+        .chunks(2)
+        .all(|p| (0.0..=6.0).contains(&p[0]) && (0.0..=4.0).contains(&p[1])));
+}

@@ -552,3 +552,37 @@ fn a_random_goal_starts_an_episode_on_the_true_map_or_changes_nothing() {
     assert_eq!(boxed.random_goal(1), None);
     assert_eq!(boxed.goal(), Cell::new(0, 0));
 }
+
+#[test]
+fn the_laser_fan_is_drawn_from_the_robot_in_unknown_terrain_only() {
+    let mut g = open(40, 20);
+    for y in 0..20 {
+        g.set_blocked(Cell::new(25, y), true);
+    }
+    let mut nav = Navigator::new(
+        g,
+        Cell::new(5, 10),
+        Cell::new(20, 10),
+        CornerRule::NoCut,
+        Box::new(GreedyPolicy),
+        16,
+    )
+    .unwrap();
+    assert_eq!(nav.laser_fan(), None, "the terrain is known");
+    nav.set_unknown_terrain(true);
+    let fan = nav.laser_fan().unwrap();
+    assert_eq!(fan.len(), crate::sensor::Laser::default().rays);
+    let from = nav.agent().centre();
+    for p in &fan {
+        let v = *p - from;
+        assert!(
+            v.length() <= 100.0 + 1e-9 && v.x > 0.0,
+            "{p:?}: ahead, within range"
+        );
+        assert!(p.x <= 25.5, "{p:?}: not beyond the wall");
+    }
+    assert!(
+        (25.0..25.5).contains(&fan[fan.len() / 2].x),
+        "the middle ray ends in the wall"
+    );
+}
