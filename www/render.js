@@ -75,16 +75,33 @@ export class WorldView {
     return x >= 0 && y >= 0 && x < this.width && y < this.height ? { x, y } : null;
   }
 
-  draw({ pose, goal, path, expertPath, showVisits, showExpert }) {
+  /** `fan`: in unknown terrain, the ends of the laser's rays from cell `from` ([x0, y0, …],
+   * cells), drawn as its field of view. */
+  draw({ pose, goal, path, expertPath, showVisits, showExpert, fan, from }) {
     const { ctx, cell } = this;
     ctx.imageSmoothingEnabled = false;
     ctx.drawImage(this.mapLayer, 0, 0, this.width * cell, this.height * cell);
     if (showVisits) ctx.drawImage(this.visitLayer, 0, 0, this.width * cell, this.height * cell);
+    if (fan?.length && from) drawFan(ctx, from, fan, cell);
     if (showExpert && expertPath?.length > 2) polyline(ctx, expertPath, cell, '#2a9d8f', [cell * 0.8, cell * 0.5]);
     if (path?.length > 2) polyline(ctx, path, cell, '#1d4ed8');
     if (goal) drawGoal(ctx, goal, cell, this.canvas);
     if (pose) drawRobot(ctx, pose, cell, this.canvas);
   }
+}
+
+function drawFan(ctx, from, fan, cell) {
+  ctx.save();
+  ctx.fillStyle = 'rgba(255, 209, 102, 0.28)';
+  ctx.strokeStyle = 'rgba(214, 150, 0, 0.6)';
+  ctx.lineWidth = Math.max(1, cell * 0.08);
+  ctx.beginPath();
+  ctx.moveTo((from.x + 0.5) * cell, (from.y + 0.5) * cell);
+  for (let i = 0; i < fan.length; i += 2) ctx.lineTo(fan[i] * cell, fan[i + 1] * cell);
+  ctx.closePath();
+  ctx.fill();
+  ctx.stroke();
+  ctx.restore();
 }
 
 function polyline(ctx, flat, cell, color, dash = []) {

@@ -66,6 +66,8 @@ function snapshot() {
   if (!nav) return null;
   const state = nav.state();
   const view = { state, path: nav.path(), encoding: nav.encoding(), encodingSize: nav.encodingSize() };
+  // Unknown terrain: where the laser's rays from the robot end (the field of view drawn).
+  view.fan = state.unknownTerrain ? nav.laserFan() : null;
   if (state.mapVersion !== cellsVersion) {
     view.cells = nav.cells();
     view.known = nav.known();

@@ -342,8 +342,20 @@ test('VIN drives in the page and unknown terrain shows the known map against the
   s = await waitFor(page, (s) => s.unknownTerrain === true && s.policy === 'cnn');
   const shown = await page.evaluate(() => window.goselo.known?.length ?? 0);
   assert.equal(shown, 48 * 48, 'the page has the known map to draw');
+  // The laser's field of view: 201 ray ends, within 100 cells of the robot.
+  const fan = await page.evaluate(() => {
+    const v = window.goselo.snap;
+    return { ends: Array.from(v.fan), at: v.state.agent };
+  });
+  assert.equal(fan.ends.length, 2 * 201);
+  for (let i = 0; i < fan.ends.length; i += 2) {
+    assert.ok(Math.hypot(fan.ends[i] - fan.at.x - 0.5, fan.ends[i + 1] - fan.at.y - 0.5) <= 100.01);
+  }
   await page.screenshot({ path: `${OUT}/unknown-terrain.png` });
   await waitFor(page, (s) => s.steps >= 10, 20000);
+  await page.uncheck('#unknown');
+  await waitFor(page, (s) => s.unknownTerrain === false);
+  assert.equal(await page.evaluate(() => window.goselo.snap.fan), null, 'no laser in known terrain');
   assert.deepEqual(errors, []);
   await page.close();
 });
