@@ -82,8 +82,8 @@ pub struct Navigator {
     last_encoding: Option<Encoding>,
     keep_encoding: Option<InputKind>,
     status: Status,
-    /// `(map_version, truth_version, goal, rule, cells connected to the goal)`.
-    reach: Option<(u64, u64, Cell, CornerRule, Vec<bool>)>,
+    /// `(truth_key(), goal, rule, cells connected to the goal)`.
+    reach: Option<((bool, u64), Cell, CornerRule, Vec<bool>)>,
     /// Unknown terrain: the true map (`grid` is then the known map).
     unknown: Option<Unknown>,
     /// Changes whenever a cell of the true map changes in unknown terrain.
@@ -316,24 +316,28 @@ impl Navigator {
         self.status = self.current_status();
     }
 
-    /// Whether the goal can be reached from the robot's cell on the current map (a flood fill
-    /// from the goal, recomputed only after the map, goal or rule changed).
+    /// Whether the goal can be reached from the robot's cell on the true map (a flood fill
+    /// from the goal, recomputed only after the true map, goal or rule changed: in unknown
+    /// terrain what the laser reveals changes only the known map).
     pub fn goal_reachable(&mut self) -> bool {
-        let fresh = matches!(&self.reach, Some((v, t, g, r, _))
-            if *v == self.map_version && *t == self.truth_version && *g == self.goal
-                && *r == self.rule);
+        let key = self.truth_key();
+        let fresh = matches!(&self.reach, Some((k, g, r, _))
+            if *k == key && *g == self.goal && *r == self.rule);
         if !fresh {
             let set = planner::flood(self.truth(), self.goal, self.rule);
-            self.reach = Some((
-                self.map_version,
-                self.truth_version,
-                self.goal,
-                self.rule,
-                set,
-            ));
+            self.reach = Some((key, self.goal, self.rule, set));
         }
-        let set = &self.reach.as_ref().expect("just set").4;
+        let set = &self.reach.as_ref().expect("just set").3;
         set[self.grid.index(self.agent)]
+    }
+
+    /// Which version of the true map this is: the known map's version in known terrain (the
+    /// two are one), the true map's in unknown terrain. Switching the terrain bumps both.
+    fn truth_key(&self) -> (bool, u64) {
+        match self.unknown {
+            Some(_) => (true, self.truth_version),
+            None => (false, self.map_version),
+        }
     }
 
     fn current_status(&mut self) -> Status {

@@ -586,3 +586,28 @@ fn the_laser_fan_is_drawn_from_the_robot_in_unknown_terrain_only() {
         "the middle ray ends in the wall"
     );
 }
+
+#[test]
+fn in_unknown_terrain_a_wall_painted_across_the_goal_is_no_path_and_its_gap_a_path_again() {
+    // What the laser reveals changes only the known map; a wall painted on the true map, and
+    // a gap opened in it, change whether the goal can be reached.
+    let mut nav = Navigator::new(
+        open(30, 12),
+        Cell::new(2, 5),
+        Cell::new(27, 5),
+        CornerRule::NoCut,
+        Box::new(ExpertPolicy::new()),
+        16,
+    )
+    .unwrap();
+    nav.set_unknown_terrain(true);
+    assert_eq!(nav.step().status, Status::Moving);
+    for y in 0..12 {
+        nav.set_cell(Cell::new(20, y), true).unwrap();
+    }
+    assert_eq!(nav.step().status, Status::NoPath);
+    assert_eq!(nav.step().status, Status::NoPath, "sensing keeps the verdict");
+    nav.set_cell(Cell::new(20, 3), false).unwrap();
+    assert_eq!(nav.step().status, Status::Moving);
+    assert_eq!(nav.run(200), Status::Arrived);
+}
