@@ -82,8 +82,7 @@ pub struct Navigator {
     last_encoding: Option<Encoding>,
     keep_encoding: Option<InputKind>,
     status: Status,
-    /// `(truth_key(), goal, rule, cells connected to the goal)`.
-    reach: Option<((bool, u64), Cell, CornerRule, Vec<bool>)>,
+    reach: Option<Reach>,
     /// Unknown terrain: the true map (`grid` is then the known map).
     unknown: Option<Unknown>,
     /// Changes whenever a cell of the true map changes in unknown terrain.
@@ -320,15 +319,19 @@ impl Navigator {
     /// from the goal, recomputed only after the true map, goal or rule changed: in unknown
     /// terrain what the laser reveals changes only the known map).
     pub fn goal_reachable(&mut self) -> bool {
-        let key = self.truth_key();
-        let fresh = matches!(&self.reach, Some((k, g, r, _))
-            if *k == key && *g == self.goal && *r == self.rule);
+        let (truth, goal, rule) = (self.truth_key(), self.goal, self.rule);
+        let fresh = matches!(&self.reach, Some(r)
+            if r.truth == truth && r.goal == goal && r.rule == rule);
         if !fresh {
-            let set = planner::flood(self.truth(), self.goal, self.rule);
-            self.reach = Some((key, self.goal, self.rule, set));
+            let cells = planner::flood(self.truth(), goal, rule);
+            self.reach = Some(Reach {
+                truth,
+                goal,
+                rule,
+                cells,
+            });
         }
-        let set = &self.reach.as_ref().expect("just set").3;
-        set[self.grid.index(self.agent)]
+        self.reach.as_ref().expect("just set").cells[self.grid.index(self.agent)]
     }
 
     /// Which version of the true map this is: the known map's version in known terrain (the
@@ -436,6 +439,16 @@ impl Navigator {
         }
         self.status
     }
+}
+
+/// The cells connected to the goal on the true map ([`Navigator::goal_reachable`]'s cache),
+/// and what they were flooded for.
+struct Reach {
+    /// [`Navigator::truth_key`] of the map flooded.
+    truth: (bool, u64),
+    goal: Cell,
+    rule: CornerRule,
+    cells: Vec<bool>,
 }
 
 /// A navigator could not be made.

@@ -606,7 +606,11 @@ fn in_unknown_terrain_a_wall_painted_across_the_goal_is_no_path_and_its_gap_a_pa
         nav.set_cell(Cell::new(20, y), true).unwrap();
     }
     assert_eq!(nav.step().status, Status::NoPath);
-    assert_eq!(nav.step().status, Status::NoPath, "sensing keeps the verdict");
+    assert_eq!(
+        nav.step().status,
+        Status::NoPath,
+        "sensing keeps the verdict"
+    );
     nav.set_cell(Cell::new(20, 3), false).unwrap();
     assert_eq!(nav.step().status, Status::Moving);
     assert_eq!(nav.run(200), Status::Arrived);
