@@ -15,19 +15,28 @@ if (decisionsOnly) {
   // The scalability table: one decision of GOSELO (over 200 steps), and of VIN and the
   // expert right after a map edit (which makes them plan again), on VIN-style maps.
   console.log('wasm in node', process.version, ': one decision, median ms (VIN and expert: right after a map edit)');
-  console.log('   map     GOSELO        VIN      K     expert');
+  console.log('   map     GOSELO    unknown        VIN      K     expert');
   for (const n of sizes) {
     const nav = Navigator.generate('vin', n, n, 42);
     nav.setCornerRule('cut');
     const start = nav.state().agent;
-    const goselo = [];
-    for (let i = 0; i < 210; i++) {
-      const t = performance.now();
-      const r = nav.step();
-      if (i >= 10) goselo.push(performance.now() - t);
-      if (r.status === 'arrived' || r.status === 'boxed') nav.setRobot(start.x, start.y);
-    }
-    nav.setRobot(start.x, start.y);
+    // GOSELO over 200 steps (after 10 to warm up), back to the start on arrival; then the same
+    // in unknown terrain (a laser scan first, what it finds into the known map).
+    const goseloSteps = () => {
+      const times = [];
+      for (let i = 0; i < 210; i++) {
+        const t = performance.now();
+        const r = nav.step();
+        if (i >= 10) times.push(performance.now() - t);
+        if (r.status === 'arrived' || r.status === 'boxed') nav.setRobot(start.x, start.y);
+      }
+      nav.setRobot(start.x, start.y);
+      return times;
+    };
+    const goselo = goseloSteps();
+    nav.setUnknownTerrain(true);
+    const unknown = goseloSteps();
+    nav.setUnknownTerrain(false);
     // A free cell far from the robot and the goal, toggled before each timed decision.
     const cells = nav.cells(), goal = nav.state().goal;
     let spare = null, best = -1;
@@ -48,7 +57,7 @@ if (decisionsOnly) {
     const vin = afterEdit('vin', vinReps);
     const expert = afterEdit('expert', expertReps);
     const k = Math.max(10, Math.ceil((5 * n) / 4));
-    console.log(`${String(n).padStart(5)}² ${median(goselo).toFixed(3).padStart(10)} ${vin.toFixed(1).padStart(10)} ${String(k).padStart(6)} ${expert.toFixed(2).padStart(10)}`);
+    console.log(`${String(n).padStart(5)}² ${median(goselo).toFixed(3).padStart(10)} ${median(unknown).toFixed(3).padStart(10)} ${vin.toFixed(1).padStart(10)} ${String(k).padStart(6)} ${expert.toFixed(2).padStart(10)}`);
     nav.free();
   }
   process.exit(0);

@@ -109,6 +109,8 @@ pub struct DecisionRow {
     pub size: u32,
     /// Encode + CNN + forced avoidance + move.
     pub goselo_ms: f64,
+    /// The same in unknown terrain: a laser scan first, what it finds into the known map.
+    pub goselo_unknown_ms: f64,
     /// After a map edit: value iteration over the whole map + the move.
     pub vin_ms: f64,
     pub vin_iterations: usize,
@@ -141,19 +143,26 @@ pub fn decisions(sizes: &[u32], steps: usize) -> Result<Vec<DecisionRow>, String
             Navigator::new(grid.clone(), start, goal, CornerRule::Cut, p, 32)
                 .map_err(|e| e.to_string())
         };
-        let mut g = nav(Box::new(crate::model::CnnPolicy::shipped()?))?;
-        let mut goselo = Vec::new();
-        for i in 0..steps + 10 {
-            let t = time_us(|| {
-                g.step();
-            });
-            if i >= 10 {
-                goselo.push(t / 1e3);
+        // GOSELO over `steps` steps (after 10 to warm up), back to the start on arrival.
+        let goselo_steps = |unknown: bool| -> Result<Vec<f64>, String> {
+            let mut g = nav(Box::new(crate::model::CnnPolicy::shipped()?))?;
+            g.set_unknown_terrain(unknown);
+            let mut times = Vec::new();
+            for i in 0..steps + 10 {
+                let t = time_us(|| {
+                    g.step();
+                });
+                if i >= 10 {
+                    times.push(t / 1e3);
+                }
+                if matches!(g.status(), Status::Arrived | Status::Boxed) {
+                    g.set_robot(start).map_err(|e| e.to_string())?;
+                }
             }
-            if matches!(g.status(), Status::Arrived | Status::Boxed) {
-                g.set_robot(start).map_err(|e| e.to_string())?;
-            }
-        }
+            Ok(times)
+        };
+        let goselo = goselo_steps(false)?;
+        let goselo_unknown = goselo_steps(true)?;
         let after_edit = |nav: &mut Navigator, reps: usize| -> Vec<f64> {
             (0..reps)
                 .map(|k| {
@@ -176,6 +185,7 @@ pub fn decisions(sizes: &[u32], steps: usize) -> Result<Vec<DecisionRow>, String
         rows.push(DecisionRow {
             size: n,
             goselo_ms: median(goselo),
+            goselo_unknown_ms: median(goselo_unknown),
             vin_ms: median(vin),
             vin_iterations: crate::vin::iterations(n, n),
             expert_ms: median(expert),

@@ -483,8 +483,8 @@ mod cli {
                             "native: one decision, median ms (VIN and expert: right after a map edit)"
                         );
                         println!(
-                            "{:>6} {:>10} {:>10} {:>6} {:>10}",
-                            "map", "GOSELO", "VIN", "K", "expert"
+                            "{:>6} {:>10} {:>10} {:>10} {:>6} {:>10}",
+                            "map", "GOSELO", "unknown", "VIN", "K", "expert"
                         );
                     }
                     // One size at a time, printed as it completes (VIN takes minutes at 1024²).
@@ -495,8 +495,13 @@ mod cli {
                                 println!("{}", serde_json::to_string(&r).expect("serialisable"));
                             } else {
                                 println!(
-                                    "{:>5}² {:>10.3} {:>10.1} {:>6} {:>10.2}",
-                                    r.size, r.goselo_ms, r.vin_ms, r.vin_iterations, r.expert_ms
+                                    "{:>5}² {:>10.3} {:>10.3} {:>10.1} {:>6} {:>10.2}",
+                                    r.size,
+                                    r.goselo_ms,
+                                    r.goselo_unknown_ms,
+                                    r.vin_ms,
+                                    r.vin_iterations,
+                                    r.expert_ms
                                 );
                             }
                         }
