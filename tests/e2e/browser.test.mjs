@@ -269,9 +269,11 @@ async function tourGoals(n) {
   await waitFor(page, (s) => s.width === 20);
   await setSpeed(page, 60);
   assert.equal(await page.isHidden('#tour-info'), true, 'no tally before the tour');
+  // The map's own goal, read before the tour starts: if the robot is already there, the
+  // tour's first goal comes at once.
+  let s = await state(page);
   await page.check('#tour');
   const goals = [];
-  let s = await state(page);
   while (goals.length < n) {
     s = await waitFor(page, (t) => t.goal.x !== s.goal.x || t.goal.y !== s.goal.y, 20000);
     goals.push(s.goal);
