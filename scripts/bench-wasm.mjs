@@ -10,6 +10,17 @@ const decisionsOnly = process.argv.includes('--decisions');
 const sizes = (process.argv.slice(2).find((a) => !a.startsWith('--')) ?? '32,128,512,1024').split(',').map(Number);
 const median = (xs) => xs.sort((a, b) => a - b)[xs.length >> 1];
 const time = (f) => { const t = performance.now(); f(); return performance.now() - t; };
+/** The times of `n` steps after `warm` untimed ones, the robot back to `start` on arrival. */
+function stepTimes(nav, start, warm, n) {
+  const times = [];
+  for (let i = 0; i < warm + n; i++) {
+    const t = performance.now();
+    const r = nav.step();
+    if (i >= warm) times.push(performance.now() - t);
+    if (r.status === 'arrived' || r.status === 'boxed') nav.setRobot(start.x, start.y);
+  }
+  return times;
+}
 
 if (decisionsOnly) {
   // The scalability table: one decision of GOSELO (over 200 steps), and of VIN and the
@@ -22,20 +33,11 @@ if (decisionsOnly) {
     const start = nav.state().agent;
     // GOSELO over 200 steps (after 10 to warm up), back to the start on arrival; then the same
     // in unknown terrain (a laser scan first, what it finds into the known map).
-    const goseloSteps = () => {
-      const times = [];
-      for (let i = 0; i < 210; i++) {
-        const t = performance.now();
-        const r = nav.step();
-        if (i >= 10) times.push(performance.now() - t);
-        if (r.status === 'arrived' || r.status === 'boxed') nav.setRobot(start.x, start.y);
-      }
-      nav.setRobot(start.x, start.y);
-      return times;
-    };
-    const goselo = goseloSteps();
+    const goselo = stepTimes(nav, start, 10, 200);
+    nav.setRobot(start.x, start.y);
     nav.setUnknownTerrain(true);
-    const unknown = goseloSteps();
+    const unknown = stepTimes(nav, start, 10, 200);
+    nav.setRobot(start.x, start.y);
     nav.setUnknownTerrain(false);
     // A free cell far from the robot and the goal, toggled before each timed decision.
     const cells = nav.cells(), goal = nav.state().goal;
@@ -80,14 +82,7 @@ console.log('\ndecision with the GOSELO CNN (median of 300 steps)');
 for (const n of sizes) {
   const nav = Navigator.generate('vin', n, n, 42);
   nav.setPolicy('cnn');
-  const start = nav.state().agent;
-  const times = [];
-  for (let i = 0; i < 320; i++) {
-    const t = performance.now();
-    const r = nav.step();
-    if (i >= 20) times.push(performance.now() - t);
-    if (r.status === 'arrived' || r.status === 'boxed') nav.setRobot(start.x, start.y);
-  }
+  const times = stepTimes(nav, nav.state().agent, 20, 300);
   console.log(`${String(n).padStart(5)}²   ${median(times).toFixed(3)} ms`);
   nav.free();
 }
