@@ -476,5 +476,4 @@ fn check_free(grid: &Grid, c: Cell) -> Result<(), EditError> {
 }
 
 #[cfg(test)]
-#[path = "navigator/tests.rs"]
 mod tests;
