@@ -14,7 +14,7 @@ use burn::nn::{Linear, LinearConfig, PaddingConfig2d};
 use burn::record::{BinBytesRecorder, HalfPrecisionSettings, Recorder};
 use burn::tensor::activation::relu;
 use burn::tensor::backend::Backend;
-use burn::tensor::{Tensor, TensorData};
+use burn::tensor::{s, Tensor, TensorData};
 
 /// The inference backend: burn's ndarray backend on the CPU (natively and in wasm).
 pub type Cpu = burn::backend::NdArray<f32>;
@@ -82,6 +82,20 @@ impl<B: Backend> GoseloNet<B> {
         self.fc2.forward(x)
     }
 
+    /// The same logits as [`GoseloNet::forward`], each convolution computed as patches times
+    /// its weight matrix ([`conv_as_matmul`]): what the policy runs. In wasm under node burn's
+    /// direct stride-2 convolution made one mirrored decision's network pass 1.4-1.8 ms, this
+    /// 1.0-1.4 ms (README, "Decision time"). Not for training: the gradients of `forward` are
+    /// the ones measured.
+    pub fn infer(&self, x: Tensor<B, 4>) -> Tensor<B, 2> {
+        let x = relu(conv_as_matmul(&self.conv1, x));
+        let x = relu(conv_as_matmul(&self.conv2, x));
+        let x = relu(conv_as_matmul(&self.conv3, x));
+        let x: Tensor<B, 2> = x.flatten(1, 3);
+        let x = relu(self.fc1.forward(x));
+        self.fc2.forward(x)
+    }
+
     /// The weights as bytes (half precision).
     pub fn to_bytes(&self) -> Vec<u8> {
         BinBytesRecorder::<HalfPrecisionSettings>::default()
@@ -100,6 +114,35 @@ impl<B: Backend> GoseloNet<B> {
             .map_err(|e| format!("cannot read the weights: {e}"))?;
         Ok(config.init::<B>(device).load_record(record))
     }
+}
+
+/// One of the network's convolutions (3x3, stride 2, padding 1, as [`GoseloNetConfig::init`]
+/// makes them) as im2col and a matrix product: the nine strided views of the padded input
+/// stacked into `[N, 9C, H'W']` columns, times the weights as a `[O, 9C]` matrix, plus the bias.
+/// The same sums as `conv.forward(x)` in another order.
+fn conv_as_matmul<B: Backend>(conv: &Conv2d<B>, x: Tensor<B, 4>) -> Tensor<B, 4> {
+    const K: usize = 3;
+    let [n, c, h, w] = x.dims();
+    let (ho, wo) = (h.div_ceil(2), w.div_ceil(2));
+    let padded = x.pad((1, 1, 1, 1), 0.0);
+    let patches = (0..K * K)
+        .map(|k| {
+            let (kh, kw) = (k / K, k % K);
+            padded
+                .clone()
+                .slice(s![.., .., kh..kh + 2 * ho - 1;2, kw..kw + 2 * wo - 1;2])
+                .unsqueeze_dim::<5>(2)
+        })
+        .collect();
+    // [N, C, 9, H', W'] → [N, 9C, H'W']: the order of the weights' [C, 3, 3].
+    let columns: Tensor<B, 3> = Tensor::cat(patches, 2).reshape([n, c * K * K, ho * wo]);
+    let weight = conv.weight.val();
+    let out = weight.dims()[0];
+    let mut y = weight.reshape([1, out, c * K * K]).matmul(columns);
+    if let Some(bias) = &conv.bias {
+        y = y + bias.val().reshape([1, out, 1]);
+    }
+    y.reshape([n, out, ho, wo])
 }
 
 /// Where the training command writes, and `goselo eval` reads, the weights for `input`
@@ -242,7 +285,7 @@ impl<B: Backend> CnnPolicy<B> {
     pub fn logits(&self, enc: &Encoding) -> [f32; 8] {
         let mut l = [0.0; 8];
         if !self.mirror {
-            let out = self.net.forward(input_tensor(enc, &self.device));
+            let out = self.net.infer(input_tensor(enc, &self.device));
             let v: Vec<f32> = out.into_data().into_vec().unwrap_or_else(|_| vec![0.0; 8]);
             l.copy_from_slice(&v[..8]);
             return l;
@@ -254,7 +297,7 @@ impl<B: Backend> CnnPolicy<B> {
         let x = Tensor::from_data(TensorData::new(both, [2, c, s, s]), &self.device);
         let v: Vec<f32> = self
             .net
-            .forward(x)
+            .infer(x)
             .into_data()
             .into_vec()
             .unwrap_or_else(|_| vec![0.0; 16]);
@@ -350,6 +393,47 @@ mod tests {
             let shape = |c: &GoseloNetConfig| (c.in_channels, c.input, c.channels, c.hidden);
             assert_eq!(shape(&config), shape(&on_card), "{input:?}");
             GoseloNet::<Cpu>::from_bytes(&config, &bytes, &Default::default()).unwrap();
+        }
+    }
+
+    /// `[n, c, side, side]` numbers in [-1, 1) that repeat (no random generator needed).
+    fn input(n: usize, c: usize, side: usize) -> Tensor<Cpu, 4> {
+        let data = (0..n * c * side * side)
+            .map(|i| ((i * 7919) % 1000) as f32 / 500.0 - 1.0)
+            .collect();
+        Tensor::from_data(
+            TensorData::new(data, [n, c, side, side]),
+            &Default::default(),
+        )
+    }
+
+    fn floats(t: Tensor<Cpu, 2>) -> Vec<f32> {
+        t.into_data().into_vec().unwrap()
+    }
+
+    #[test]
+    fn inference_gives_the_logits_of_the_convolutions() {
+        // The shipped network, batches of one and two (mirror averaging), and a fresh one on
+        // an odd-sided input (20 → 10 → 5 → 3) with another channel count.
+        let net = shipped().unwrap();
+        let fresh = GoseloNetConfig::new()
+            .with_in_channels(7)
+            .with_input(20)
+            .init::<Cpu>(&Default::default());
+        for (net, x) in [
+            (&net, input(1, 6, 32)),
+            (&net, input(2, 6, 32)),
+            (&fresh, input(2, 7, 20)),
+        ] {
+            let want = floats(net.forward(x.clone()));
+            let got = floats(net.infer(x));
+            assert_eq!(got.len(), want.len());
+            for (g, w) in got.iter().zip(&want) {
+                assert!(
+                    (g - w).abs() <= 1e-4 * w.abs().max(1.0),
+                    "{got:?} against {want:?}"
+                );
+            }
         }
     }
 }
