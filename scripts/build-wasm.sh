@@ -8,7 +8,7 @@ wasm-pack build --profile wasm-release --target web --mode no-install --out-dir 
 # wasm-opt from npm's binaryen (Debian's binaryen 108 produces modules that crash on load).
 if [ -x node_modules/.bin/wasm-opt ]; then
   node_modules/.bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int \
-    --enable-sign-ext --enable-mutable-globals pkg/goselo_bg.wasm -o pkg/goselo_bg.opt.wasm
+    --enable-sign-ext --enable-mutable-globals --enable-simd pkg/goselo_bg.wasm -o pkg/goselo_bg.opt.wasm
   mv pkg/goselo_bg.opt.wasm pkg/goselo_bg.wasm
 else
   echo "[build-wasm] node_modules/.bin/wasm-opt missing (run scripts/setup.sh): module not optimised" >&2

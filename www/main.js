@@ -7,6 +7,7 @@ import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from 
 import { DecisionWorker, INTERRUPTED } from './decisions.js';
 import { EditHistory } from './history.js';
 import { Tasks } from './tasks.js';
+import { unsupported } from './support.js';
 
 const $ = (id) => document.getElementById(id);
 const DIRS = ['E', 'SE', 'S', 'SW', 'W', 'NW', 'N', 'NE'];
@@ -337,6 +338,8 @@ async function comparePolicies() {
 }
 
 async function main() {
+  const missing = unsupported();
+  if (missing) throw new Error(missing);
   const titles = ['obstacles, L+4', 'obstacles, 4L', 'obstacles, 8L', 'visits, L+4', 'visits, 4L', 'visits, 8L',
     'obstacles, local 32 cells', 'visits, local 32 cells'];
   for (const title of titles) {

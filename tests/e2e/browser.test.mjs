@@ -29,6 +29,20 @@ test('the page loads with no console error; first interactive and bytes measured
   await page.close();
 });
 
+test('a browser without WebAssembly SIMD is told so and nothing starts', async () => {
+  const page = await env.browser.newPage();
+  // This Chromium has SIMD: make the probe fail, as an older browser's would.
+  await page.addInitScript(() => {
+    const validate = WebAssembly.validate;
+    WebAssembly.validate = (bytes) => (bytes.length < 40 ? false : validate(bytes));
+  });
+  await page.goto(env.url);
+  await page.waitForSelector('#error:not([hidden])', { timeout: 20000 });
+  assert.match(await page.textContent('#error'), /does not run WebAssembly SIMD.*Firefox 89/);
+  assert.equal(await page.evaluate(() => document.body.dataset.ready), undefined, 'the page did not start');
+  await page.close();
+});
+
 test('the robot reaches the goal on the default map', async () => {
   const { page, errors } = await open(env);
   await setSpeed(page, 60);

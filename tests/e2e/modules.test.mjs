@@ -1,11 +1,12 @@
 // The page's pure modules under node, no browser: the undo history, the step clock, the
-// scenario files and the tour's scoring.
+// scenario files, the tour's scoring and the browser check.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { EditHistory } from '../../www/history.js';
 import { pace, budgetUse } from '../../www/ui.js';
 import { ScenarioSet } from '../../www/scen.js';
 import { Tour, episodeEnd } from '../../www/tour.js';
+import { unsupported } from '../../www/support.js';
 
 test('a stroke is kept as the cells it changed, undone, redone, and dropped by a new stroke', () => {
   const h = new EditHistory();
@@ -107,4 +108,8 @@ test('a tour episode ends on the goal, past the 2x budget or cut off, and is tal
   t.clear();
   assert.equal(t.episodes, 0);
   assert.equal(t.nextSeed(), 7, 'a new tally, the seeds go on');
+});
+
+test('node 20 passes the browser check: its WebAssembly has SIMD', () => {
+  assert.equal(unsupported(), null);
 });
