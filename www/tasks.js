@@ -8,6 +8,8 @@ import { Tour, episodeEnd } from './tour.js';
 const $ = (id) => document.getElementById(id);
 /** How long the tour shows an ended episode before it sets the next task. */
 const TOUR_PAUSE_MS = 700;
+/** The largest seed the navigator takes (`Navigator.randomGoal`). */
+const MAX_SEED = 4294967295;
 
 export class Tasks {
   /**
@@ -27,6 +29,7 @@ export class Tasks {
     $('scen-bucket').onchange = () => this.run(this.scens.firstOfBucket($('scen-bucket').value));
     $('scen-next').onclick = () => this.next();
     $('random-goal').onclick = () => this.randomGoal();
+    $('goal-seed').onchange = () => this.seedTyped();
     $('tour').onchange = () => this.tourToggled();
   }
 
@@ -83,13 +86,27 @@ export class Tasks {
   /** The file's next scenario (after the last, the first). */
   next() { return this.run((Number($('scen-n').value) % this.scens.size) + 1); }
 
-  /** Draws a goal connected to the robot (from the tour's next seed): a new episode.
-   * Resolves to whether it did. */
+  /** The seed field: the next random goal's seed, a whole number as the navigator takes it. */
+  seedTyped() {
+    const field = $('goal-seed');
+    const v = Number(field.value);
+    if (field.value.trim() !== '' && Number.isInteger(v) && v >= 0 && v <= MAX_SEED) {
+      this.tour.seed = v;
+      return;
+    }
+    this.page.showError(`The seed "${field.value}" is not a whole number from 0 to ${MAX_SEED} (the next goal's seed stays ${this.tour.seed})`);
+    field.value = String(this.tour.seed);
+  }
+
+  /** Draws a goal connected to the robot (from the seed field, which then moves on to the
+   * next seed): a new episode. Resolves to whether it did. */
   async randomGoal() {
     if (!this.page.snap()) return false;  // before the first map
     await this.page.dropSlowDecision();
     try {
-      await this.page.call('randomGoal', { seed: this.tour.nextSeed() });
+      const seed = this.tour.nextSeed();
+      $('goal-seed').value = String(this.tour.seed);
+      await this.page.call('randomGoal', { seed });
     } catch (e) {
       if (e.message !== INTERRUPTED) this.page.showError(`No random goal: ${e.message}`);
       return false;
@@ -115,14 +132,13 @@ export class Tasks {
       return;
     }
     if (this.waiting) return;
-    const end = episodeEnd(s, this.page.budget());
+    const end = this.ended();
     if (!end) return;
     this.tour.record(end);
     this.showTour();
     this.waiting = true;
     setTimeout(async () => {
-      const stillEnded = episodeEnd(this.page.snap().state, this.page.budget()) != null;
-      if ($('tour').checked && stillEnded) await this.nextOnTour();
+      if ($('tour').checked && this.ended()) await this.nextOnTour();
       else if (this.page.snap().state.status === 'arrived') this.page.stopAtGoal();
       this.waiting = false;
     }, TOUR_PAUSE_MS);
@@ -141,9 +157,12 @@ export class Tasks {
     this.tour.clear();
     this.showTour();
     // An episode that has already ended is not scored: the tour starts with a new task.
-    if (episodeEnd(this.page.snap().state, this.page.budget())) this.nextOnTour();
+    if (this.ended()) this.nextOnTour();
     else this.page.play();
   }
+
+  /** How the episode on the map has ended (`ENDS` of tour.js), or null while it goes on. */
+  ended() { return episodeEnd(this.page.snap().state, this.page.budget()); }
 
   showTour() {
     const el = $('tour-info');

@@ -336,6 +336,38 @@ test('the tour draws a random goal each time one is reached, the same ones for t
   await page.close();
 });
 
+test('a random goal from a typed seed comes again from the same cell; a bad seed is refused and kept', async () => {
+  const { page, errors } = await open(env);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await uploadText(page, 'open20s.map', openMap(20));
+  await waitFor(page, (t) => t.width === 20 && t.agent.x === 1 && t.agent.y === 1);
+  const typeSeed = async (text) => {
+    await page.fill('#goal-seed', text);
+    await page.dispatchEvent('#goal-seed', 'change');
+  };
+  // The robot to `cell`, the goal first to `away` next to it (a drawn goal is at least a
+  // quarter of the side away, so never there), then the goal drawn from `seed`.
+  const drawFrom = async (cell, away, seed) => {
+    await page.evaluate(() => window.goselo.setPlaying(false));
+    await page.evaluate((c) => window.goselo.call('robot', c), cell);
+    await page.evaluate((c) => window.goselo.call('goal', c), away);
+    await page.evaluate(() => window.goselo.setPlaying(false));
+    await typeSeed(String(seed));
+    await page.click('#random-goal');
+    return (await waitFor(page, (t) => t.goal.x !== away.x || t.goal.y !== away.y)).goal;
+  };
+  const a = await drawFrom({ x: 1, y: 1 }, { x: 2, y: 1 }, 5);
+  assert.equal(await page.inputValue('#goal-seed'), '6', 'the field moves on to the next seed');
+  assert.match(await page.textContent('#tour-info'), /this goal's seed 5/);
+  assert.deepEqual(await drawFrom({ x: 1, y: 1 }, { x: 2, y: 1 }, 5), a, 'seed 5 from (1, 1) again');
+  await typeSeed('-3');
+  await page.waitForSelector('#error:not([hidden])', { timeout: 5000 });
+  assert.match(await page.textContent('#error'), /The seed "-3" is not a whole number from 0 to 4294967295 \(the next goal's seed stays 6\)/);
+  assert.equal(await page.inputValue('#goal-seed'), '6');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('VIN drives in the page and unknown terrain shows the known map against the true one', async () => {
   const { page, errors } = await open(env);
   await page.selectOption('#map', 'builtin:vin16');
