@@ -1,0 +1,182 @@
+// End-to-end tests of the demo page in headless Chromium: maps and tasks from files and links: .map uploads, .scen files, the sample maps, shared links.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, readFileSync } from 'node:fs';
+import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, OUT } from './helpers.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.close(); });
+
+test('uploading a MovingAI .map works', async () => {
+  const { page, errors } = await open(env);
+  const sample = new URL('../../www/maps/arena.map', import.meta.url).pathname;
+  const text = existsSync(sample) ? readFileSync(sample, 'utf8') : openMap(49);
+  await uploadText(page, 'arena.map', text);
+  const s = await waitFor(page, (s) => s.width === 49 && s.height === 49, 10000);
+  assert.equal(s.width, 49);
+  assert.match(await page.textContent('#status'), /loaded arena\.map|driving|goal reached/);
+  await page.screenshot({ path: `${OUT}/upload-map.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a map uploaded after the robot reached the goal drives at once; one uploaded while paused waits', async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open20.map', openMap(20));
+  await waitFor(page, (s) => s.width === 20);
+  await setSpeed(page, 60);
+  await waitFor(page, (s) => s.status === 'arrived');
+  assert.equal(await page.textContent('#play'), 'Play');
+  await uploadText(page, 'open24.map', openMap(24));
+  await waitFor(page, (s) => s.width === 24 && s.steps >= 3, 10000);
+  assert.equal(await page.textContent('#play'), 'Pause');
+  // Paused by the user: the next map waits for Play.
+  await page.click('#play');
+  await uploadText(page, 'open28.map', openMap(28));
+  await waitFor(page, (s) => s.width === 28);
+  await page.waitForTimeout(500);
+  assert.equal((await state(page)).steps, 0);
+  assert.equal(await page.textContent('#play'), 'Play');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a bad upload shows the line and reason and keeps the current map', async () => {
+  const { page } = await open(env);
+  const before = await state(page);
+  await uploadText(page, 'bad.map', 'type octile\nheight 3\nwidth 3\nmap\n...\n.x.\n...\n');
+  await page.waitForSelector('#error:not([hidden])', { timeout: 5000 });
+  await page.waitForTimeout(500);
+  const msg = await page.textContent('#error');
+  assert.match(msg, /bad\.map: line 6: unknown terrain character 'x'/);
+  assert.match(msg, /unchanged/);
+  const after = await state(page);
+  assert.equal(after.width, before.width);
+  await page.screenshot({ path: `${OUT}/upload-bad.png` });
+  await page.close();
+});
+
+test('a scenario exported as a link opens the same map, robot and goal', async () => {
+  const { page } = await open(env);
+  await uploadText(page, 'open.map', openMap(30));
+  await waitFor(page, (s) => s.width === 30);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await page.click('#share');
+  const url = page.url();
+  assert.match(url, /#s=/);
+  const s0 = await state(page);
+  const again = await env.browser.newPage();
+  await again.goto(url);
+  await again.waitForSelector('body[data-ready="1"]');
+  const s1 = await state(again);
+  assert.equal(s1.width, 30);
+  assert.deepEqual(s1.goal, s0.goal);
+  await again.close();
+  await page.close();
+});
+
+test('a MovingAI .scen file sets its tasks on the map; one for another map or onto a wall is refused', async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open20.map', openMap(20));
+  await waitFor(page, (s) => s.width === 20);
+  assert.equal(await page.isHidden('#scen-row'), true, 'no picker before a scenario file');
+  const line = (b, sx, sy, gx, gy, opt, w = 20) => `${b}\tmaps/open20.map\t${w}\t${w}\t${sx}\t${sy}\t${gx}\t${gy}\t${opt}`;
+  const scen = ['version 1', line(0, 2, 2, 17, 17, 21.21320344), line(1, 2, 17, 17, 2, 21.21320344), line(2, 0, 0, 5, 5, 7.1)].join('\n') + '\n';
+  await uploadText(page, 'open20.map.scen', scen);
+  await page.waitForSelector('#scen-row:not([hidden])', { timeout: 5000 });
+  assert.equal(await page.textContent('#scen-total'), 'of 3');
+  // Scenario 2 by number.
+  await page.fill('#scen-n', '2');
+  await page.dispatchEvent('#scen-n', 'change');
+  let s = await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 2);
+  assert.deepEqual((await path(page)).slice(0, 2), [2, 17], 'the episode starts at its start');
+  assert.match(await page.textContent('#scen-info'), /scenario 2 of 3, bucket 1, optimal 21\.2 by the file/);
+  s = await waitFor(page, (s) => s.status === 'arrived');
+  assert.equal((await page.textContent('#stats')).includes('21.2'), true, 'the page\'s optimal is the file\'s');
+  assert.match(await page.textContent('#stats'), /2× budget\d+ of 30: reached within/, 'twice the 15 moves');
+  // Next goes to 3, whose start is the border wall: refused, the task stays.
+  await page.click('#scen-next');
+  await page.waitForSelector('#error:not([hidden])', { timeout: 5000 });
+  assert.match(await page.textContent('#error'), /Scenario 3: the start: cell \(0, 0\) is an obstacle \(the task is unchanged\)/);
+  s = await state(page);
+  assert.deepEqual([s.goal, (await path(page)).slice(0, 2)], [{ x: 17, y: 2 }, [2, 17]]);
+  // Next wraps round to 1.
+  await page.click('#scen-next');
+  await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 17);
+  assert.equal(await page.inputValue('#scen-n'), '1');
+  assert.equal(await page.inputValue('#scen-bucket'), '0');
+  // A bucket picks its first scenario.
+  await page.fill('#scen-bucket', '1');
+  await page.dispatchEvent('#scen-bucket', 'change');
+  await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 2);
+  assert.equal(await page.inputValue('#scen-n'), '2');
+  await page.fill('#scen-bucket', '0');
+  await page.dispatchEvent('#scen-bucket', 'change');
+  await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 17);
+  // The tour goes through the file's tasks in turn: 1 is reached, then 2, and 3 (its start is
+  // the border wall) ends the tour with the reason.
+  await page.click('#error');
+  await setSpeed(page, 60);
+  await page.check('#tour');
+  await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 2);
+  await page.waitForSelector('#error:not([hidden])', { timeout: 20000 });
+  assert.match(await page.textContent('#error'), /Scenario 3: the start: cell \(0, 0\) is an obstacle/);
+  assert.equal(await page.isChecked('#tour'), false);
+  assert.match(await page.textContent('#tour-info'), /tour: 2 episodes: 2 reached within 2× budget \(100\.0 %\), 0 over, 0 cut off; scenario 3 of open20\.map\.scen/);
+  await page.fill('#scen-n', '1');
+  await page.dispatchEvent('#scen-n', 'change');
+  await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 17);
+  // Dragging the goal makes the task the user's own.
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  const from = await cellPoint(page, 17, 17), to = await cellPoint(page, 10, 15);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(to.x, to.y, { steps: 5 });
+  await page.mouse.up();
+  await waitFor(page, (s) => s.goal.x === 10 && s.goal.y === 15);
+  assert.match(await page.textContent('#scen-info'), /3 scenarios; the task on the map is your own/);
+  // A file for another map size: refused, the picker keeps the first file.
+  await uploadText(page, 'other.map.scen', ['version 1', line(0, 2, 2, 5, 5, 4.2, 30)].join('\n'));
+  await page.waitForFunction(() => document.getElementById('error').textContent.includes('other.map.scen'));
+  assert.match(await page.textContent('#error'), /other\.map\.scen: scenario 1 is for a 30×30 map \(maps\/open20\.map\), the current map is 20×20; load that map first \(the current map is unchanged\)/);
+  assert.equal(await page.textContent('#scen-total'), 'of 3');
+  // A bad line is named.
+  await uploadText(page, 'bad.scen', 'version 1\n0\tm\t20\n');
+  await page.waitForFunction(() => document.getElementById('error').textContent.includes('bad.scen'));
+  assert.match(await page.textContent('#error'), /bad\.scen: line 2: expected 9 tab-separated fields, got 3/);
+  // Clear keeps the file (the same map); a new map drops it.
+  await page.click('#clear');
+  await page.waitForTimeout(300);
+  assert.equal(await page.isHidden('#scen-row'), false);
+  await uploadText(page, 'open24.map', openMap(24));
+  await waitFor(page, (s) => s.width === 24);
+  assert.equal(await page.isHidden('#scen-row'), true);
+  await page.screenshot({ path: `${OUT}/scenario-file.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a MovingAI sample map from the list brings its scenario file', { skip: !existsSync(new URL('../../www/maps/arena.map.scen', import.meta.url)) && 'no sample maps in www/maps' }, async () => {
+  const { page, errors } = await open(env);
+  await page.selectOption('#map', 'movingai:arena.map');
+  await waitFor(page, (s) => s.width === 49);
+  await page.waitForSelector('#scen-row:not([hidden])', { timeout: 5000 });
+  const lines = readFileSync(new URL('../../www/maps/arena.map.scen', import.meta.url), 'utf8').trim().split('\n').slice(1);
+  assert.equal(await page.textContent('#scen-total'), `of ${lines.length}`);
+  const f = lines[lines.length - 1].split('\t');
+  await page.fill('#scen-n', String(lines.length));
+  await page.dispatchEvent('#scen-n', 'change');
+  // The episode starts at the scenario's start with its goal (the map's own first goal may
+  // be the same cell, so both are waited for).
+  const [sx, sy, gx, gy] = [4, 5, 6, 7].map((i) => Number(f[i]));
+  await page.waitForFunction(([sx, sy, gx, gy]) => {
+    const v = window.goselo.snap;
+    return v.path[0] === sx && v.path[1] === sy && v.state.goal.x === gx && v.state.goal.y === gy;
+  }, [sx, sy, gx, gy], { timeout: 10000 });
+  assert.equal((await state(page)).width, Number(f[2]));
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+/** The tour's first `n` goals on an open 20² map, the robot driving from far_pair's start. */

@@ -1,0 +1,256 @@
+// End-to-end tests of the demo page in headless Chromium: the page: loading, driving, painting, dragging, undo, and what it shows.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, OUT } from './helpers.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.close(); });
+
+test('the page loads with no console error; first interactive and bytes measured', async () => {
+  const page = await env.browser.newPage({ viewport: { width: 1200, height: 900 } });
+  const errors = [];
+  let bytes = 0;
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('response', async (r) => { try { bytes += (await r.body()).length; } catch { /* redirects */ } });
+  const t0 = Date.now();
+  await page.goto(env.url);
+  await page.waitForSelector('body[data-ready="1"]', { timeout: 20000 });
+  const firstInteractive = Date.now() - t0;
+  await page.waitForTimeout(1500);
+  console.log(`first interactive: ${firstInteractive} ms; bytes transferred: ${bytes} (${(bytes / 1e6).toFixed(2)} MB)`);
+  await page.screenshot({ path: `${OUT}/page-loaded.png` });
+  assert.deepEqual(errors, []);
+  const s = await state(page);
+  assert.equal(s.policy, 'cnn', 'the CNN drives by default');
+  assert.ok(s.steps > 0, 'the robot drives');
+  await page.close();
+});
+
+test('a browser without WebAssembly SIMD is told so and nothing starts', async () => {
+  const page = await env.browser.newPage();
+  // This Chromium has SIMD: make the probe fail, as an older browser's would.
+  await page.addInitScript(() => {
+    const validate = WebAssembly.validate;
+    WebAssembly.validate = (bytes) => (bytes.length < 40 ? false : validate(bytes));
+  });
+  await page.goto(env.url);
+  await page.waitForSelector('#error:not([hidden])', { timeout: 20000 });
+  assert.match(await page.textContent('#error'), /does not run WebAssembly SIMD.*Firefox 89/);
+  assert.equal(await page.evaluate(() => document.body.dataset.ready), undefined, 'the page did not start');
+  await page.close();
+});
+
+test('the robot reaches the goal on the default map', async () => {
+  const { page, errors } = await open(env);
+  await setSpeed(page, 60);
+  const s = await waitFor(page, (s) => s.status === 'arrived', 40000);
+  assert.deepEqual(s.agent, s.goal);
+  await page.screenshot({ path: `${OUT}/default-arrived.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a wall painted across its route while it drives makes it go around', async () => {
+  // With the expert: this tests that edits reach the running robot. (The shipped CNN gets
+  // trapped behind this 30-cell wall: a known weakness, see the README.)
+  const { page } = await open(env);
+  await page.selectOption('#policy', 'expert');
+  await uploadText(page, 'open.map', openMap(40));
+  await waitFor(page, (s) => s.width === 40);
+  await setSpeed(page, 10);
+  await waitFor(page, (s) => s.steps >= 3);
+  // A wall across the map at y = 20 from the left border to x = 30, drawn with the mouse,
+  // the robot driving on at 1 step/s (at 10 it had passed row 19 once, on a loaded machine,
+  // before the 60 mouse moves were done).
+  await setSpeed(page, 1);
+  const a = await cellPoint(page, 1, 20), b = await cellPoint(page, 30, 20);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(b.x, b.y, { steps: 60 });
+  await page.mouse.up();
+  const before = await state(page);
+  assert.ok(before.agent.y < 19, 'the wall lies ahead of the robot');
+  await setSpeed(page, 60);
+  const s = await waitFor(page, (s) => s.status === 'arrived', 40000);
+  const p = await path(page);
+  await page.screenshot({ path: `${OUT}/wall-detour.png` });
+  const crossings = [];
+  for (let i = 0; i < p.length; i += 2) if (p[i + 1] === 20) crossings.push(p[i]);
+  assert.ok(crossings.length > 0 && crossings.every((x) => x > 30), `crossed row 20 at ${crossings}`);
+  assert.deepEqual(s.agent, s.goal);
+  await page.close();
+});
+
+test('dragging the goal mid-run redirects the robot', async () => {
+  const { page } = await open(env);
+  await uploadText(page, 'open.map', openMap(40));
+  await waitFor(page, (s) => s.width === 40);
+  await setSpeed(page, 10);
+  await waitFor(page, (s) => s.steps >= 3);
+  const s0 = await state(page);
+  const from = await cellPoint(page, s0.goal.x, s0.goal.y), to = await cellPoint(page, 37, 3);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(to.x, to.y, { steps: 20 });
+  await page.mouse.up();
+  const moved = await waitFor(page, (s) => s.goal.x === 37 && s.goal.y === 3, 5000);
+  assert.notDeepEqual(moved.goal, s0.goal);
+  await setSpeed(page, 60);
+  const s = await waitFor(page, (s) => s.status === 'arrived', 40000);
+  assert.deepEqual(s.agent, { x: 37, y: 3 });
+  await page.screenshot({ path: `${OUT}/goal-dragged.png` });
+  await page.close();
+});
+
+test('a painted stroke is undone and redone (buttons and Ctrl+Z), and a new map forgets it', async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open40.map', openMap(40));
+  const s0 = await waitFor(page, (s) => s.width === 40);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  assert.equal(await page.isDisabled('#undo'), true);
+  // A stroke along row 20, x 10..25, away from the robot and the goal (the far corners).
+  assert.ok(Math.abs(s0.agent.y - 20) > 8 && Math.abs(s0.goal.y - 20) > 8);
+  await page.evaluate(() => { document.getElementById('brush').value = '0'; });
+  const walls = async () => {
+    const rows = (await page.evaluate(() => window.goselo.call('movingai'))).trim().split('\n').slice(4);
+    let n = 0;
+    for (let x = 10; x <= 25; x++) n += rows[20][x] === '@' ? 1 : 0;
+    return n;
+  };
+  const a = await cellPoint(page, 10, 20), b = await cellPoint(page, 25, 20);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(b.x, b.y, { steps: 30 });
+  await page.mouse.up();
+  await page.waitForFunction(() => !document.getElementById('undo').disabled, null, { timeout: 5000 });
+  assert.equal(await walls(), 16);
+  await page.click('#undo');
+  await page.waitForFunction(() => !document.getElementById('redo').disabled);
+  assert.equal(await walls(), 0);
+  assert.equal(await page.isDisabled('#undo'), true);
+  await page.click('#redo');
+  assert.equal(await walls(), 16);
+  await page.locator('#world').focus().catch(() => {});
+  await page.keyboard.press('Control+z');
+  assert.equal(await walls(), 0);
+  await page.keyboard.press('Control+Shift+z');
+  assert.equal(await walls(), 16);
+  // A new map starts with nothing to undo.
+  await uploadText(page, 'open30.map', openMap(30));
+  await waitFor(page, (s) => s.width === 30);
+  // (The history is cleared once the load is done, a moment after the new map's first view.)
+  await page.waitForFunction(() => document.getElementById('undo').disabled && document.getElementById('redo').disabled, null, { timeout: 5000 });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('the stats show the median ms per decision, cleared with a new map', async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open.map', openMap(40));
+  await waitFor(page, (s) => s.width === 40);
+  const stat = (name) => page.evaluate((n) => {
+    const dts = [...document.querySelectorAll('#stats dt')];
+    return dts.find((d) => d.textContent === n)?.nextElementSibling.textContent;
+  }, name);
+  // The robot drives at 15 steps/s: after a few steps the median is a number of milliseconds.
+  await waitFor(page, (s) => s.steps >= 5);
+  await page.waitForTimeout(200);
+  const shown = await stat('ms / decision');
+  assert.match(shown, /^\d+\.\d\d median$/);
+  assert.ok(Number(shown.split(' ')[0]) > 0);
+  assert.match(await stat('last decision'), /^\d+\.\d\d ms$/);
+  // A new map starts a new series: nothing to show until its first step.
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await uploadText(page, 'open30.map', openMap(30));
+  await waitFor(page, (s) => s.width === 30);
+  await page.waitForTimeout(200);
+  assert.equal(await stat('ms / decision'), '–');
+  assert.equal(await stat('last decision'), '–');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('the rose shows the network\'s move probabilities and the move taken', async () => {
+  const { page, errors } = await open(env);
+  const r = await page.evaluate(async () => {
+    const { roseRays } = await import(new URL('www/render.js', location.href).href);
+    return {
+      p: roseRays([2, 0, 0, 0, -Infinity, 0, 0, 1], true),
+      s: roseRays([-3, -1, -2, -Infinity, -3, -3, -3, -3], false),
+      none: roseRays(Array(8).fill(-Infinity), true),
+    };
+  });
+  const sum = r.p.reduce((a, x) => a + x.share, 0);
+  assert.ok(Math.abs(sum - 1) < 1e-9, `softmax shares sum to ${sum}`);
+  // e² / (e² + e + 5): 49 %, e / (…): 18 %, 1 / (…): 7 %; a ruled-out move 0.
+  assert.deepEqual(r.p.map((x) => x.label), ['49', '7', '7', '7', '0', '7', '7', '18']);
+  assert.equal(r.p[4].share, 0);
+  assert.deepEqual(r.s.map((x) => x.share), [0, 1, 0.5, 0, 0, 0, 0, 0]);
+  assert.ok(r.s.every((x) => x.label === ''));
+  assert.ok(r.none.every((x) => x.share === 0));
+  // The page draws it: after a few steps the move taken is a red ray on the canvas.
+  const count = (rgb) => page.evaluate((rgb) => {
+    const c = document.getElementById('rose');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (rgb.every((v, j) => Math.abs(d[i + j] - v) < 8) && d[i + 3] === 255) n++;
+    return n;
+  }, rgb);
+  await waitFor(page, (s) => s.steps >= 3);
+  await page.waitForTimeout(200);
+  const red = await count([0xd6, 0x28, 0x28]);
+  assert.ok(red > 20, `${red} red pixels`);
+  // In the corner of an open map (start (1, 1)) five moves are blocked: five 8×8 grey squares.
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await uploadText(page, 'open12.map', openMap(12));
+  await waitFor(page, (s) => s.width === 12);
+  await page.waitForTimeout(200);
+  assert.equal(await count([0xd6, 0x28, 0x28]), 0, 'a new episode has no move taken yet');
+  await page.click('#step');
+  await waitFor(page, (s) => s.steps === 1);
+  await page.waitForTimeout(200);
+  assert.equal(await count([0x88, 0x88, 0x88]), 5 * 64);
+  await page.locator('#rose').screenshot({ path: `${OUT}/rose.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('the goal and the robot are drawn whole at the edges of a big map', async () => {
+  const { page, errors } = await open(env);
+  const counts = await page.evaluate(async () => {
+    const { WorldView } = await import('./www/render.js');
+    const canvas = document.createElement('canvas');
+    canvas.style.width = '512px';
+    document.body.append(canvas);
+    const view = new WorldView(canvas);
+    view.setMap(512, 512, new Uint8Array(512 * 512));
+    // The map is all free (white): every other pixel belongs to the one marker drawn.
+    const drawn = () => {
+      const d = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (Math.min(d[i], d[i + 1], d[i + 2]) < 250) n++;
+      return n;
+    };
+    const at = (goal, robot) => {
+      view.draw({ goal });
+      const g = drawn();
+      view.draw({ pose: { ...robot, angle: 0.3 } });
+      return { goal: g, robot: drawn() };
+    };
+    const out = { cell: view.cell, middle: at({ x: 200, y: 200 }, { x: 300, y: 300 }), corners: at({ x: 0, y: 0 }, { x: 511, y: 511 }), edges: at({ x: 511, y: 100 }, { x: 100, y: 0 }) };
+    canvas.remove();
+    return out;
+  });
+  assert.equal(counts.cell, 1, 'one pixel per cell: the markers are larger than a cell');
+  assert.ok(counts.middle.goal > 30 && counts.middle.robot > 30, JSON.stringify(counts));
+  for (const at of ['corners', 'edges']) {
+    for (const m of ['goal', 'robot']) {
+      const ratio = counts[at][m] / counts.middle[m];
+      assert.ok(ratio > 0.85 && ratio < 1.15, `${m} at the ${at}: ${counts[at][m]} pixels against ${counts.middle[m]} in the middle`);
+    }
+  }
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -1,0 +1,152 @@
+// End-to-end tests of the demo page in headless Chromium: the other policies in the page: VIN (and its slow plans), unknown terrain, compare.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, OUT } from './helpers.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.close(); });
+
+test('VIN drives in the page and unknown terrain shows the known map against the true one', async () => {
+  const { page, errors } = await open(env);
+  await page.selectOption('#map', 'builtin:vin16');
+  let s = await waitFor(page, (s) => s.width === 16);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  const start = s.agent; // the far-apart start, before the CNN drove on
+  await page.selectOption('#policy', 'vin');
+  await page.selectOption('#corner', 'cut'); // VIN's rule, as it was trained
+  await waitFor(page, (s) => s.policy === 'vin' && s.cornerRule === 'cut');
+  await page.evaluate((c) => window.goselo.call('robot', c), start);
+  await page.evaluate(() => window.goselo.setPlaying(true));
+  await setSpeed(page, 60);
+  s = await waitFor(page, (s) => s.policy === 'vin' && s.steps >= 3, 30000);
+  assert.ok(s.steps >= 3, 'VIN drives in the page');
+  // Unknown terrain on the default map, driven by GOSELO.
+  await page.selectOption('#map', 'builtin:default');
+  await waitFor(page, (s) => s.width === 48);
+  await page.selectOption('#policy', 'cnn');
+  await page.check('#unknown');
+  s = await waitFor(page, (s) => s.unknownTerrain === true && s.policy === 'cnn');
+  const shown = await page.evaluate(() => window.goselo.known?.length ?? 0);
+  assert.equal(shown, 48 * 48, 'the page has the known map to draw');
+  // The laser's field of view: 201 ray ends, within 100 cells of the robot.
+  const fan = await page.evaluate(() => {
+    const v = window.goselo.snap;
+    return { ends: Array.from(v.fan), at: v.state.agent };
+  });
+  assert.equal(fan.ends.length, 2 * 201);
+  for (let i = 0; i < fan.ends.length; i += 2) {
+    assert.ok(Math.hypot(fan.ends[i] - fan.at.x - 0.5, fan.ends[i + 1] - fan.at.y - 0.5) <= 100.01);
+  }
+  await page.screenshot({ path: `${OUT}/unknown-terrain.png` });
+  await waitFor(page, (s) => s.steps >= 10, 20000);
+  await page.uncheck('#unknown');
+  await waitFor(page, (s) => s.unknownTerrain === false);
+  assert.equal(await page.evaluate(() => window.goselo.snap.fan), null, 'no laser in known terrain');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a slow VIN plan is dropped when the policy changes and the episode goes on; a wall painted and a call made meanwhile go through', async () => {
+  const { page, errors } = await open(env);
+  // On a 512² map VIN's value iteration (640 iterations over 262 144 cells) takes about 13 s;
+  // the policy changes about a second into it.
+  await uploadText(page, 'open512.map', openMap(512));
+  const s0 = await waitFor(page, (s) => s.width === 512 && s.steps >= 5);
+  await page.selectOption('#policy', 'vin');
+  await waitFor(page, (s) => s.policy === 'vin');
+  await page.waitForFunction(() => /vin is deciding: \d+ s so far/.test(document.getElementById('status').textContent), null, { timeout: 10000 });
+  // A wall painted while VIN plans, away from the robot and the goal.
+  const far = (p) => Math.max(Math.abs(p.x - 192), Math.abs(p.y - 30)) > 20;
+  const cell = far(s0.agent) && far(s0.goal) ? { x: 192, y: 30 } : { x: 192, y: 350 };
+  const at = await cellPoint(page, cell.x, cell.y);
+  await page.mouse.click(at.x, at.y);
+  // A call made meanwhile waits behind the plan; it is answered by the fresh worker.
+  await page.evaluate(() => { window.waited = window.goselo.call('movingai'); });
+  // The episode as the page last saw it, before VIN's first decision.
+  const way = await path(page), stepsBefore = (await state(page)).steps;
+  assert.ok(stepsBefore >= 5);
+  const t = Date.now();
+  await page.selectOption('#policy', 'cnn');
+  await page.waitForFunction(() => /^stopped vin's decision after \d+ s; the robot goes on from where it stood$/.test(document.getElementById('status').textContent), null, { timeout: 10000 });
+  const s1 = await waitFor(page, (s) => s.policy === 'cnn' && s.steps >= stepsBefore + 3, 10000);
+  assert.ok(Date.now() - t < 10000, 'GOSELO drives without waiting for the plan');
+  assert.equal(s1.width, 512);
+  assert.deepEqual(s1.goal, s0.goal);
+  // The same episode: its path so far is kept, the visits drawn from it too.
+  assert.deepEqual((await path(page)).slice(0, way.length), way);
+  assert.equal(await page.evaluate(([x, y]) => window.goselo.view.visitsAt(x, y), way), 1, 'the start is still visited');
+  const text = await page.evaluate(() => window.waited);
+  const rows = text.trim().split('\n').slice(4);
+  assert.equal(rows.length, 512);
+  assert.equal(rows[cell.y][cell.x], '@', 'the wall painted during the plan is on the map');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('compare runs every policy from this episode\'s start, and an unreachable goal is reported', async () => {
+  const { page, errors } = await open(env);
+  await waitFor(page, (s) => s.steps >= 3);
+  const start = (await path(page)).slice(0, 2);
+  // A corner rule change mid-episode recomputes the optimal length: still from the start.
+  await page.selectOption('#corner', 'cut');
+  await page.selectOption('#corner', 'nocut');
+  await page.waitForTimeout(300);
+  const optimal = await page.evaluate(() => {
+    const dt = [...document.querySelectorAll('#stats dt')].find((d) => d.textContent === 'optimal');
+    return dt.nextElementSibling.textContent;
+  });
+  await page.click('#compare');
+  await page.waitForFunction(() => document.querySelectorAll('#comparison tbody tr').length === 4
+    && document.getElementById('compare-status').textContent === '', null, { timeout: 60000 });
+  const rows = await page.$$eval('#comparison tbody tr', (trs) => trs.map((tr) => ({
+    policy: tr.dataset.policy, cells: [...tr.querySelectorAll('td')].map((td) => td.textContent),
+  })));
+  assert.deepEqual(rows.map((r) => r.policy), ['cnn', 'expert', 'greedy', 'vin']);
+  const [reached, length, ratio] = rows[1].cells;
+  assert.match(reached, /^yes, \d+$/);
+  assert.equal(length, optimal, 'the expert drives the optimal path of this episode');
+  assert.equal(ratio, '1.000');
+  for (const r of rows) {
+    assert.match(r.cells[0], /^(yes, \d+|no)$/);
+    assert.equal(r.cells[2] === '–', r.cells[0] === 'no');
+    assert.ok(Number(r.cells[4]) >= Number(r.cells[3]), 'the total is at least the median');
+  }
+  assert.ok(Number(rows[0].cells[3]) > 0, 'the network\'s decisions are timed');
+  const caption = await page.textContent('#comparison caption');
+  assert.ok(caption.startsWith(`(${start[0]}, ${start[1]}) → `), caption);
+  assert.match(caption, /optimal \d+\.\d, at most \d+ moves$/);
+  await page.screenshot({ path: `${OUT}/comparison.png`, fullPage: true });
+  assert.ok((await state(page)).steps > 3, 'the robot drove on');
+  // A goal walled in: the comparison says why it cannot run; the page keeps going.
+  await uploadText(page, 'open.map', openMap(20));
+  await waitFor(page, (s) => s.width === 20);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  const g = (await state(page)).goal;
+  for (let y = 1; y < 19; y++) await page.evaluate((a) => window.goselo.call('paint', a), { x: 10, y, radius: 0, wall: true });
+  assert.ok(g.x > 10, 'the goal lies beyond the wall');
+  await page.click('#compare');
+  await page.waitForSelector('#error:not([hidden])');
+  assert.equal(await page.textContent('#compare-status'), '');
+  assert.match(await page.textContent('#error'), /Could not compare: the goal cannot be reached/);
+  assert.equal(await page.textContent('#compare'), 'Compare policies');
+  // On a 512² map VIN's plan takes tens of seconds: the button stops it, the rows so far stay.
+  await page.evaluate(() => { document.getElementById('error').hidden = true; });
+  await page.selectOption('#map', 'movingai:random512-10-0.map');
+  await waitFor(page, (s) => s.width === 512);
+  await page.click('#compare');
+  await page.waitForFunction(() => document.getElementById('compare-status').textContent === 'running VIN…', null, { timeout: 60000 });
+  assert.equal(await page.textContent('#compare'), 'Stop');
+  await page.click('#compare');
+  await page.waitForFunction(() => document.getElementById('compare-status').textContent === 'stopped');
+  assert.deepEqual(await page.$$eval('#comparison tbody tr', (trs) => trs.map((tr) => tr.dataset.policy)), ['cnn', 'expert', 'greedy']);
+  assert.equal(await page.textContent('#compare'), 'Compare policies');
+  assert.equal(await page.isHidden('#error'), true);
+  // A new comparison after a stop starts a new worker.
+  await uploadText(page, 'open.map', openMap(20));
+  await waitFor(page, (s) => s.width === 20);
+  await page.keyboard.press('c');
+  await page.waitForFunction(() => document.querySelectorAll('#comparison tbody tr').length === 4, null, { timeout: 60000 });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
