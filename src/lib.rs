@@ -34,6 +34,7 @@ pub mod train;
 pub mod vin;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod vintrain;
+pub mod weights;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

@@ -109,10 +109,12 @@ impl<B: Backend> GoseloNet<B> {
         bytes: &[u8],
         device: &B::Device,
     ) -> Result<Self, String> {
-        let record = BinBytesRecorder::<HalfPrecisionSettings, Vec<u8>>::default()
-            .load(bytes.to_vec(), device)
-            .map_err(|e| format!("cannot read the weights: {e}"))?;
-        Ok(config.init::<B>(device).load_record(record))
+        crate::weights::load::<B, _, HalfPrecisionSettings>(
+            config.init::<B>(device),
+            bytes,
+            device,
+            "the weights",
+        )
     }
 }
 

@@ -161,10 +161,12 @@ impl<B: Backend> Vin<B> {
         bytes: &[u8],
         device: &B::Device,
     ) -> Result<Self, String> {
-        let record = BinBytesRecorder::<FullPrecisionSettings, Vec<u8>>::default()
-            .load(bytes.to_vec(), device)
-            .map_err(|e| format!("cannot read the VIN weights: {e}"))?;
-        Ok(config.init::<B>(device).load_record(record))
+        crate::weights::load::<B, _, FullPrecisionSettings>(
+            config.init::<B>(device),
+            bytes,
+            device,
+            "the VIN weights",
+        )
     }
 }
 

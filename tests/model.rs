@@ -230,3 +230,54 @@ fn episodes_on_several_threads_give_the_same_outcomes_in_the_same_order() {
     );
     assert!(goselo::evalcli::run_all(&[], &eight, &*greedy).is_empty());
 }
+
+/// `goselo eval --weights FILE` with a file that is not weights, or weights of another
+/// network: an error that says so, no panic, no table.
+#[test]
+fn eval_refuses_a_weights_file_that_does_not_fit() {
+    let dir = std::env::temp_dir().join(format!("goselo-weights-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = dir.join("notes.bin");
+    std::fs::write(&text, "these are not weights\n").unwrap();
+    // VIN's weights with no card beside them: read as the shipped GOSELO shape.
+    let vin = dir.join("vin.bin");
+    std::fs::copy(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("weights/vin.bin"),
+        &vin,
+    )
+    .unwrap();
+    for (file, policy, says) in [
+        (
+            &text,
+            "cnn",
+            "cannot read the weights: not a burn binary record of this network",
+        ),
+        (&vin, "cnn", "cannot read the weights"),
+        (
+            &text,
+            "vin",
+            "cannot read the VIN weights: not a burn binary record",
+        ),
+    ] {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_goselo"))
+            .args([
+                "eval",
+                "--policy",
+                policy,
+                "--size",
+                "8",
+                "--count",
+                "1",
+                "--weights",
+            ])
+            .arg(file)
+            .output()
+            .expect("goselo runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{policy} {}: {err}", file.display());
+        assert!(err.contains(says), "{policy} {}: {err}", file.display());
+        assert!(!err.contains("panicked"), "{err}");
+        assert!(out.stdout.is_empty(), "no table");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
