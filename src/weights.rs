@@ -10,7 +10,8 @@ use burn::record::{BinBytesRecorder, PrecisionSettings, Recorder};
 use burn::tensor::backend::Backend;
 use burn::tensor::Tensor;
 
-/// Each float parameter of `module` as (path, shape), in the module's order.
+/// Each float parameter of `module` as (path, shape), in the module's order; a parameter not
+/// yet initialised (a fresh network's) stays so.
 pub fn shapes<B: Backend, M: Module<B>>(module: &M) -> Vec<(String, Vec<usize>)> {
     /// The shapes found, and the path of submodules (fields) down to the current one.
     struct Shapes(Vec<(String, Vec<usize>)>, Vec<String>);
@@ -22,7 +23,7 @@ pub fn shapes<B: Backend, M: Module<B>>(module: &M) -> Vec<(String, Vec<usize>)>
             self.1.pop();
         }
         fn visit_float<const D: usize>(&mut self, param: &Param<Tensor<B, D>>) {
-            self.0.push((self.1.join("."), param.val().dims().to_vec()));
+            self.0.push((self.1.join("."), param.lazy_shape().to_vec()));
         }
     }
     let mut v = Shapes(Vec::new(), Vec::new());
