@@ -1,34 +1,242 @@
-//! Reading weight records (burn's binary recorder): bytes that are not a record of the
-//! network become an error instead of a panic, and a record of another shape is refused.
+//! Reading weight records (burn 0.21's binary recorder, bincode) without trusting them: bytes
+//! that are not a record of the network, or a record of another shape, become an error that
+//! names the first thing wrong, and burn is handed only records it can load.
 //!
-//! burn 0.21's `BinBytesRecorder` unwraps its decoder, so bytes that are not a record panic
-//! inside burn; natively (`goselo eval --weights FILE`) that panic is caught and reported.
-//! The wasm build reads only the weights embedded in it, which its tests load.
+//! burn 0.21 panics on a bad record in several places: `BinBytesRecorder` unwraps its decoder,
+//! a tensor's bytes that do not fill its shape (or are stored as another type) panic when
+//! converted, and so does a parameter id that is not one. In wasm a panic aborts, so
+//! [`load`] first walks the record itself ([`check_record`]): the layout burn writes for a
+//! network of `Conv2d` and `Linear` layers, the two kinds the project's networks are made of.
 
-use burn::module::{Module, ModuleVisitor, Param};
-use burn::record::{BinBytesRecorder, PrecisionSettings, Recorder};
+use burn::module::{Module, ModuleVisitor, Param, ParamId};
+use burn::record::{BinBytesRecorder, BurnMetadata, PrecisionSettings, Recorder};
 use burn::tensor::backend::Backend;
-use burn::tensor::Tensor;
+use burn::tensor::{Element, Tensor, TensorData};
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
 
 /// Each float parameter of `module` as (path, shape), in the module's order; a parameter not
 /// yet initialised (a fresh network's) stays so.
 pub fn shapes<B: Backend, M: Module<B>>(module: &M) -> Vec<(String, Vec<usize>)> {
-    /// The shapes found, and the path of submodules (fields) down to the current one.
-    struct Shapes(Vec<(String, Vec<usize>)>, Vec<String>);
-    impl<B: Backend> ModuleVisitor<B> for Shapes {
-        fn enter_module(&mut self, name: &str, _container_type: &str) {
-            self.1.push(name.to_string());
+    layers(module)
+        .into_iter()
+        .flat_map(|l| {
+            let name = l.name;
+            l.params
+                .into_iter()
+                .map(move |(field, shape)| (format!("{name}.{field}"), shape))
+        })
+        .collect()
+}
+
+/// One layer of a network, as [`layers`] finds it.
+#[derive(Debug, PartialEq)]
+struct Layer {
+    /// The field that holds it (`conv1`).
+    name: String,
+    /// burn's name of its type (`Struct:Conv2d`).
+    kind: String,
+    /// Its float parameters (`weight`, `bias`) with their shapes, in order.
+    params: Vec<(String, Vec<usize>)>,
+}
+
+/// The layers of `module` that hold float parameters, in the module's (and the record's)
+/// order.
+fn layers<B: Backend, M: Module<B>>(module: &M) -> Vec<Layer> {
+    /// The layers found, and the path (field, the type that has the field) down to the
+    /// current one.
+    struct Layers(Vec<Layer>, Vec<(String, String)>);
+    impl<B: Backend> ModuleVisitor<B> for Layers {
+        fn enter_module(&mut self, name: &str, container_type: &str) {
+            self.1.push((name.to_string(), container_type.to_string()));
         }
         fn exit_module(&mut self, _name: &str, _container_type: &str) {
             self.1.pop();
         }
         fn visit_float<const D: usize>(&mut self, param: &Param<Tensor<B, D>>) {
-            self.0.push((self.1.join("."), param.lazy_shape().to_vec()));
+            // Each step of the path is a field and the type that has it: the last, the
+            // parameter's own field in its layer's type; the steps before, the layer's.
+            let (field, kind, parents) = match self.1.split_last() {
+                Some(((field, kind), parents)) => (field.clone(), kind.clone(), parents),
+                None => Default::default(),
+            };
+            let name = parents
+                .iter()
+                .map(|(n, _)| n.as_str())
+                .collect::<Vec<_>>()
+                .join(".");
+            let shape = param.lazy_shape().to_vec();
+            match self.0.last_mut() {
+                Some(l) if l.name == name => l.params.push((field, shape)),
+                _ => self.0.push(Layer {
+                    name,
+                    kind,
+                    params: vec![(field, shape)],
+                }),
+            }
         }
     }
-    let mut v = Shapes(Vec::new(), Vec::new());
+    let mut v = Layers(Vec::new(), Vec::new());
     module.visit(&mut v);
     v.0
+}
+
+/// The largest record read (bytes claimed while decoding; the shipped ones are 13 KB and
+/// 326 KB), so that a length field cannot ask for more memory than that.
+const MAX_RECORD_BYTES: usize = 64 << 20;
+
+/// A parameter as burn's recorder writes it (`ParamSerde`): its id and its values.
+#[derive(Serialize, Deserialize)]
+struct RawParam {
+    id: String,
+    param: TensorData,
+}
+
+/// A `Linear` layer's record: weight and bias.
+#[derive(Serialize, Deserialize)]
+struct RawLinear {
+    weight: RawParam,
+    bias: Option<RawParam>,
+}
+
+/// A `Conv2d` layer's record: weight, bias and five settings that the recorder writes as
+/// nothing (`EmptyRecord`, one byte).
+#[derive(Serialize, Deserialize)]
+struct RawConv2d {
+    weight: RawParam,
+    bias: Option<RawParam>,
+    settings: [Option<()>; 5],
+}
+
+/// A layer's record, as the layer's type lays it out.
+enum RawLayer {
+    Conv2d(RawConv2d),
+    Linear(RawLinear),
+}
+
+/// A record read as burn lays it out for a network of `Conv2d` and `Linear` layers, before
+/// anything in it is checked.
+struct RawRecord {
+    /// Kept for the tests, which write the record again from what was read.
+    #[cfg_attr(not(test), allow(dead_code))]
+    metadata: BurnMetadata,
+    layers: Vec<RawLayer>,
+}
+
+/// Reads one `T` off the front of `rest`.
+fn take<T: DeserializeOwned>(rest: &mut &[u8]) -> Result<T, String> {
+    let config = bincode::config::standard().with_limit::<MAX_RECORD_BYTES>();
+    let (v, used) = bincode::serde::decode_from_slice(rest, config).map_err(|e| e.to_string())?;
+    *rest = &rest[used..];
+    Ok(v)
+}
+
+/// Reads `bytes` as the record of `layers` (bincode writes a struct as its fields one after
+/// another, so the record is its metadata and then each layer's record), to the last byte.
+fn read_raw(layers: &[Layer], bytes: &[u8]) -> Result<RawRecord, String> {
+    let not_a_record = |e: String| format!("not a burn binary record of this network ({e})");
+    let mut rest = bytes;
+    let metadata = take::<BurnMetadata>(&mut rest).map_err(not_a_record)?;
+    let mut raw = Vec::new();
+    for layer in layers {
+        let at = |e: String| not_a_record(format!("{}: {e}", layer.name));
+        raw.push(match layer.kind.as_str() {
+            "Struct:Conv2d" => RawLayer::Conv2d(take(&mut rest).map_err(at)?),
+            "Struct:Linear" => RawLayer::Linear(take(&mut rest).map_err(at)?),
+            other => {
+                return Err(format!(
+                    "{}: a layer of type {other}, which this reader does not know",
+                    layer.name
+                ))
+            }
+        });
+    }
+    if !rest.is_empty() {
+        return Err(format!(
+            "{} bytes after the record of this network",
+            rest.len()
+        ));
+    }
+    Ok(RawRecord {
+        metadata,
+        layers: raw,
+    })
+}
+
+/// Checks `bytes` against the record burn writes for `fresh` with values of type `E`: the
+/// layers in order, each parameter there (and no other), of the same shape, stored as `E`,
+/// its values filling the shape and finite, its id one burn reads; and nothing after.
+fn check_record<B: Backend, M: Module<B>, E: Element>(
+    fresh: &M,
+    bytes: &[u8],
+) -> Result<(), String> {
+    let layers = layers(fresh);
+    let raw = read_raw(&layers, bytes)?;
+    for (layer, raw) in layers.iter().zip(raw.layers) {
+        let (weight, bias) = match raw {
+            RawLayer::Conv2d(c) => {
+                if c.settings.iter().any(Option::is_some) {
+                    return Err(format!("{}: settings recorded", layer.name));
+                }
+                (c.weight, c.bias)
+            }
+            RawLayer::Linear(l) => (l.weight, l.bias),
+        };
+        let mut want = layer.params.iter();
+        for (field, raw) in [("weight", Some(weight)), ("bias", bias)] {
+            let expected = want.next().filter(|(f, _)| f == field);
+            let name = format!("{}.{field}", layer.name);
+            match (raw, expected) {
+                (None, None) => {}
+                (Some(_), None) => {
+                    return Err(format!("{name} is in the weights, not in this network"))
+                }
+                (None, Some(_)) => {
+                    return Err(format!("{name} is missing from the weights"));
+                }
+                (Some(raw), Some((_, shape))) => check_param::<E>(&name, &raw, shape)?,
+            }
+        }
+    }
+    Ok(())
+}
+
+/// One parameter: its id, type, shape, length and values.
+fn check_param<E: Element>(name: &str, raw: &RawParam, want: &[usize]) -> Result<(), String> {
+    // burn's own reading of an id panics on one that decodes to more than 8 bytes.
+    let id_ok =
+        (raw.id.len() <= 13 || raw.id.contains('-')) && ParamId::try_deserialize(&raw.id).is_some();
+    if !id_ok {
+        return Err(format!("{name} has an id burn cannot read"));
+    }
+    let data = &raw.param;
+    if data.dtype != E::dtype() {
+        return Err(format!(
+            "{name} is stored as {:?}, this network reads {:?}",
+            data.dtype,
+            E::dtype()
+        ));
+    }
+    let shape = data.shape.as_slice();
+    if shape != want {
+        return Err(format!(
+            "{name} is {shape:?}, in this network {want:?} (weights of another network shape)"
+        ));
+    }
+    let size = shape
+        .iter()
+        .try_fold(E::dtype().size(), |n, &d| n.checked_mul(d));
+    if size != Some(data.bytes.len()) {
+        return Err(format!(
+            "{name} has {} bytes of values, its shape {shape:?} needs {}",
+            data.bytes.len(),
+            size.map_or("more".to_string(), |s| s.to_string())
+        ));
+    }
+    if !data.iter::<f32>().all(f32::is_finite) {
+        return Err(format!("{name} holds a value that is not a finite number"));
+    }
+    Ok(())
 }
 
 /// Loads `bytes`, a binary record written with precision `S`, into `fresh`, a network of the
@@ -40,45 +248,12 @@ where
     M: Module<B>,
     S: PrecisionSettings,
 {
-    let want = shapes(&fresh);
-    let read = || BinBytesRecorder::<S, Vec<u8>>::default().load(bytes.to_vec(), device);
-    let record = quietly(read)
-        .ok_or_else(|| format!("cannot read {what}: not a burn binary record of this network"))?
+    check_record::<B, M, S::FloatElem>(&fresh, bytes)
         .map_err(|e| format!("cannot read {what}: {e}"))?;
-    let net = fresh.load_record(record);
-    let got = shapes(&net);
-    if got.len() != want.len() {
-        return Err(format!(
-            "cannot read {what}: {} parameters, this network has {}",
-            got.len(),
-            want.len()
-        ));
-    }
-    for ((name, g), (_, w)) in got.iter().zip(&want) {
-        if g != w {
-            return Err(format!(
-                "cannot read {what}: {name} is {g:?}, in this network {w:?} (weights of another network shape)"
-            ));
-        }
-    }
-    Ok(net)
-}
-
-/// `f()`, or `None` if it panicked, without the panic's message on stderr.
-#[cfg(not(target_arch = "wasm32"))]
-fn quietly<T>(f: impl FnOnce() -> T) -> Option<T> {
-    let hook = std::panic::take_hook();
-    std::panic::set_hook(Box::new(|_| {}));
-    let out = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).ok();
-    std::panic::set_hook(hook);
-    out
-}
-
-/// In wasm a panic aborts, so there is nothing to catch; the page's panic hook keeps its
-/// message.
-#[cfg(target_arch = "wasm32")]
-fn quietly<T>(f: impl FnOnce() -> T) -> Option<T> {
-    Some(f())
+    let record = BinBytesRecorder::<S, Vec<u8>>::default()
+        .load(bytes.to_vec(), device)
+        .map_err(|e| format!("cannot read {what}: {e}"))?;
+    Ok(fresh.load_record(record))
 }
 
 #[cfg(test)]
@@ -105,7 +280,7 @@ mod tests {
     #[test]
     fn bytes_that_are_not_a_record_are_an_error() {
         let config = GoseloNetConfig::new();
-        assert!(read(&config, SHIPPED_WEIGHTS).is_ok());
+        read(&config, SHIPPED_WEIGHTS).unwrap();
         for bytes in [&b"not weights"[..], &[], &SHIPPED_WEIGHTS[..1000]] {
             let e = read(&config, bytes).expect_err("refused");
             assert!(e.starts_with("cannot read the weights: "), "{e}");
@@ -127,5 +302,138 @@ mod tests {
             &dev,
         );
         assert!(vin.is_err(), "GOSELO's weights are not VIN's");
+    }
+
+    fn vin(bytes: &[u8]) -> Result<crate::vin::Vin<Cpu>, String> {
+        crate::vin::Vin::from_bytes(&crate::vin::VinConfig::new(), bytes, &Default::default())
+    }
+
+    #[test]
+    fn the_reader_walks_the_records_burn_writes() {
+        // Both shipped records (half and full precision), a fresh network's, and VIN's
+        // layers (convolutions without bias): read to the last byte.
+        let dev = Default::default();
+        let config = GoseloNetConfig::new();
+        assert!(read(&config, SHIPPED_WEIGHTS).is_ok());
+        assert!(vin(crate::vin::SHIPPED_VIN_WEIGHTS).is_ok());
+        let small = GoseloNetConfig::new().with_hidden(32);
+        assert!(read(&small, &small.init::<Cpu>(&dev).to_bytes()).is_ok());
+        let kinds: Vec<_> = layers(&crate::vin::VinConfig::new().init::<Cpu>(&dev))
+            .into_iter()
+            .map(|l| (l.name, l.kind, l.params.len()))
+            .collect();
+        assert!(
+            kinds.contains(&("fc".into(), "Struct:Linear".into(), 1)),
+            "{kinds:?}"
+        );
+        assert!(
+            kinds.contains(&("h".into(), "Struct:Conv2d".into(), 2)),
+            "{kinds:?}"
+        );
+    }
+
+    #[test]
+    fn each_fault_is_named() {
+        let config = GoseloNetConfig::new();
+        let n = SHIPPED_WEIGHTS.len();
+        let mut longer = SHIPPED_WEIGHTS.to_vec();
+        longer.push(0);
+        let e = read(&config, &longer).expect_err("refused");
+        assert!(
+            e.ends_with("1 bytes after the record of this network"),
+            "{e}"
+        );
+        // The file ends with fc2.bias: its eight half-precision values, its shape (a length
+        // and 8) and its type; the last value made infinite.
+        let mut inf = SHIPPED_WEIGHTS.to_vec();
+        inf[n - 5..n - 3].copy_from_slice(&0x7c00u16.to_le_bytes());
+        let e = read(&config, &inf).expect_err("refused");
+        assert!(
+            e.contains("fc2.bias holds a value that is not a finite number"),
+            "{e}"
+        );
+        let e = vin(SHIPPED_WEIGHTS).expect_err("refused");
+        assert!(e.starts_with("cannot read the VIN weights: "), "{e}");
+        // VIN's record is of full precision: read as GOSELO's, the first layer says so.
+        let e = read(&config, crate::vin::SHIPPED_VIN_WEIGHTS).expect_err("refused");
+        assert!(e.starts_with("cannot read the weights: "), "{e}");
+    }
+
+    /// The record written again from what [`read_raw`] read: so the reader's layout is burn's.
+    fn rewrite(raw: &RawRecord) -> Vec<u8> {
+        let config = bincode::config::standard();
+        let mut out = bincode::serde::encode_to_vec(&raw.metadata, config).unwrap();
+        for layer in &raw.layers {
+            out.extend(match layer {
+                RawLayer::Conv2d(c) => bincode::serde::encode_to_vec(c, config).unwrap(),
+                RawLayer::Linear(l) => bincode::serde::encode_to_vec(l, config).unwrap(),
+            });
+        }
+        out
+    }
+
+    #[test]
+    fn the_raw_reading_writes_back_the_same_bytes() {
+        let dev = Default::default();
+        let goselo = layers(&GoseloNetConfig::new().init::<Cpu>(&dev));
+        let vin_layers = layers(&crate::vin::VinConfig::new().init::<Cpu>(&dev));
+        for (layers, bytes) in [
+            (&goselo, SHIPPED_WEIGHTS),
+            (&vin_layers, crate::vin::SHIPPED_VIN_WEIGHTS),
+        ] {
+            let raw = read_raw(layers, bytes).unwrap();
+            assert_eq!(raw.layers.len(), 5);
+            assert!(rewrite(&raw) == bytes, "the layout differs from burn's");
+        }
+        // Values that do not fill the shape: two bytes short of fc2.bias's eight.
+        let mut raw = read_raw(&goselo, SHIPPED_WEIGHTS).unwrap();
+        let RawLayer::Linear(fc2) = &mut raw.layers[4] else {
+            panic!("fc2 is linear")
+        };
+        let bias = &mut fc2.bias.as_mut().unwrap().param;
+        let short = bias.bytes[..14].to_vec();
+        *bias = TensorData::from_bytes_vec(short, [8], bias.dtype);
+        let e = read(&GoseloNetConfig::new(), &rewrite(&raw)).expect_err("refused");
+        assert!(
+            e.ends_with("fc2.bias has 14 bytes of values, its shape [8] needs 16"),
+            "{e}"
+        );
+    }
+
+    /// Every byte of VIN's record (13 KB) and the first 600 of GOSELO's (the header and the
+    /// first layer's), set to a few values, and both cut at many lengths: each is read or
+    /// refused, none panics (in wasm a panic would abort).
+    #[test]
+    fn no_damaged_record_panics() {
+        let config = GoseloNetConfig::new();
+        let mut refused = 0;
+        let mut read_ok = 0;
+        let mut count = |r: bool| if r { read_ok += 1 } else { refused += 1 };
+        let v = crate::vin::SHIPPED_VIN_WEIGHTS;
+        for i in 0..v.len() {
+            for b in [0x00, 0x01, 0x80, 0xff] {
+                let mut m = v.to_vec();
+                m[i] = b;
+                count(vin(&m).is_ok());
+            }
+        }
+        for len in (0..v.len()).step_by(7) {
+            count(vin(&v[..len]).is_ok());
+        }
+        let g = SHIPPED_WEIGHTS;
+        for i in 0..600 {
+            for b in [0x00, 0x7f, 0xff] {
+                let mut m = g.to_vec();
+                m[i] = b;
+                count(read(&config, &m).is_ok());
+            }
+        }
+        for len in (0..g.len()).step_by(g.len() / 50).chain(0..300) {
+            count(read(&config, &g[..len]).is_ok());
+        }
+        assert!(
+            refused > 1000 && read_ok > 1000,
+            "{refused} refused, {read_ok} read"
+        );
     }
 }
