@@ -182,21 +182,95 @@ pub fn load_weights(input: InputKind) -> Result<(GoseloNetConfig, Vec<u8>), Stri
 /// written before the shape named its input channels get them from the card's input kind.
 pub fn network_of_card(card: &std::path::Path) -> Option<Result<GoseloNetConfig, String>> {
     let text = std::fs::read_to_string(card).ok()?;
-    let parse = || -> Result<_, String> {
-        let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| e.to_string())?;
-        let mut net = v.get("network").ok_or("no \"network\" field")?.clone();
-        if let Some(fields) = net.as_object_mut() {
-            if !fields.contains_key("in_channels") {
-                let input: InputKind = match v.pointer("/config/input") {
-                    Some(i) => serde_json::from_value(i.clone()).map_err(|e| e.to_string())?,
-                    None => InputKind::Goselo,
-                };
-                fields.insert("in_channels".into(), input.channels().into());
-            }
-        }
-        serde_json::from_value(net).map_err(|e| e.to_string())
+    Some(
+        card_network(&text)
+            .map(|(net, _)| net)
+            .map_err(|e| format!("{}: {e}", card.display())),
+    )
+}
+
+/// The network shape and the input a training card's text names (the input is GOSELO's on
+/// cards that do not say).
+pub fn card_network(text: &str) -> Result<(GoseloNetConfig, InputKind), String> {
+    let v: serde_json::Value = serde_json::from_str(text).map_err(|e| e.to_string())?;
+    let input: InputKind = match v.pointer("/config/input") {
+        Some(i) => serde_json::from_value(i.clone()).map_err(|e| format!("config.input: {e}"))?,
+        None => InputKind::Goselo,
     };
-    Some(parse().map_err(|e| format!("{}: {e}", card.display())))
+    let mut net = v.get("network").ok_or("no \"network\" field")?.clone();
+    if let Some(fields) = net.as_object_mut() {
+        if !fields.contains_key("in_channels") {
+            fields.insert("in_channels".into(), input.channels().into());
+        }
+    }
+    let net = serde_json::from_value(net).map_err(|e| format!("network: {e}"))?;
+    Ok((net, input))
+}
+
+/// The most parameters [`user_network`] builds (the issue's networks have at most 0.5 M).
+pub const MAX_USER_PARAMETERS: usize = 4_000_000;
+
+impl GoseloNetConfig {
+    /// How many parameters a network of this shape has; `None` past `usize`.
+    pub fn parameters(&self) -> Option<usize> {
+        let [c1, c2, c3] = self.channels;
+        let side = self.input.div_ceil(8);
+        let conv = |i: usize, o: usize| i.checked_mul(o)?.checked_mul(9)?.checked_add(o);
+        let linear = |i: usize, o: usize| i.checked_mul(o)?.checked_add(o);
+        let flat = c3.checked_mul(side)?.checked_mul(side)?;
+        [
+            conv(self.in_channels, c1)?,
+            conv(c1, c2)?,
+            conv(c2, c3)?,
+            linear(flat, self.hidden)?,
+            linear(self.hidden, 8)?,
+        ]
+        .into_iter()
+        .try_fold(0usize, |n, p| n.checked_add(p))
+    }
+}
+
+/// A GOSELO network from weights someone trained (`goselo train`'s `FILE.bin` and, for another
+/// shape than the shipped one, the card `FILE.json` beside it), for a navigator that encodes
+/// `size`-pixel GOSELO maps: the card's shape is checked before anything is built (the GOSELO
+/// input at that size, every width at least 1, at most [`MAX_USER_PARAMETERS`]), then the
+/// weights against it ([`GoseloNet::from_bytes`]).
+pub fn user_network(
+    bytes: &[u8],
+    card: Option<&str>,
+    size: usize,
+) -> Result<GoseloNet<Cpu>, String> {
+    let (config, input) = match card {
+        Some(text) => card_network(text).map_err(|e| format!("cannot read the card: {e}"))?,
+        None => (shipped_config(), InputKind::Goselo),
+    };
+    if input != InputKind::Goselo {
+        return Err(format!(
+            "these weights were trained on the '{}' input; here the network sees the GOSELO map",
+            input.name()
+        ));
+    }
+    if config.in_channels != input.channels() || config.input != size {
+        return Err(format!(
+            "the card's network takes {} channels of {}×{} pixels; the GOSELO map here is {} of {size}×{size}",
+            config.in_channels,
+            config.input,
+            config.input,
+            input.channels()
+        ));
+    }
+    let [c1, c2, c3] = config.channels;
+    if [c1, c2, c3, config.hidden].contains(&0) {
+        return Err("the card's network has a layer of width 0".into());
+    }
+    match config.parameters() {
+        Some(n) if n <= MAX_USER_PARAMETERS => {}
+        n => return Err(format!(
+            "the card's network has {} parameters; at most {MAX_USER_PARAMETERS} are loaded here",
+            n.map_or("too many".to_string(), |n| n.to_string())
+        )),
+    }
+    GoseloNet::from_bytes(&config, bytes, &Default::default())
 }
 
 /// The shape of the shipped network.
@@ -346,6 +420,103 @@ impl<B: Backend> Policy for CnnPolicy<B> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_parameter_count_is_what_init_builds() {
+        for config in [
+            shipped_config(),
+            GoseloNetConfig::new()
+                .with_in_channels(7)
+                .with_input(20)
+                .with_channels([3, 5, 9])
+                .with_hidden(11),
+        ] {
+            let net = config.init::<Cpu>(&Default::default());
+            let built: usize = crate::weights::shapes(&net)
+                .iter()
+                .map(|(_, s)| s.iter().product::<usize>())
+                .sum();
+            assert_eq!(config.parameters(), Some(built));
+        }
+        assert_eq!(shipped_config().parameters(), Some(162_884));
+        assert_eq!(
+            GoseloNetConfig::new().with_hidden(usize::MAX).parameters(),
+            None
+        );
+    }
+
+    #[test]
+    fn a_users_weights_are_checked_with_their_card_before_anything_is_built() {
+        let card = include_str!("../weights/goselo.json");
+        assert!(user_network(SHIPPED_WEIGHTS, None, 32).is_ok());
+        assert!(user_network(SHIPPED_WEIGHTS, Some(card), 32).is_ok());
+        let narrow = GoseloNetConfig::new().with_hidden(64);
+        let bytes = narrow.init::<Cpu>(&Default::default()).to_bytes();
+        let narrow_card = r#"{"network": {"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 64}}"#;
+        assert!(user_network(&bytes, Some(narrow_card), 32).is_ok());
+        let refused = |bytes: &[u8], card: Option<&str>, size: usize, why: &str| {
+            let e = user_network(bytes, card, size).map(|_| ()).expect_err(why);
+            assert!(e.contains(why), "{e}");
+        };
+        refused(
+            &bytes,
+            None,
+            32,
+            "fc1.weight is [768, 64], in this network [768, 192]",
+        );
+        refused(
+            SHIPPED_WEIGHTS,
+            Some(narrow_card),
+            32,
+            "fc1.weight is [768, 192], in this network [768, 64]",
+        );
+        refused(SHIPPED_WEIGHTS, Some("{"), 32, "cannot read the card: ");
+        refused(SHIPPED_WEIGHTS, Some("{}"), 32, "no \"network\" field");
+        refused(
+            SHIPPED_WEIGHTS,
+            None,
+            24,
+            "the GOSELO map here is 6 of 24×24",
+        );
+        let card_of = |net: &str, input: &str| {
+            format!(r#"{{"network": {net}, "config": {{"input": "{input}"}}}}"#)
+        };
+        let shipped = r#"{"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 192}"#;
+        refused(
+            SHIPPED_WEIGHTS,
+            Some(&card_of(shipped, "novisits")),
+            32,
+            "trained on the 'novisits' input",
+        );
+        refused(
+            SHIPPED_WEIGHTS,
+            Some(&card_of(shipped, "nonsense")),
+            32,
+            "config.input: ",
+        );
+        let wide =
+            r#"{"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 1000000000}"#;
+        refused(
+            SHIPPED_WEIGHTS,
+            Some(&card_of(wide, "goselo")),
+            32,
+            "at most 4000000 are loaded",
+        );
+        let zero = r#"{"in_channels": 6, "input": 32, "channels": [12, 0, 48], "hidden": 192}"#;
+        refused(
+            SHIPPED_WEIGHTS,
+            Some(&card_of(zero, "goselo")),
+            32,
+            "a layer of width 0",
+        );
+        let seven = r#"{"in_channels": 7, "input": 32, "channels": [12, 24, 48], "hidden": 192}"#;
+        refused(
+            SHIPPED_WEIGHTS,
+            Some(&card_of(seven, "goselo")),
+            32,
+            "takes 7 channels of 32×32",
+        );
+    }
 
     #[test]
     fn the_network_shape_is_read_from_a_card() {

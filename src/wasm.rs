@@ -6,6 +6,7 @@ use crate::builtin;
 use crate::formats;
 use crate::generate::{generate, MapKind};
 use crate::grid::{Cell, CornerRule, Grid, MAX_SIDE};
+use crate::model::{CnnPolicy, Cpu, GoseloNet};
 use crate::navigator::Navigator;
 use crate::planner::CostField;
 use crate::policy::{ExpertPolicy, GreedyPolicy, Policy, PolicyKind};
@@ -31,6 +32,8 @@ export interface NavState {
   policy: "cnn" | "vin" | "expert" | "greedy"; cornerRule: "cut" | "nocut"; mapVersion: number;
   /** Unknown terrain: the robot sees with its laser and plans on what it has seen. */
   unknownTerrain: boolean;
+  /** The `cnn` policy drives with weights given to `setWeights`, not the shipped ones. */
+  customWeights: boolean;
 }
 /** One line of a MovingAI `.scen` file (`Navigator.parseScenarios`): the map it was made for
  * (its path as written and its size), start, goal and the optimal length with no corner
@@ -92,13 +95,19 @@ fn check_budget(budget: f64) -> Result<(), JsError> {
     Ok(())
 }
 
-fn make_policy(kind: PolicyKind) -> Result<Box<dyn Policy>, JsError> {
+/// A policy of the web build; `weights`: the network the `cnn` policy drives with, when not
+/// the shipped one.
+fn make_policy(
+    kind: PolicyKind,
+    weights: Option<&GoseloNet<Cpu>>,
+) -> Result<Box<dyn Policy>, JsError> {
     match kind {
         PolicyKind::Expert => Ok(Box::new(ExpertPolicy::new())),
         PolicyKind::Greedy => Ok(Box::new(GreedyPolicy)),
-        PolicyKind::Cnn => Ok(Box::new(
-            crate::model::CnnPolicy::shipped().map_err(js_err)?,
-        )),
+        PolicyKind::Cnn => Ok(Box::new(match weights {
+            Some(net) => CnnPolicy::new(net.clone(), Default::default()),
+            None => CnnPolicy::shipped().map_err(js_err)?,
+        })),
         PolicyKind::Vin => Ok(Box::new(crate::vin::VinPolicy::shipped().map_err(js_err)?)),
         PolicyKind::NoVisits | PolicyKind::Reactive => Err(JsError::new(
             "the baselines 'novisits' and 'reactive' run in `goselo eval`, not in the web build \
@@ -156,6 +165,8 @@ const PAGE_ENCODING_SIZE: usize = crate::encoder::DEFAULT_SIZE;
 pub struct WasmNavigator {
     nav: Navigator,
     policy: PolicyKind,
+    /// The network of the `cnn` policy when not the shipped one ([`WasmNavigator::set_weights`]).
+    weights: Option<GoseloNet<Cpu>>,
 }
 
 #[derive(Serialize)]
@@ -175,6 +186,7 @@ struct State {
     corner_rule: CornerRule,
     map_version: u64,
     unknown_terrain: bool,
+    custom_weights: bool,
 }
 
 impl WasmNavigator {
@@ -185,12 +197,16 @@ impl WasmNavigator {
             start,
             goal,
             CornerRule::NoCut,
-            make_policy(policy)?,
+            make_policy(policy, None)?,
             PAGE_ENCODING_SIZE,
         )
         .map_err(js_err)?;
         nav.keep_encoding(true);
-        Ok(WasmNavigator { nav, policy })
+        Ok(WasmNavigator {
+            nav,
+            policy,
+            weights: None,
+        })
     }
 
     /// Where this episode started, and the cost-to-go field of the true map to the goal
@@ -319,8 +335,40 @@ impl WasmNavigator {
     #[wasm_bindgen(js_name = setPolicy)]
     pub fn set_policy(&mut self, name: &str) -> Result<(), JsError> {
         let kind: PolicyKind = name.parse().map_err(js_err)?;
-        self.nav.set_policy(make_policy(kind)?);
+        self.nav
+            .set_policy(make_policy(kind, self.weights.as_ref())?);
         self.policy = kind;
+        Ok(())
+    }
+
+    /// Drives the `cnn` policy with other weights: `bytes`, a weights file `goselo train`
+    /// wrote, and `card`, the JSON card it wrote beside them (the network's shape; without
+    /// it, the shipped shape). Both are checked before anything changes: a file that is not
+    /// such a record, or one of another shape, is an error that says what is wrong, and the
+    /// weights driving stay. If the robot drives with `cnn`, it goes on with the new weights
+    /// from where it stands. Returns the network's number of parameters.
+    #[wasm_bindgen(js_name = setWeights)]
+    pub fn set_weights(&mut self, bytes: &[u8], card: Option<String>) -> Result<u32, JsError> {
+        let net = crate::model::user_network(bytes, card.as_deref(), PAGE_ENCODING_SIZE)
+            .map_err(js_err)?;
+        let parameters = crate::weights::shapes(&net)
+            .iter()
+            .map(|(_, s)| s.iter().product::<usize>())
+            .sum::<usize>();
+        self.weights = Some(net);
+        if self.policy == PolicyKind::Cnn {
+            self.nav
+                .set_policy(make_policy(self.policy, self.weights.as_ref())?);
+        }
+        Ok(parameters as u32)
+    }
+
+    /// Back to the shipped weights (after [`setWeights`](WasmNavigator::set_weights)).
+    #[wasm_bindgen(js_name = useShippedWeights)]
+    pub fn use_shipped_weights(&mut self) -> Result<(), JsError> {
+        if self.weights.take().is_some() && self.policy == PolicyKind::Cnn {
+            self.nav.set_policy(make_policy(self.policy, None)?);
+        }
         Ok(())
     }
 
@@ -419,6 +467,7 @@ impl WasmNavigator {
             // Changes when either the true or the known map does.
             map_version: n.map_version() + n.truth_version(),
             unknown_terrain: n.unknown_terrain(),
+            custom_weights: self.weights.is_some(),
         })
     }
 
@@ -479,7 +528,7 @@ impl WasmNavigator {
         };
         let made = kinds
             .into_iter()
-            .map(make_policy)
+            .map(|k| make_policy(k, self.weights.as_ref()))
             .collect::<Result<Vec<_>, _>>()?;
         let ep = crate::eval::Episode {
             grid: self.nav.truth(),

@@ -567,3 +567,55 @@ fn the_laser_fan_comes_in_unknown_terrain_only() {
         .chunks(2)
         .all(|p| (0.0..=6.0).contains(&p[0]) && (0.0..=4.0).contains(&p[1])));
 }
+
+#[wasm_bindgen_test]
+fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
+    use goselo::model::{Cpu, GoseloNetConfig, SHIPPED_WEIGHTS};
+    let mut n = WasmNavigator::from_builtin("vin16").unwrap();
+    n.step().unwrap();
+    for bad in [&b"not weights"[..], &[], &SHIPPED_WEIGHTS[..1000]] {
+        let m = message(n.set_weights(bad, None).err().unwrap());
+        assert!(m.starts_with("cannot read the weights: "), "{m}");
+    }
+    assert_eq!(state(&n)["customWeights"], false);
+    // Damaged records (the header and the first layer's) are each read or refused: none
+    // aborts the module, which goes on answering.
+    let mut refused = 0;
+    for i in 0..300 {
+        let mut m = SHIPPED_WEIGHTS.to_vec();
+        m[i] ^= 0xff;
+        refused += n.set_weights(&m, None).is_err() as u32;
+    }
+    assert!(refused > 100, "{refused} of 300 refused");
+    n.use_shipped_weights().unwrap();
+    assert_eq!(state(&n)["customWeights"], false);
+
+    // A network of another shape: refused without its card, driving with it.
+    let narrow = GoseloNetConfig::new().with_hidden(64);
+    let bytes = narrow.init::<Cpu>(&Default::default()).to_bytes();
+    let m = message(n.set_weights(&bytes, None).err().unwrap());
+    assert!(
+        m.contains("fc1.weight is [768, 64], in this network [768, 192]"),
+        "{m}"
+    );
+    let card =
+        r#"{"network": {"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 64}}"#;
+    let parameters = narrow.parameters().unwrap() as u32;
+    assert_eq!(
+        n.set_weights(&bytes, Some(card.into())).unwrap(),
+        parameters
+    );
+    let s = state(&n);
+    assert_eq!(
+        (&s["customWeights"], &s["steps"]),
+        (&true.into(), &1.into())
+    );
+    n.step().unwrap();
+    assert_eq!(state(&n)["steps"], 2, "the episode goes on");
+    let runs = json(&n.compare(vec!["cnn".into()], 2.0).unwrap());
+    assert_eq!(runs[0]["policy"], "cnn");
+    // The shipped weights given back as a file drive as the shipped ones do.
+    n.set_weights(SHIPPED_WEIGHTS, None).unwrap();
+    n.use_shipped_weights().unwrap();
+    assert_eq!(state(&n)["customWeights"], false);
+}

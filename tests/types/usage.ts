@@ -23,6 +23,9 @@ export async function drive(mapText: string, scenText: string): Promise<number> 
     if (dir === 'N' && r.bumped) break;
     s = nav.state();
   }
+  const parameters: number = nav.setWeights(new Uint8Array(0), '{"network": {}}');
+  nav.useShippedWeights();
+  const custom: boolean = s.customWeights;
   const runs: Comparison[] = nav.compare([], 2);
   const ratio: number | null = runs[0]?.pathRatio ?? null;
   const path: Uint32Array = nav.path();
@@ -34,7 +37,9 @@ export async function drive(mapText: string, scenText: string): Promise<number> 
   goal.z = 1;
   // @ts-expect-error: the budget is a number
   nav.budgetSteps('2');
+  // @ts-expect-error: weights are bytes, not a path
+  nav.setWeights('weights/goselo.bin');
   // @ts-expect-error: parseScenarios is static
   nav.parseScenarios(scenText);
-  return path.length + enc.length + (ratio ?? 0) + goal.x;
+  return path.length + enc.length + (ratio ?? 0) + goal.x + parameters + (custom ? 1 : 0);
 }
