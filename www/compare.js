@@ -41,14 +41,15 @@ export const POLICIES = ['cnn', 'expert', 'greedy', 'vin'];
 
 /**
  * Runs every policy of POLICIES on `task` ({ text: MovingAI map, robot, goal, corner, unknown,
- * budget }), a fresh robot each from `task.robot`, one after another; calls
- * `progress(runs, next)` before each (`next`: the label of the policy about to run) and after
- * the last (`next` null). Resolves to the Navigator.compare records.
+ * budget, weights: the CNN's when not the shipped ones }), a fresh robot each from
+ * `task.robot`, one after another; calls `progress(runs, next)` before each (`next`: the
+ * label of the policy about to run) and after the last (`next` null). Resolves to the
+ * Navigator.compare records.
  */
 export async function compareTask(task, progress = () => {}) {
   await call('load', {
     source: { kind: 'movingai', text: task.text }, policy: 'expert',
-    robot: task.robot, goal: task.goal, corner: task.corner, unknown: task.unknown,
+    robot: task.robot, goal: task.goal, corner: task.corner, unknown: task.unknown, weights: task.weights,
   });
   const runs = [];
   for (const p of POLICIES) {

@@ -8,6 +8,7 @@ import { DecisionWorker, INTERRUPTED } from './decisions.js';
 import { EditHistory } from './history.js';
 import { Tasks } from './tasks.js';
 import { unsupported } from './support.js';
+import { readWeights } from './weights.js';
 
 const $ = (id) => document.getElementById(id);
 const DIRS = ['E', 'SE', 'S', 'SW', 'W', 'NW', 'N', 'NE'];
@@ -28,6 +29,8 @@ let source = { kind: 'builtin', name: 'default' };
 let lastLoadError = '';
 let rebuilding = false;
 let stoppedAtGoal = false;
+/** Weights the user gave the GOSELO CNN ({ name, bytes, card, parameters }); null: the shipped ones. */
+let weights = null;
 const edits = new EditHistory();
 let stroke = null;        // the stroke being painted: the cells before it and its paint calls
 /** A notice the status line keeps for a few seconds over "driving to the goal". */
@@ -131,7 +134,7 @@ async function refreshOptimal() {
 async function load(src, extra = {}, { keepScenarios = rebuilding } = {}) {
   try {
     if (!rebuilding) await dropSlowDecision();
-    await call('load', { source: src, policy: $('policy').value, corner: $('corner').value, unknown: $('unknown').checked, ...extra });
+    await call('load', { source: src, policy: $('policy').value, corner: $('corner').value, unknown: $('unknown').checked, weights: workerWeights(), ...extra });
     if (!keepScenarios) tasks.show(null);
     source = src;
     prev = null;
@@ -289,6 +292,45 @@ async function upload(file) {
   }
 }
 
+/** The user's weights as the workers take them, or null. */
+function workerWeights() { return weights && { bytes: weights.bytes, card: weights.card }; }
+
+function showWeights() {
+  $('weights-name').textContent = weights ? `${weights.name} (${weights.parameters.toLocaleString('en')} parameters)` : 'shipped';
+  $('weights-shipped').hidden = !weights;
+}
+
+/** Weights files chosen by the user: the GOSELO CNN drives with them from here on (and in
+ * every map and comparison after), or the page says why not and keeps the ones it has. */
+async function loadWeights(files) {
+  let name = 'the weights';
+  try {
+    const w = await readWeights(files);
+    name = w.name;
+    await dropSlowDecision({ resume: true });
+    const parameters = await call('weights', { bytes: w.bytes, card: w.card });
+    weights = { ...w, parameters };
+    showWeights();
+    resetTiming();
+    $('error').hidden = true;
+    say($('status'), `the GOSELO CNN drives with ${w.name}`, 'ok');
+  } catch (e) {
+    if (e.message !== INTERRUPTED) showError(`${name}: ${e.message} (the CNN keeps the weights it had)`);
+  }
+}
+
+async function shippedWeights() {
+  try {
+    await dropSlowDecision({ resume: true });
+    await call('shippedWeights');
+    weights = null;
+    showWeights();
+    resetTiming();
+  } catch (e) {
+    if (e.message !== INTERRUPTED) showError(e.message);
+  }
+}
+
 async function loadOrThrow(src, name) {
   if (!(await load(src))) throw new Error(lastLoadError);
   say($('status'), `loaded ${name}`, 'ok');
@@ -323,7 +365,7 @@ async function comparePolicies() {
   say($('compare-status'), 'running…');
   try {
     const s = snap.state;
-    const task = { text: await call('movingai'), robot: { x: snap.path[0], y: snap.path[1] }, goal: s.goal, corner: $('corner').value, unknown: $('unknown').checked };
+    const task = { text: await call('movingai'), robot: { x: snap.path[0], y: snap.path[1] }, goal: s.goal, corner: $('corner').value, unknown: $('unknown').checked, weights: workerWeights() };
     await compareTask(task, (runs, next) => {
       if (runs.length) showComparison($('comparison'), runs, task);
       say($('compare-status'), next ? `running ${next}…` : '');
@@ -377,6 +419,8 @@ async function main() {
   };
   $('upload').onchange = (e) => { const f = e.target.files[0]; if (f) upload(f); e.target.value = ''; };
   $('policy').onchange = () => setting('policy', { name: $('policy').value }, resetTiming);
+  $('weights-file').onchange = (e) => { const f = Array.from(e.target.files); e.target.value = ''; if (f.length) loadWeights(f); };
+  $('weights-shipped').onclick = shippedWeights;
   $('show-expert').onchange = refreshExpertPath;
   $('unknown').onchange = () => setting('unknown', { on: $('unknown').checked }, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
   $('corner').onchange = () => setting('corner', { name: $('corner').value }, refreshOptimal);

@@ -16,9 +16,10 @@ function make(source) {
 }
 
 const ops = {
-  load({ source, robot, goal, policy, corner, unknown }) {
+  load({ source, robot, goal, policy, corner, unknown, weights }) {
     const next = make(source);
     try {
+      if (weights) next.setWeights(weights.bytes, weights.card ?? undefined);
       if (policy) next.setPolicy(policy);
       if (corner) next.setCornerRule(corner);
       if (goal) next.setGoal(goal.x, goal.y);
@@ -45,6 +46,9 @@ const ops = {
   goal({ x, y }) { nav.setGoal(x, y); },
   robot({ x, y }) { nav.setRobot(x, y); },
   policy({ name }) { nav.setPolicy(name); },
+  // Other weights for the cnn policy (a goselo train file and its card): their parameter count.
+  weights({ bytes, card }) { return nav.setWeights(bytes, card ?? undefined); },
+  shippedWeights() { nav.useShippedWeights(); },
   corner({ name }) { nav.setCornerRule(name); },
   unknown({ on }) { nav.setUnknownTerrain(on); },
   reset() { nav.newEpisode(); },

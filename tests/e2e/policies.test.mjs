@@ -1,6 +1,7 @@
 // End-to-end tests of the demo page in headless Chromium: the other policies in the page: VIN (and its slow plans), unknown terrain, compare.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, OUT } from './helpers.mjs';
 
 let env;
@@ -147,6 +148,45 @@ test('compare runs every policy from this episode\'s start, and an unreachable g
   await waitFor(page, (s) => s.width === 20);
   await page.keyboard.press('c');
   await page.waitForFunction(() => document.querySelectorAll('#comparison tbody tr').length === 4, null, { timeout: 60000 });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('the CNN drives with weights the user loads, on every map after; bad files are refused and the weights kept', async () => {
+  const { page, errors } = await open(env);
+  await setSpeed(page, 30);
+  const weights = (name) => ({ name, mimeType: 'application/octet-stream', buffer: readFileSync(new URL(`../../weights/${name}`, import.meta.url)) });
+  const refused = async (files, why) => {
+    await page.evaluate(() => { document.getElementById('error').hidden = true; });
+    await page.setInputFiles('#weights-file', files);
+    await page.waitForSelector('#error:not([hidden])');
+    const text = await page.textContent('#error');
+    assert.match(text, why);
+    assert.match(text, /\(the CNN keeps the weights it had\)$/);
+    assert.equal(await page.textContent('#weights-name'), 'shipped');
+    assert.equal((await state(page)).customWeights, false);
+  };
+  await refused([{ name: 'junk.bin', mimeType: 'application/octet-stream', buffer: Buffer.from('not weights') }], /^junk\.bin: cannot read the weights: not a burn binary record of this network/);
+  await refused([{ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('x') }], /notes\.txt: choose a weights file \(\.bin\)/);
+  await refused([weights('novisits.bin'), weights('novisits.json')], /trained on the 'novisits' input; here the network sees the GOSELO map/);
+  // VIN's record is not a GOSELO network's.
+  await refused([weights('vin.bin')], /^vin\.bin: cannot read the weights: /);
+
+  const before = await waitFor(page, (s) => s.steps >= 2 && s.status === 'moving');
+  await page.setInputFiles('#weights-file', [weights('goselo.bin'), weights('goselo.json')]);
+  await page.waitForFunction(() => document.getElementById('weights-name').textContent === 'goselo.bin + goselo.json (162,884 parameters)');
+  assert.equal(await page.isHidden('#weights-shipped'), false);
+  let s = await waitFor(page, (s) => s.customWeights && s.steps > before.steps + 2);
+  assert.equal(s.policy, 'cnn');
+  assert.equal(await page.isHidden('#error'), true);
+  // A new map keeps them.
+  await page.selectOption('#map', 'builtin:vin16');
+  s = await waitFor(page, (s) => s.width === 16);
+  assert.equal(s.customWeights, true);
+  await page.click('#weights-shipped');
+  await waitFor(page, (s) => !s.customWeights);
+  assert.equal(await page.textContent('#weights-name'), 'shipped');
+  assert.equal(await page.isHidden('#weights-shipped'), true);
   assert.deepEqual(errors, []);
   await page.close();
 });
