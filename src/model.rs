@@ -190,21 +190,36 @@ pub fn network_of_card(card: &std::path::Path) -> Option<Result<GoseloNetConfig,
 }
 
 /// The network shape and the input a training card's text names (the input is GOSELO's on
-/// cards that do not say).
+/// cards that do not say; cards written before the shape named its input channels get them
+/// from the input).
 pub fn card_network(text: &str) -> Result<(GoseloNetConfig, InputKind), String> {
-    let v: serde_json::Value = serde_json::from_str(text).map_err(|e| e.to_string())?;
-    let input: InputKind = match v.pointer("/config/input") {
-        Some(i) => serde_json::from_value(i.clone()).map_err(|e| format!("config.input: {e}"))?,
-        None => InputKind::Goselo,
-    };
-    let mut net = v.get("network").ok_or("no \"network\" field")?.clone();
-    if let Some(fields) = net.as_object_mut() {
-        if !fields.contains_key("in_channels") {
-            fields.insert("in_channels".into(), input.channels().into());
-        }
+    /// The parts of a card read here; the others are left alone.
+    #[derive(serde::Deserialize)]
+    struct Card {
+        network: Network,
+        #[serde(default)]
+        config: Trained,
     }
-    let net = serde_json::from_value(net).map_err(|e| format!("network: {e}"))?;
-    Ok((net, input))
+    #[derive(serde::Deserialize)]
+    struct Network {
+        in_channels: Option<usize>,
+        input: usize,
+        channels: [usize; 3],
+        hidden: usize,
+    }
+    #[derive(serde::Deserialize, Default)]
+    struct Trained {
+        #[serde(default)]
+        input: InputKind,
+    }
+    let card: Card = serde_json::from_str(text).map_err(|e| e.to_string())?;
+    let (net, input) = (card.network, card.config.input);
+    let config = GoseloNetConfig::new()
+        .with_in_channels(net.in_channels.unwrap_or(input.channels()))
+        .with_input(net.input)
+        .with_channels(net.channels)
+        .with_hidden(net.hidden);
+    Ok((config, input))
 }
 
 /// The most parameters [`user_network`] builds (the issue's networks have at most 0.5 M).
@@ -265,10 +280,12 @@ pub fn user_network(
     }
     match config.parameters() {
         Some(n) if n <= MAX_USER_PARAMETERS => {}
-        n => return Err(format!(
+        n => {
+            return Err(format!(
             "the card's network has {} parameters; at most {MAX_USER_PARAMETERS} are loaded here",
             n.map_or("too many".to_string(), |n| n.to_string())
-        )),
+        ))
+        }
     }
     GoseloNet::from_bytes(&config, bytes, &Default::default())
 }
@@ -471,7 +488,7 @@ mod tests {
             "fc1.weight is [768, 192], in this network [768, 64]",
         );
         refused(SHIPPED_WEIGHTS, Some("{"), 32, "cannot read the card: ");
-        refused(SHIPPED_WEIGHTS, Some("{}"), 32, "no \"network\" field");
+        refused(SHIPPED_WEIGHTS, Some("{}"), 32, "missing field `network`");
         refused(
             SHIPPED_WEIGHTS,
             None,
@@ -492,7 +509,7 @@ mod tests {
             SHIPPED_WEIGHTS,
             Some(&card_of(shipped, "nonsense")),
             32,
-            "config.input: ",
+            "unknown variant `nonsense`",
         );
         let wide =
             r#"{"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 1000000000}"#;
@@ -549,7 +566,7 @@ mod tests {
         assert_eq!(net.in_channels, 8);
         std::fs::write(&card, r#"{"config": {}}"#).unwrap();
         let e = network_of_card(&card).unwrap().unwrap_err();
-        assert!(e.contains("no \"network\" field"), "{e}");
+        assert!(e.contains("missing field `network`"), "{e}");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
