@@ -1,16 +1,31 @@
 // Drives a robot to the goal on a MovingAI map with the GOSELO CNN, from the npm package.
-// Usage: node drive.mjs path/to/map.map [policy] [path/to/file.scen [n]]
-// (with a MovingAI scenario file, its n-th scenario, 1 by default, is the task)
-import { readFileSync } from 'node:fs';
+// Usage: node drive.mjs [--weights FILE.bin] path/to/map.map [policy] [path/to/file.scen [n]]
+// (with a MovingAI scenario file, its n-th scenario, 1 by default, is the task; --weights: the
+// CNN's weights from `goselo train`, with the card FILE.json beside them when there is one)
+import { readFileSync, existsSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { initSync, Navigator } from 'goselo';
 
 const require = createRequire(import.meta.url);
 initSync({ module: readFileSync(require.resolve('goselo/goselo_bg.wasm')) });
 
-const [file, policy = 'cnn', scenFile, n = '1'] = process.argv.slice(2);
-if (!file) { console.error('usage: node drive.mjs map.map [cnn|vin|expert|greedy] [file.scen [n]]'); process.exit(2); }
+const args = process.argv.slice(2);
+const w = args.indexOf('--weights');
+const weightsFile = w >= 0 ? args.splice(w, 2)[1] : null;
+const [file, policy = 'cnn', scenFile, n = '1'] = args;
+if (!file || (w >= 0 && !weightsFile)) { console.error('usage: node drive.mjs [--weights FILE.bin] map.map [cnn|vin|expert|greedy] [file.scen [n]]'); process.exit(2); }
 const nav = Navigator.fromMovingAi(readFileSync(file, 'utf8'));
+let weights;
+if (weightsFile) {
+  const card = weightsFile.replace(/\.bin$/i, '.json');
+  try {
+    const parameters = nav.setWeights(readFileSync(weightsFile), existsSync(card) && card !== weightsFile ? readFileSync(card, 'utf8') : undefined);
+    weights = `${weightsFile} (${parameters} parameters)`;
+  } catch (e) {
+    console.error(`${weightsFile}: ${e.message}`);
+    process.exit(2);
+  }
+}
 nav.setPolicy(policy);
 let scenario = null;
 if (scenFile) {
@@ -28,7 +43,7 @@ for (let i = 0; i < budget && s.status !== 'arrived' && s.status !== 'boxed'; i+
   s = nav.state();
 }
 console.log(JSON.stringify({
-  map: file, policy, start: start.agent, goal: s.goal, status: s.status,
+  map: file, policy, ...(weights && { weights }), start: start.agent, goal: s.goal, status: s.status,
   steps: s.steps, pathLength: Number(s.pathLength.toFixed(3)), optimalMoves: optimal,
   ...(scenario && { scenario: Number(n), optimalByFile: scenario.optimal }),
 }));

@@ -2,7 +2,7 @@
 // MovingAI map from node.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawnSync } from 'node:child_process';
 import { mkdtempSync, copyFileSync, writeFileSync, existsSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -29,6 +29,14 @@ test('npm pack, install into a fresh folder, drive to the goal on a MovingAI map
   console.log(JSON.stringify(res));
   assert.equal(res.status, 'arrived');
   assert.ok(existsSync(join(dir, 'node_modules/goselo/LICENSE')), 'the licence ships');
+  // Weights from goselo train (here the shipped file and its card), and a file that is not one.
+  const own = JSON.parse(execFileSync('node', ['drive.mjs', '--weights', join(root, 'weights/goselo.bin'), map, 'cnn'], { cwd: dir }).toString());
+  assert.equal(own.weights, `${join(root, 'weights/goselo.bin')} (162884 parameters)`);
+  assert.deepEqual([own.status, own.steps], [res.status, res.steps], 'the shipped weights as a file drive as the built-in ones');
+  writeFileSync(join(dir, 'junk.bin'), 'not weights');
+  const junk = spawnSync('node', ['drive.mjs', '--weights', 'junk.bin', map], { cwd: dir });
+  assert.equal(junk.status, 2);
+  assert.match(junk.stderr.toString(), /^junk\.bin: cannot read the weights: not a burn binary record of this network/);
   // A MovingAI scenario as the task (the sample's own file, else one written for the open map).
   const scen = existsSync(`${sample}.scen`) ? `${sample}.scen` : join(dir, 'open.map.scen');
   if (!existsSync(`${sample}.scen`)) writeFileSync(scen, 'version 1\n0\topen.map\t20\t20\t2\t3\t17\t15\t19.97056275\n');
