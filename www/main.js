@@ -313,7 +313,7 @@ async function loadWeights(files) {
     showWeights();
     resetTiming();
     $('error').hidden = true;
-    say($('status'), `the GOSELO CNN drives with ${w.name}`, 'ok');
+    say($('status'), $('policy').value === 'cnn' ? `the GOSELO CNN drives with ${w.name}` : `loaded ${w.name}: the GOSELO CNN drives with them once chosen`, 'ok');
   } catch (e) {
     if (e.message !== INTERRUPTED) showError(`${name}: ${e.message} (the CNN keeps the weights it had)`);
   }
