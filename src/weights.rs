@@ -121,6 +121,8 @@ struct RawRecord {
     #[cfg_attr(not(test), allow(dead_code))]
     metadata: BurnMetadata,
     layers: Vec<RawLayer>,
+    /// Bytes after the last layer's record.
+    trailing: usize,
 }
 
 /// Reads one `T` off the front of `rest`.
@@ -132,7 +134,7 @@ fn take<T: DeserializeOwned>(rest: &mut &[u8]) -> Result<T, String> {
 }
 
 /// Reads `bytes` as the record of `layers` (bincode writes a struct as its fields one after
-/// another, so the record is its metadata and then each layer's record), to the last byte.
+/// another, so the record is its metadata and then each layer's record).
 fn read_raw(layers: &[Layer], bytes: &[u8]) -> Result<RawRecord, String> {
     let not_a_record = |e: String| format!("not a burn binary record of this network ({e})");
     let mut rest = bytes;
@@ -151,15 +153,10 @@ fn read_raw(layers: &[Layer], bytes: &[u8]) -> Result<RawRecord, String> {
             }
         });
     }
-    if !rest.is_empty() {
-        return Err(format!(
-            "{} bytes after the record of this network",
-            rest.len()
-        ));
-    }
     Ok(RawRecord {
         metadata,
         layers: raw,
+        trailing: rest.len(),
     })
 }
 
@@ -198,7 +195,11 @@ fn check_record<B: Backend, M: Module<B>, E: Element>(
             }
         }
     }
-    Ok(())
+    match raw.trailing {
+        0 => Ok(()),
+        1 => Err("a byte after the record of this network".into()),
+        n => Err(format!("{n} bytes after the record of this network")),
+    }
 }
 
 /// One parameter: its id, type, shape, length and values.
@@ -310,8 +311,9 @@ mod tests {
 
     #[test]
     fn the_reader_walks_the_records_burn_writes() {
-        // Both shipped records (half and full precision), a fresh network's, and VIN's
-        // layers (convolutions without bias): read to the last byte.
+        // Both shipped records (half and full precision) and a fresh network's are read;
+        // VIN's layers are found with their types and parameters (its linear layer has no
+        // bias).
         let dev = Default::default();
         let config = GoseloNetConfig::new();
         assert!(read(&config, SHIPPED_WEIGHTS).is_ok());
@@ -340,7 +342,7 @@ mod tests {
         longer.push(0);
         let e = read(&config, &longer).expect_err("refused");
         assert!(
-            e.ends_with("1 bytes after the record of this network"),
+            e.ends_with("a byte after the record of this network"),
             "{e}"
         );
         // The file ends with fc2.bias: its eight half-precision values, its shape (a length
@@ -354,9 +356,13 @@ mod tests {
         );
         let e = vin(SHIPPED_WEIGHTS).expect_err("refused");
         assert!(e.starts_with("cannot read the VIN weights: "), "{e}");
-        // VIN's record is of full precision: read as GOSELO's, the first layer says so.
+        // VIN's record (full precision) has the layout of GOSELO's with 342 bytes more; its
+        // first parameter says what differs.
         let e = read(&config, crate::vin::SHIPPED_VIN_WEIGHTS).expect_err("refused");
-        assert!(e.starts_with("cannot read the weights: "), "{e}");
+        assert!(
+            e.ends_with("conv1.weight is stored as F32, this network reads F16"),
+            "{e}"
+        );
     }
 
     /// The record written again from what [`read_raw`] read: so the reader's layout is burn's.
@@ -382,7 +388,7 @@ mod tests {
             (&vin_layers, crate::vin::SHIPPED_VIN_WEIGHTS),
         ] {
             let raw = read_raw(layers, bytes).unwrap();
-            assert_eq!(raw.layers.len(), 5);
+            assert_eq!((raw.layers.len(), raw.trailing), (5, 0));
             assert!(rewrite(&raw) == bytes, "the layout differs from burn's");
         }
         // Values that do not fill the shape: two bytes short of fc2.bias's eight.
