@@ -50,7 +50,7 @@ pub fn run_all(
         |ep: &Episode| run_episode(*ep, settings.rule, make(), settings.budget, encoding_size());
     let jobs = settings.jobs.clamp(1, episodes.len().max(1));
     if jobs == 1 {
-        return episodes.iter().map(run).collect();
+        return on_own_pool(|| episodes.iter().map(run).collect());
     }
     // Thread t runs episodes t, t + jobs, t + 2 jobs, ...: long and short ones mix.
     let mut out: Vec<Option<Outcome>> = vec![None; episodes.len()];
@@ -58,10 +58,12 @@ pub fn run_all(
         let threads: Vec<_> = (0..jobs)
             .map(|t| {
                 scope.spawn(move || {
-                    (t..episodes.len())
-                        .step_by(jobs)
-                        .map(|i| (i, run(&episodes[i])))
-                        .collect::<Vec<_>>()
+                    on_own_pool(|| {
+                        (t..episodes.len())
+                            .step_by(jobs)
+                            .map(|i| (i, run(&episodes[i])))
+                            .collect::<Vec<_>>()
+                    })
                 })
             })
             .collect();
@@ -72,6 +74,17 @@ pub fn run_all(
         }
     });
     out
+}
+
+/// `f()` on a rayon pool of its own with one thread: the tensor operations of the decisions
+/// in it, which burn's ndarray backend hands to rayon, run on that thread instead of waking
+/// the global pool's threads for each one (a decision's operations are too small to share;
+/// README, "Decision time"). Each episode thread of [`run_all`] has its own.
+pub fn on_own_pool<T: Send>(f: impl FnOnce() -> T + Send) -> T {
+    match rayon::ThreadPoolBuilder::new().num_threads(1).build() {
+        Ok(pool) => pool.install(f),
+        Err(_) => f(),
+    }
 }
 
 /// A maker for `kind`; `weights` replaces the shipped CNN weights.
@@ -314,4 +327,30 @@ pub fn movingai_outcomes(
         .into_iter()
         .flatten()
         .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decisions_run_on_a_pool_of_one_thread_and_give_the_same_outcomes() {
+        assert_eq!(on_own_pool(rayon::current_num_threads), 1);
+        // The same worlds on one and on two episode threads, each with a pool of its own.
+        let worlds = |jobs| {
+            let settings = Settings {
+                jobs,
+                ..Settings::new(CornerRule::Cut)
+            };
+            let make = policy_maker(PolicyKind::Cnn, None, None).unwrap();
+            generated_outcomes(16, 6, 5000, &settings, &make)
+                .unwrap()
+                .iter()
+                .map(|o| (o.success, o.steps, o.path_length))
+                .collect::<Vec<_>>()
+        };
+        let one = worlds(1);
+        assert_eq!(one.len(), 6);
+        assert_eq!(one, worlds(2));
+    }
 }

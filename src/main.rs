@@ -214,8 +214,25 @@ mod cli {
         .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", card_path.display())));
     }
 
+    /// Decisions one at a time (eval, results, bench): matrixmultiply's own threads, which
+    /// split the hidden layer's product of a batch of two, cost more than they save there
+    /// (README, "Decision time"), so they are turned off unless `MATMUL_NUM_THREADS` says
+    /// otherwise. Training, whose batches they do speed up, keeps them. Call before any
+    /// tensor work: matrixmultiply reads the variable once.
+    fn one_matmul_thread() {
+        if std::env::var_os("MATMUL_NUM_THREADS").is_none() {
+            std::env::set_var("MATMUL_NUM_THREADS", "1");
+        }
+    }
+
     pub fn main() {
         let args = Args::parse();
+        if matches!(
+            args.command,
+            Command::Eval { .. } | Command::Results { .. } | Command::Bench { .. }
+        ) {
+            one_matmul_thread();
+        }
         match args.command {
             Command::Train {
                 seed,
@@ -489,7 +506,9 @@ mod cli {
                     }
                     // One size at a time, printed as it completes (VIN takes minutes at 1024²).
                     for &n in &sizes {
-                        let rows = goselo::bench::decisions(&[n], reps).unwrap_or_else(|e| fail(e));
+                        let rows =
+                            goselo::evalcli::on_own_pool(|| goselo::bench::decisions(&[n], reps))
+                                .unwrap_or_else(|e| fail(e));
                         for r in rows {
                             if json {
                                 println!("{}", serde_json::to_string(&r).expect("serialisable"));
