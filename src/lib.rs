@@ -10,6 +10,7 @@
 #[cfg(not(target_arch = "wasm32"))]
 pub mod bench;
 pub mod builtin;
+pub mod card;
 pub mod dataset;
 pub mod encoder;
 pub mod eval;

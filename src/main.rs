@@ -345,7 +345,7 @@ mod cli {
                 };
                 let network = weights
                     .as_ref()
-                    .and_then(|p| goselo::model::network_of_card(&p.with_extension("json")))
+                    .and_then(|p| goselo::card::network_of_card(&p.with_extension("json")))
                     .transpose()
                     .unwrap_or_else(|e| fail(e));
                 let weights = weights.map(|p| {

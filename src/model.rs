@@ -71,6 +71,26 @@ impl GoseloNetConfig {
     }
 }
 
+impl GoseloNetConfig {
+    /// How many parameters a network of this shape has; `None` past `usize`.
+    pub fn parameters(&self) -> Option<usize> {
+        let [c1, c2, c3] = self.channels;
+        let side = self.input.div_ceil(8);
+        let conv = |i: usize, o: usize| i.checked_mul(o)?.checked_mul(9)?.checked_add(o);
+        let linear = |i: usize, o: usize| i.checked_mul(o)?.checked_add(o);
+        let flat = c3.checked_mul(side)?.checked_mul(side)?;
+        [
+            conv(self.in_channels, c1)?,
+            conv(c1, c2)?,
+            conv(c2, c3)?,
+            linear(flat, self.hidden)?,
+            linear(self.hidden, 8)?,
+        ]
+        .into_iter()
+        .try_fold(0usize, |n, p| n.checked_add(p))
+    }
+}
+
 impl<B: Backend> GoseloNet<B> {
     /// Logits `[N, 8]` for inputs `[N, 6, S, S]`.
     pub fn forward(&self, x: Tensor<B, 4>) -> Tensor<B, 2> {
@@ -156,7 +176,7 @@ pub fn weights_path(input: InputKind) -> std::path::PathBuf {
 /// The weights for `input` and the shape of the network they fit: the embedded ones for GOSELO
 /// ([`shipped_config`]), else `weights/<input>.bin` read from the current folder or this
 /// crate's (the baselines are not embedded in the web build), shaped as the card beside it
-/// says ([`network_of_card`]; [`config_for`] when there is no card).
+/// says ([`crate::card::network_of_card`]; [`config_for`] when there is no card).
 pub fn load_weights(input: InputKind) -> Result<(GoseloNetConfig, Vec<u8>), String> {
     if input == InputKind::Goselo {
         return Ok((shipped_config(), SHIPPED_WEIGHTS.to_vec()));
@@ -171,123 +191,10 @@ pub fn load_weights(input: InputKind) -> Result<(GoseloNetConfig, Vec<u8>), Stri
             (here, b)
         }
     };
-    let config = network_of_card(&path.with_extension("json"))
+    let config = crate::card::network_of_card(&path.with_extension("json"))
         .transpose()?
         .unwrap_or_else(|| config_for(input));
     Ok((config, bytes))
-}
-
-/// The network shape written on a training card (`goselo train` writes `FILE.json` beside
-/// `FILE.bin`): `None` when there is no such file, an error when it cannot be read. Cards
-/// written before the shape named its input channels get them from the card's input kind.
-pub fn network_of_card(card: &std::path::Path) -> Option<Result<GoseloNetConfig, String>> {
-    let text = std::fs::read_to_string(card).ok()?;
-    Some(
-        card_network(&text)
-            .map(|(net, _)| net)
-            .map_err(|e| format!("{}: {e}", card.display())),
-    )
-}
-
-/// The network shape and the input a training card's text names (the input is GOSELO's on
-/// cards that do not say; cards written before the shape named its input channels get them
-/// from the input).
-pub fn card_network(text: &str) -> Result<(GoseloNetConfig, InputKind), String> {
-    /// The parts of a card read here; the others are left alone.
-    #[derive(serde::Deserialize)]
-    struct Card {
-        network: Network,
-        #[serde(default)]
-        config: Trained,
-    }
-    #[derive(serde::Deserialize)]
-    struct Network {
-        in_channels: Option<usize>,
-        input: usize,
-        channels: [usize; 3],
-        hidden: usize,
-    }
-    #[derive(serde::Deserialize, Default)]
-    struct Trained {
-        #[serde(default)]
-        input: InputKind,
-    }
-    let card: Card = serde_json::from_str(text).map_err(|e| e.to_string())?;
-    let (net, input) = (card.network, card.config.input);
-    let config = GoseloNetConfig::new()
-        .with_in_channels(net.in_channels.unwrap_or(input.channels()))
-        .with_input(net.input)
-        .with_channels(net.channels)
-        .with_hidden(net.hidden);
-    Ok((config, input))
-}
-
-/// The most parameters [`user_network`] builds (the issue's networks have at most 0.5 M).
-pub const MAX_USER_PARAMETERS: usize = 4_000_000;
-
-impl GoseloNetConfig {
-    /// How many parameters a network of this shape has; `None` past `usize`.
-    pub fn parameters(&self) -> Option<usize> {
-        let [c1, c2, c3] = self.channels;
-        let side = self.input.div_ceil(8);
-        let conv = |i: usize, o: usize| i.checked_mul(o)?.checked_mul(9)?.checked_add(o);
-        let linear = |i: usize, o: usize| i.checked_mul(o)?.checked_add(o);
-        let flat = c3.checked_mul(side)?.checked_mul(side)?;
-        [
-            conv(self.in_channels, c1)?,
-            conv(c1, c2)?,
-            conv(c2, c3)?,
-            linear(flat, self.hidden)?,
-            linear(self.hidden, 8)?,
-        ]
-        .into_iter()
-        .try_fold(0usize, |n, p| n.checked_add(p))
-    }
-}
-
-/// A GOSELO network from weights someone trained (`goselo train`'s `FILE.bin` and, for another
-/// shape than the shipped one, the card `FILE.json` beside it), for a navigator that encodes
-/// `size`-pixel GOSELO maps: the card's shape is checked before anything is built (the GOSELO
-/// input at that size, every width at least 1, at most [`MAX_USER_PARAMETERS`]), then the
-/// weights against it ([`GoseloNet::from_bytes`]).
-pub fn user_network(
-    bytes: &[u8],
-    card: Option<&str>,
-    size: usize,
-) -> Result<GoseloNet<Cpu>, String> {
-    let (config, input) = match card {
-        Some(text) => card_network(text).map_err(|e| format!("cannot read the card: {e}"))?,
-        None => (shipped_config(), InputKind::Goselo),
-    };
-    if input != InputKind::Goselo {
-        return Err(format!(
-            "these weights were trained on the '{}' input; here the network sees the GOSELO map",
-            input.name()
-        ));
-    }
-    if config.in_channels != input.channels() || config.input != size {
-        return Err(format!(
-            "the card's network takes {} channels of {}×{} pixels; the GOSELO map here is {} of {size}×{size}",
-            config.in_channels,
-            config.input,
-            config.input,
-            input.channels()
-        ));
-    }
-    let [c1, c2, c3] = config.channels;
-    if [c1, c2, c3, config.hidden].contains(&0) {
-        return Err("the card's network has a layer of width 0".into());
-    }
-    match config.parameters() {
-        Some(n) if n <= MAX_USER_PARAMETERS => {}
-        n => {
-            return Err(format!(
-            "the card's network has {} parameters; at most {MAX_USER_PARAMETERS} are loaded here",
-            n.map_or("too many".to_string(), |n| n.to_string())
-        ))
-        }
-    }
-    GoseloNet::from_bytes(&config, bytes, &Default::default())
 }
 
 /// The shape of the shipped network.
@@ -463,114 +370,6 @@ mod tests {
     }
 
     #[test]
-    fn a_users_weights_are_checked_with_their_card_before_anything_is_built() {
-        let card = include_str!("../weights/goselo.json");
-        assert!(user_network(SHIPPED_WEIGHTS, None, 32).is_ok());
-        assert!(user_network(SHIPPED_WEIGHTS, Some(card), 32).is_ok());
-        let narrow = GoseloNetConfig::new().with_hidden(64);
-        let bytes = narrow.init::<Cpu>(&Default::default()).to_bytes();
-        let narrow_card = r#"{"network": {"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 64}}"#;
-        assert!(user_network(&bytes, Some(narrow_card), 32).is_ok());
-        let refused = |bytes: &[u8], card: Option<&str>, size: usize, why: &str| {
-            let e = user_network(bytes, card, size).map(|_| ()).expect_err(why);
-            assert!(e.contains(why), "{e}");
-        };
-        refused(
-            &bytes,
-            None,
-            32,
-            "fc1.weight is [768, 64], in this network [768, 192]",
-        );
-        refused(
-            SHIPPED_WEIGHTS,
-            Some(narrow_card),
-            32,
-            "fc1.weight is [768, 192], in this network [768, 64]",
-        );
-        refused(SHIPPED_WEIGHTS, Some("{"), 32, "cannot read the card: ");
-        refused(SHIPPED_WEIGHTS, Some("{}"), 32, "missing field `network`");
-        refused(
-            SHIPPED_WEIGHTS,
-            None,
-            24,
-            "the GOSELO map here is 6 of 24×24",
-        );
-        let card_of = |net: &str, input: &str| {
-            format!(r#"{{"network": {net}, "config": {{"input": "{input}"}}}}"#)
-        };
-        let shipped = r#"{"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 192}"#;
-        refused(
-            SHIPPED_WEIGHTS,
-            Some(&card_of(shipped, "novisits")),
-            32,
-            "trained on the 'novisits' input",
-        );
-        refused(
-            SHIPPED_WEIGHTS,
-            Some(&card_of(shipped, "nonsense")),
-            32,
-            "unknown variant `nonsense`",
-        );
-        let wide =
-            r#"{"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 1000000000}"#;
-        refused(
-            SHIPPED_WEIGHTS,
-            Some(&card_of(wide, "goselo")),
-            32,
-            "at most 4000000 are loaded",
-        );
-        let zero = r#"{"in_channels": 6, "input": 32, "channels": [12, 0, 48], "hidden": 192}"#;
-        refused(
-            SHIPPED_WEIGHTS,
-            Some(&card_of(zero, "goselo")),
-            32,
-            "a layer of width 0",
-        );
-        let seven = r#"{"in_channels": 7, "input": 32, "channels": [12, 24, 48], "hidden": 192}"#;
-        refused(
-            SHIPPED_WEIGHTS,
-            Some(&card_of(seven, "goselo")),
-            32,
-            "takes 7 channels of 32×32",
-        );
-    }
-
-    #[test]
-    fn the_network_shape_is_read_from_a_card() {
-        let dir = std::env::temp_dir().join(format!("goselo-card-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let card = dir.join("w.json");
-        assert!(network_of_card(&card).is_none(), "no card, no shape");
-        std::fs::write(
-            &card,
-            r#"{"network": {"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 64}}"#,
-        )
-        .unwrap();
-        let net = network_of_card(&card).unwrap().unwrap();
-        assert_eq!((net.channels, net.hidden), ([12, 24, 48], 64));
-        // The baselines' cards were written before the card named the input channels.
-        std::fs::write(
-            &card,
-            r#"{"network": {"input": 32, "channels": [8, 16, 32], "hidden": 128}}"#,
-        )
-        .unwrap();
-        let net = network_of_card(&card).unwrap().unwrap();
-        assert_eq!((net.in_channels, net.channels), (6, [8, 16, 32]));
-        std::fs::write(
-            &card,
-            r#"{"config": {"input": "goselo-local"},
-                "network": {"input": 32, "channels": [8, 16, 32], "hidden": 128}}"#,
-        )
-        .unwrap();
-        let net = network_of_card(&card).unwrap().unwrap();
-        assert_eq!(net.in_channels, 8);
-        std::fs::write(&card, r#"{"config": {}}"#).unwrap();
-        let e = network_of_card(&card).unwrap().unwrap_err();
-        assert!(e.contains("missing field `network`"), "{e}");
-        std::fs::remove_dir_all(&dir).unwrap();
-    }
-
-    #[test]
     fn each_network_loads_with_the_shape_on_its_card() {
         // GOSELO's shape is the config default (its weights are embedded), the baselines'
         // are read from their cards: all must match what the training command wrote.
@@ -579,7 +378,7 @@ mod tests {
             let card = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
                 .join(weights_path(input))
                 .with_extension("json");
-            let on_card = network_of_card(&card).unwrap().unwrap();
+            let on_card = crate::card::network_of_card(&card).unwrap().unwrap();
             let shape = |c: &GoseloNetConfig| (c.in_channels, c.input, c.channels, c.hidden);
             assert_eq!(shape(&config), shape(&on_card), "{input:?}");
             GoseloNet::<Cpu>::from_bytes(&config, &bytes, &Default::default()).unwrap();

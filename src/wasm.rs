@@ -349,7 +349,7 @@ impl WasmNavigator {
     /// from where it stands. Returns the network's number of parameters.
     #[wasm_bindgen(js_name = setWeights)]
     pub fn set_weights(&mut self, bytes: &[u8], card: Option<String>) -> Result<u32, JsError> {
-        let net = crate::model::user_network(bytes, card.as_deref(), PAGE_ENCODING_SIZE)
+        let net = crate::card::user_network(bytes, card.as_deref(), PAGE_ENCODING_SIZE)
             .map_err(js_err)?;
         let parameters = crate::weights::shapes(&net)
             .iter()
