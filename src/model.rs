@@ -69,9 +69,7 @@ impl GoseloNetConfig {
             fc2: LinearConfig::new(self.hidden, 8).init(device),
         }
     }
-}
 
-impl GoseloNetConfig {
     /// How many parameters a network of this shape has; `None` past `usize`.
     pub fn parameters(&self) -> Option<usize> {
         let [c1, c2, c3] = self.channels;
@@ -356,11 +354,7 @@ mod tests {
                 .with_hidden(11),
         ] {
             let net = config.init::<Cpu>(&Default::default());
-            let built: usize = crate::weights::shapes(&net)
-                .iter()
-                .map(|(_, s)| s.iter().product::<usize>())
-                .sum();
-            assert_eq!(config.parameters(), Some(built));
+            assert_eq!(config.parameters(), Some(net.num_params()));
         }
         assert_eq!(shipped_config().parameters(), Some(162_884));
         assert_eq!(

@@ -351,10 +351,7 @@ impl WasmNavigator {
     pub fn set_weights(&mut self, bytes: &[u8], card: Option<String>) -> Result<u32, JsError> {
         let net = crate::card::user_network(bytes, card.as_deref(), PAGE_ENCODING_SIZE)
             .map_err(js_err)?;
-        let parameters = crate::weights::shapes(&net)
-            .iter()
-            .map(|(_, s)| s.iter().product::<usize>())
-            .sum::<usize>();
+        let parameters = burn::module::Module::num_params(&net);
         self.weights = Some(net);
         if self.policy == PolicyKind::Cnn {
             self.nav
