@@ -179,7 +179,8 @@ impl Navigator {
         let u = self.unknown.as_ref()?;
         Some(u.laser.fan(&u.truth, self.agent, self.heading.degrees()))
     }
-    /// Cells visited so far, the start first.
+    /// Where the robot stood after each step, the start first: one cell per step, so a step
+    /// that bumped into an unseen obstacle (unknown terrain) repeats the cell it was spent on.
     pub fn path(&self) -> &[Cell] {
         &self.path
     }
@@ -407,7 +408,11 @@ impl Navigator {
                     self.path_length += d.cost();
                 }
                 None => {
+                    // The step is spent where the robot stands: on the path again, so that
+                    // the path accounts for every step and every visit (resume, the page's
+                    // heat map).
                     bumped = true;
+                    self.path.push(self.agent);
                     if let Some(n) = self.grid.neighbour(self.agent, d) {
                         let at = self.agent;
                         for c in [n, Cell::new(n.x, at.y), Cell::new(at.x, n.y)] {

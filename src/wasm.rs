@@ -416,10 +416,10 @@ impl WasmNavigator {
     }
 
     /// Takes up an episode where it was: `path` is the robot's way so far as `[x0, y0, x1, y1,
-    /// ...]` (each cell one move from the one before, the last where the robot stands), as
-    /// `path()` gave it; in unknown terrain `known` is what it had seen, as `known()` gave it
-    /// (omit it to keep what this navigator has seen). Visits, steps, path length and heading
-    /// follow from the path. On an error nothing changes.
+    /// ...]` (each cell one move from the one before or, for a bump, that cell again; the last
+    /// where the robot stands), as `path()` gave it; in unknown terrain `known` is what it had
+    /// seen, as `known()` gave it (omit it to keep what this navigator has seen). Visits,
+    /// steps, path length and heading follow from the path. On an error nothing changes.
     pub fn resume(&mut self, path: &[u32], known: Option<Vec<u8>>) -> Result<(), JsError> {
         if path.len() % 2 != 0 {
             return Err(JsError::new(&format!(
@@ -468,7 +468,8 @@ impl WasmNavigator {
         })
     }
 
-    /// The path so far as `[x0, y0, x1, y1, ...]`.
+    /// Where the robot stood after each step, the start first, as `[x0, y0, x1, y1, ...]` (a
+    /// bump into an unseen wall, in unknown terrain, repeats the cell).
     pub fn path(&self) -> Vec<u32> {
         self.nav.path().iter().flat_map(|c| [c.x, c.y]).collect()
     }

@@ -13,7 +13,9 @@ pub enum ResumeError {
     EmptyPath,
     #[error("path cell {index}: {source}")]
     Cell { index: usize, source: EditError },
-    #[error("path cell {index}, ({x}, {y}), is not one move from the cell before it")]
+    #[error(
+        "path cell {index}, ({x}, {y}), is neither one move from the cell before it nor that cell"
+    )]
     NotAMove { index: usize, x: u32, y: u32 },
     #[error("the robot's cell ({0}, {1}), the path's last, is an obstacle")]
     RobotBlocked(u32, u32),
@@ -31,16 +33,18 @@ pub enum ResumeError {
 
 impl Navigator {
     /// Takes up an episode: `path` is the robot's way from the episode's start to where it
-    /// stands (each cell one move, of any of the eight directions, from the one before; the
-    /// cells may have been walled over since, the last may not); `known` is, in unknown
+    /// stands, as [`Navigator::path`] gives it (each cell one move, of any of the eight
+    /// directions, from the one before, or that cell again for a step spent standing, a bump;
+    /// the cells may have been walled over since, the last may not); `known` is, in unknown
     /// terrain, what it had seen of each cell, row-major ([`UNSEEN`], [`SEEN_FREE`],
     /// [`SEEN_OBSTACLE`], as [`Navigator::known`] gives it), `None` to keep what this
     /// navigator has seen.
     ///
-    /// The robot stands at the path's end facing along its last move; each cell it left counts
-    /// one visit per time it left it, the steps are the path's moves and the path length their
-    /// sum. Steps that bumped into an unseen obstacle are not on a path, so their visits are
-    /// not restored. On an error nothing changes.
+    /// The robot stands at the path's end facing along its last move (after a bump at the
+    /// path's end the original faced the wall it bumped into, which the path does not say);
+    /// each cell of the path but the last counts one visit (a step spent on it, bumps
+    /// included), the steps are the path's cells after the first and the path length the sum
+    /// of its moves. On an error nothing changes.
     ///
     /// ```
     /// use goselo::{Cell, CornerRule, GreedyPolicy, Grid, Navigator};
@@ -66,12 +70,13 @@ impl Navigator {
             self.encoder.set_visits(c, self.visits[i]);
         }
         self.path = path.to_vec();
+        // A repeated cell is a bump: a step, no move.
         let moves: Vec<Dir> = path
             .windows(2)
-            .map(|w| Dir::between(w[0], w[1]).expect("checked: one move"))
+            .filter_map(|w| Dir::between(w[0], w[1]))
             .collect();
         self.path_length = moves.iter().map(|d| d.cost()).sum();
-        self.steps = moves.len() as u64;
+        self.steps = path.len() as u64 - 1;
         self.heading = moves
             .last()
             .copied()
@@ -85,7 +90,7 @@ impl Navigator {
         for (index, &c) in path.iter().enumerate() {
             self.check_inside(c.x as i64, c.y as i64)
                 .map_err(|source| ResumeError::Cell { index, source })?;
-            if index > 0 && Dir::between(path[index - 1], c).is_none() {
+            if index > 0 && path[index - 1] != c && Dir::between(path[index - 1], c).is_none() {
                 return Err(ResumeError::NotAMove {
                     index,
                     x: c.x,

@@ -35,9 +35,9 @@ fn a_resumed_episode_drives_on_as_the_original_would() {
 fn a_resumed_episode_in_unknown_terrain_keeps_what_the_robot_had_seen() {
     let (mut a, _) = cnn_on_rooms(5);
     a.set_unknown_terrain(true);
-    // On this map the robot sees every obstacle before it would bump into one, so the visits
-    // too come back whole (a bump's visit is on no path).
-    assert_eq!((0..30).filter(|_| a.step().bumped).count(), 0);
+    for _ in 0..30 {
+        a.step();
+    }
     let known = a.known().unwrap();
     assert!(
         known.contains(&crate::sensor::SEEN_OBSTACLE) && known.contains(&crate::sensor::UNSEEN)
@@ -82,7 +82,7 @@ fn a_bad_memory_is_refused_and_changes_nothing() {
         (
             &[c(1, 1), c(3, 1)],
             None,
-            "path cell 1, (3, 1), is not one move from the cell before it",
+            "path cell 1, (3, 1), is neither one move from the cell before it nor that cell",
         ),
         (
             &[c(4, 4), c(5, 5)],
@@ -91,9 +91,9 @@ fn a_bad_memory_is_refused_and_changes_nothing() {
         ),
         (&[c(1, 1)], Some(&[0; 100]), "the terrain is known"),
         (
-            &[c(1, 1), c(1, 1)],
+            &[c(1, 1), c(1, 1), c(1, 3)],
             None,
-            "path cell 1, (1, 1), is not one move",
+            "path cell 2, (1, 3), is neither one move from the cell before it nor that cell",
         ),
     ];
     for (bad, known, why) in cases {
@@ -122,4 +122,48 @@ fn a_bad_memory_is_refused_and_changes_nothing() {
         "{e}"
     );
     assert_eq!(nav.seen().unwrap(), &seen[..]);
+}
+
+#[test]
+fn a_bump_is_a_step_on_the_path_and_comes_back_with_its_visit() {
+    // The robot faces east, the goal is west, behind it an unseen wall: greedy bumps into it.
+    let make = || {
+        let mut g = open(10, 10);
+        g.set_blocked(Cell::new(4, 5), true);
+        let mut nav = Navigator::new(
+            g,
+            Cell::new(5, 5),
+            Cell::new(9, 5),
+            CornerRule::NoCut,
+            Box::new(GreedyPolicy),
+            16,
+        )
+        .unwrap();
+        nav.set_unknown_terrain(true);
+        nav.set_goal(Cell::new(0, 5)).unwrap();
+        nav
+    };
+    let mut a = make();
+    assert!(a.step().bumped);
+    assert!(!a.step().bumped);
+    assert_eq!(
+        a.path()[..2],
+        [Cell::new(5, 5), Cell::new(5, 5)],
+        "the bump's step"
+    );
+    assert_eq!(a.path().len() as u64, a.steps() + 1);
+    assert_eq!(a.visits()[a.grid().index(Cell::new(5, 5))], 2);
+    let mut b = make();
+    b.resume(a.path(), Some(&a.known().unwrap())).unwrap();
+    assert_eq!(b.visits(), a.visits());
+    assert_eq!(
+        (b.steps(), b.path(), b.heading()),
+        (a.steps(), a.path(), a.heading())
+    );
+    assert!((b.path_length() - a.path_length()).abs() < 1e-9);
+    assert_eq!(b.grid(), a.grid());
+    for _ in 0..12 {
+        assert_eq!(b.step(), a.step());
+    }
+    assert_eq!(b.status(), Status::Arrived);
 }
