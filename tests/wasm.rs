@@ -178,7 +178,11 @@ fn an_episode_is_resumed_from_its_path_and_what_was_seen() {
     // Bad memories are errors, and the navigator keeps its episode.
     for (path, known, why) in [
         (vec![0, 0, 1], None, "it needs x, y pairs"),
-        (vec![0, 0, 2, 0], None, "is not one move"),
+        (
+            vec![0, 0, 2, 0],
+            None,
+            "is neither one move from the cell before it nor that cell",
+        ),
         (vec![9, 0], None, "outside the 6x4 map"),
         (vec![0, 0], Some(vec![0; 5]), "has 5 cells, the map 24"),
     ] {
