@@ -126,23 +126,7 @@ fn a_bad_memory_is_refused_and_changes_nothing() {
 
 #[test]
 fn a_bump_is_a_step_on_the_path_and_comes_back_with_its_visit() {
-    // The robot faces east, the goal is west, behind it an unseen wall: greedy bumps into it.
-    let make = || {
-        let mut g = open(10, 10);
-        g.set_blocked(Cell::new(4, 5), true);
-        let mut nav = Navigator::new(
-            g,
-            Cell::new(5, 5),
-            Cell::new(9, 5),
-            CornerRule::NoCut,
-            Box::new(GreedyPolicy),
-            16,
-        )
-        .unwrap();
-        nav.set_unknown_terrain(true);
-        nav.set_goal(Cell::new(0, 5)).unwrap();
-        nav
-    };
+    let make = super::unknown::facing_away_from_an_unseen_wall;
     let mut a = make();
     assert!(a.step().bumped);
     assert!(!a.step().bumped);

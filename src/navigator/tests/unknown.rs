@@ -40,10 +40,10 @@ fn unknown_terrain_starts_blank_and_reveals_with_the_laser() {
     assert!(nav.seen().is_none());
 }
 
-#[test]
-fn an_unseen_obstacle_is_bumped_into_and_learned() {
+/// Greedy in unknown terrain at (5, 5) of an open 10x10 map, facing east, the goal at (0, 5)
+/// west, and straight west of the robot an unseen obstacle at (4, 5): its first step bumps.
+pub(super) fn facing_away_from_an_unseen_wall() -> Navigator {
     let mut g = open(10, 10);
-    // Straight west of the robot, which faces east: unseen.
     g.set_blocked(Cell::new(4, 5), true);
     let mut nav = Navigator::new(
         g,
@@ -55,8 +55,14 @@ fn an_unseen_obstacle_is_bumped_into_and_learned() {
     )
     .unwrap();
     nav.set_unknown_terrain(true);
-    assert!(!nav.grid().is_blocked(Cell::new(4, 5)));
     nav.set_goal(Cell::new(0, 5)).unwrap();
+    nav
+}
+
+#[test]
+fn an_unseen_obstacle_is_bumped_into_and_learned() {
+    let mut nav = facing_away_from_an_unseen_wall();
+    assert!(!nav.grid().is_blocked(Cell::new(4, 5)));
     let r = nav.step();
     assert!(r.bumped, "{r:?}");
     assert_eq!(r.at, Cell::new(5, 5));
