@@ -43,6 +43,10 @@ mod cli {
             /// Let the last round's learning rate fall linearly towards zero.
             #[arg(long, default_value_t = goselo::train::TrainConfig::default().anneal)]
             anneal: bool,
+            /// DAgger rounds roll out the policy as eval and the page drive it (mirror
+            /// averaging and loop escape), not the paper's rollout (tried, not shipped).
+            #[arg(long, default_value_t = goselo::train::TrainConfig::default().full_rollout)]
+            full_rollout: bool,
             /// The network's input: goselo, a baseline's (novisits, reactive), goselo-local
             /// (GOSELO plus a local view), goselo-sqrt (the obstacle means' square roots) or
             /// goselo-near (the crops of a goal at most 64 cells away on the way to the real
@@ -242,6 +246,7 @@ mod cli {
                 epochs,
                 validation_episodes,
                 anneal,
+                full_rollout,
                 input,
                 mix,
                 channels,
@@ -259,6 +264,7 @@ mod cli {
                     epochs_per_round: epochs,
                     validation_episodes,
                     anneal,
+                    full_rollout,
                     ..Default::default()
                 };
                 let mut net_cfg = goselo::model::config_for(input);

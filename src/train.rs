@@ -38,6 +38,11 @@ pub struct TrainConfig {
     /// In the last round the learning rate falls linearly from its round's value towards zero,
     /// batch by batch, instead of staying constant.
     pub anneal: bool,
+    /// DAgger rounds roll out the policy as `goselo eval` and the page drive it (mirror
+    /// averaging and loop escape) instead of the paper's rollout (off: the shipped weights';
+    /// left off their card when off).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub full_rollout: bool,
     pub validation_episodes: usize,
 }
 
@@ -56,6 +61,7 @@ impl Default for TrainConfig {
             batch: 128,
             learning_rate: 2e-3,
             anneal: false,
+            full_rollout: false,
             validation_episodes: 100,
         }
     }
@@ -237,7 +243,11 @@ pub fn train(
         if round > 0 {
             let net = model.valid();
             let mut make = || -> Box<dyn crate::policy::Policy> {
-                Box::new(CnnPolicy::plain(net.clone(), Default::default(), cfg.input))
+                Box::new(if cfg.full_rollout {
+                    CnnPolicy::with_input(net.clone(), Default::default(), cfg.input)
+                } else {
+                    CnnPolicy::plain(net.clone(), Default::default(), cfg.input)
+                })
             };
             let extra = collect(
                 &mix,
