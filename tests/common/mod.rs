@@ -52,7 +52,7 @@ pub fn map_fingerprint(blocked: impl IntoIterator<Item = bool>) -> u64 {
 }
 
 /// Every generator at 40x30, seed 7, as fingerprinted natively (tests/encoder.rs checks them
-/// natively, tests/wasm.rs in wasm).
+/// natively, tests/wasm/ in wasm).
 pub const GENERATED_40X30_SEED7: [(&str, u64); 6] = [
     ("vin", 0x10b7_3367_0d51_db03),
     ("rooms", 0xcff2_da58_c19f_c938),
@@ -64,6 +64,6 @@ pub const GENERATED_40X30_SEED7: [(&str, u64); 6] = [
 
 /// `Navigator::random_goal` with seeds 0 to 5 on the rooms map of `GENERATED_40X30_SEED7`, the
 /// robot at `far_pair`'s start, no corner cutting, as drawn natively (tests/encoder.rs checks
-/// them natively, tests/wasm.rs in wasm).
+/// them natively, tests/wasm/ in wasm).
 pub const ROOMS_40X30_SEED7_RANDOM_GOALS: [(u32, u32); 6] =
     [(27, 19), (9, 17), (38, 6), (20, 4), (26, 28), (8, 8)];

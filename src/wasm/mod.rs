@@ -14,85 +14,17 @@ use crate::scenarios::far_pair;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-#[wasm_bindgen(typescript_custom_section)]
-const TS_TYPES: &str = r#"
-/** A grid cell. */
-export interface Cell { x: number; y: number }
-/** Where the robot stands: moving, arrived, no_path (walled off; it keeps acting), boxed. */
-export type Status = "moving" | "arrived" | "no_path" | "boxed";
-/** A move: E, SE, S, SW, W, NW, N, NE (image coordinates, y down). */
-export type Dir = "E" | "SE" | "S" | "SW" | "W" | "NW" | "N" | "NE";
-/** What one step did. */
-export interface StepReport { status: Status; dir: Dir | null; avoided: boolean; bumped: boolean; at: Cell }
-/** The navigator's state. `heading` is a direction index (0 = E, 2 = S, 6 = N); `scores` are
- * the policy's last scores of the eight world directions (higher is better). */
-export interface NavState {
-  width: number; height: number; agent: Cell; goal: Cell; heading: number;
-  status: Status; message: string; steps: number; pathLength: number; scores: number[];
-  policy: "cnn" | "vin" | "expert" | "greedy"; cornerRule: "cut" | "nocut"; mapVersion: number;
-  /** Unknown terrain: the robot sees with its laser and plans on what it has seen. */
-  unknownTerrain: boolean;
-  /** The `cnn` policy drives with weights given to `setWeights`, not the shipped ones. */
-  customWeights: boolean;
-}
-/** One line of a MovingAI `.scen` file (`Navigator.parseScenarios`): the map it was made for
- * (its path as written and its size), start, goal and the optimal length with no corner
- * cutting, as the file gives it. */
-export interface MovingAiScenario {
-  bucket: number; map: string; width: number; height: number; start: Cell; goal: Cell;
-  optimal: number;
-}
-/** One policy's run of the current task (`Navigator.compare`). */
-export interface Comparison {
-  policy: "cnn" | "vin" | "expert" | "greedy"; reached: boolean; steps: number;
-  /** The most moves it had: the budget times the optimal number of moves. */
-  budgetSteps: number; pathLength: number; optimal: number;
-  /** Path length over the optimal length; null when the goal was not reached. */
-  pathRatio: number | null; medianMsPerDecision: number;
-  /** All its decisions together (a policy that plans once, as VIN, pays it here). */
-  totalMs: number;
-}
-"#;
+mod args;
+use args::{cell, check_budget, js_err, named_cell, page_clock, to_js, whole};
 
-/// The one error conversion of the binding.
-fn js_err(e: impl std::fmt::Display) -> JsError {
-    JsError::new(&e.to_string())
-}
+/// The types of the JS values the entry points return, in `pkg/goselo.d.ts`.
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &str = include_str!("types.d.ts");
 
 /// Installs the panic hook so that a bug shows as a readable console message.
 #[wasm_bindgen(start)]
 pub fn start() {
     console_error_panic_hook::set_once();
-}
-
-/// A whole number in `lo..=hi` from a JS number.
-fn whole(name: &str, v: f64, lo: f64, hi: f64) -> Result<u32, JsError> {
-    if !v.is_finite() || v.fract() != 0.0 || v < lo || v > hi {
-        return Err(JsError::new(&format!(
-            "{name} must be a whole number between {lo} and {hi}, got {v}"
-        )));
-    }
-    Ok(v as u32)
-}
-
-fn cell(x: f64, y: f64) -> Result<Cell, JsError> {
-    named_cell(["x", "y"], x, y)
-}
-
-/// A cell from JS numbers, the coordinates named as given in errors.
-fn named_cell([nx, ny]: [&str; 2], x: f64, y: f64) -> Result<Cell, JsError> {
-    let m = (MAX_SIDE - 1) as f64;
-    Ok(Cell::new(whole(nx, x, 0.0, m)?, whole(ny, y, 0.0, m)?))
-}
-
-/// A step budget, in times the optimal number of moves.
-fn check_budget(budget: f64) -> Result<(), JsError> {
-    if !budget.is_finite() || !(0.1..=100.0).contains(&budget) {
-        return Err(JsError::new(&format!(
-            "budget must be a number between 0.1 and 100 (times the optimal number of moves), got {budget}"
-        )));
-    }
-    Ok(())
 }
 
 /// A policy of the web build; `weights`: the network the `cnn` policy drives with, when not
@@ -124,37 +56,9 @@ const WEB_POLICIES: [PolicyKind; 4] = [
     PolicyKind::Greedy,
 ];
 
-/// Milliseconds from `performance.now()` (the page, its workers and node have it), else
-/// `Date.now()`.
-fn page_clock() -> impl FnMut() -> f64 {
-    use js_sys::{Function, Reflect};
-    let perf = Reflect::get(&js_sys::global(), &JsValue::from_str("performance"))
-        .ok()
-        .filter(JsValue::is_object);
-    let now = perf
-        .as_ref()
-        .and_then(|p| Reflect::get(p, &JsValue::from_str("now")).ok())
-        .and_then(|f| f.dyn_into::<Function>().ok());
-    move || match (&perf, &now) {
-        (Some(p), Some(f)) => f
-            .call0(p)
-            .ok()
-            .and_then(|v| v.as_f64())
-            .unwrap_or_else(js_sys::Date::now),
-        _ => js_sys::Date::now(),
-    }
-}
-
 /// The page drives with the GOSELO CNN by default.
 fn default_policy() -> PolicyKind {
     PolicyKind::Cnn
-}
-
-/// A Rust value as a JS one; `None` becomes `null`, as the TypeScript types above declare
-/// (serde-wasm-bindgen's default would leave `undefined`).
-fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
-    v.serialize(&serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true))
-        .map_err(js_err)
 }
 
 /// Encoding side used by the page.

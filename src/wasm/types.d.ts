@@ -1,0 +1,36 @@
+/** A grid cell. */
+export interface Cell { x: number; y: number }
+/** Where the robot stands: moving, arrived, no_path (walled off; it keeps acting), boxed. */
+export type Status = "moving" | "arrived" | "no_path" | "boxed";
+/** A move: E, SE, S, SW, W, NW, N, NE (image coordinates, y down). */
+export type Dir = "E" | "SE" | "S" | "SW" | "W" | "NW" | "N" | "NE";
+/** What one step did. */
+export interface StepReport { status: Status; dir: Dir | null; avoided: boolean; bumped: boolean; at: Cell }
+/** The navigator's state. `heading` is a direction index (0 = E, 2 = S, 6 = N); `scores` are
+ * the policy's last scores of the eight world directions (higher is better). */
+export interface NavState {
+  width: number; height: number; agent: Cell; goal: Cell; heading: number;
+  status: Status; message: string; steps: number; pathLength: number; scores: number[];
+  policy: "cnn" | "vin" | "expert" | "greedy"; cornerRule: "cut" | "nocut"; mapVersion: number;
+  /** Unknown terrain: the robot sees with its laser and plans on what it has seen. */
+  unknownTerrain: boolean;
+  /** The `cnn` policy drives with weights given to `setWeights`, not the shipped ones. */
+  customWeights: boolean;
+}
+/** One line of a MovingAI `.scen` file (`Navigator.parseScenarios`): the map it was made for
+ * (its path as written and its size), start, goal and the optimal length with no corner
+ * cutting, as the file gives it. */
+export interface MovingAiScenario {
+  bucket: number; map: string; width: number; height: number; start: Cell; goal: Cell;
+  optimal: number;
+}
+/** One policy's run of the current task (`Navigator.compare`). */
+export interface Comparison {
+  policy: "cnn" | "vin" | "expert" | "greedy"; reached: boolean; steps: number;
+  /** The most moves it had: the budget times the optimal number of moves. */
+  budgetSteps: number; pathLength: number; optimal: number;
+  /** Path length over the optimal length; null when the goal was not reached. */
+  pathRatio: number | null; medianMsPerDecision: number;
+  /** All its decisions together (a policy that plans once, as VIN, pays it here). */
+  totalMs: number;
+}

@@ -1,0 +1,187 @@
+//! Episodes driven through the binding: to the goal, around walls painted mid-run, walled-off
+//! goals, the step budget, resume, the state the page reads, unknown terrain.
+
+use super::*;
+
+#[wasm_bindgen_test]
+fn builtin_default_map_is_driven_to_the_goal() {
+    let mut n = WasmNavigator::from_builtin("default").unwrap();
+    for _ in 0..2000 {
+        n.step().unwrap();
+        if state(&n)["status"] == "arrived" {
+            break;
+        }
+    }
+    let s = state(&n);
+    assert_eq!(s["status"], "arrived", "{s}");
+    assert_eq!(s["agent"], s["goal"]);
+}
+
+#[wasm_bindgen_test]
+fn an_episode_is_resumed_from_its_path_and_what_was_seen() {
+    let mut a = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    a.set_unknown_terrain(true);
+    for _ in 0..3 {
+        a.step().unwrap();
+    }
+    let mut b = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    b.set_unknown_terrain(true);
+    b.resume(&a.path(), Some(a.known())).unwrap();
+    assert_eq!(b.path(), a.path());
+    assert_eq!(b.known(), a.known());
+    assert_eq!(state(&b)["steps"], 3);
+    assert_eq!(state(&b)["agent"], state(&a)["agent"]);
+    // Bad memories are errors, and the navigator keeps its episode.
+    for (path, known, why) in [
+        (vec![0, 0, 1], None, "it needs x, y pairs"),
+        (
+            vec![0, 0, 2, 0],
+            None,
+            "is neither one move from the cell before it nor that cell",
+        ),
+        (vec![9, 0], None, "outside the 6x4 map"),
+        (vec![0, 0], Some(vec![0; 5]), "has 5 cells, the map 24"),
+    ] {
+        let m = message(b.resume(&path, known).err().unwrap());
+        assert!(m.contains(why), "{m}");
+    }
+    assert_eq!(b.path(), a.path());
+}
+
+#[wasm_bindgen_test]
+fn a_wall_painted_mid_run_is_driven_around() {
+    let open = format!(
+        "type octile\nheight 20\nwidth 20\nmap\n{}",
+        "....................\n".repeat(20)
+    );
+    let mut n = WasmNavigator::from_movingai(&open).unwrap();
+    // The edit mechanics, with the expert (the CNN's quality is tested on its own).
+    n.set_policy("expert").unwrap();
+    n.set_robot(2.0, 10.0).unwrap();
+    n.set_goal(17.0, 10.0).unwrap();
+    for _ in 0..3 {
+        n.step().unwrap();
+    }
+    for y in 0..18 {
+        n.set_cell(10.0, y as f64, true).unwrap();
+    }
+    for _ in 0..200 {
+        n.step().unwrap();
+    }
+    assert_eq!(state(&n)["status"], "arrived");
+    let path = n.path();
+    assert!(path.chunks(2).any(|p| p[1] >= 18), "went round the wall");
+}
+
+#[wasm_bindgen_test]
+fn walled_off_goal_reports_no_path() {
+    let text = "type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n";
+    let mut n = WasmNavigator::from_movingai(text).unwrap();
+    // far_pair picks a connected pair; move the goal behind the wall.
+    n.set_goal(4.0, 1.0).unwrap();
+    n.set_robot(0.0, 1.0).unwrap();
+    n.step().unwrap();
+    let s = state(&n);
+    assert_eq!(s["status"], "no_path", "{s}");
+    assert!(s["message"].as_str().unwrap().contains("no path"));
+}
+
+#[wasm_bindgen_test]
+fn the_step_budget_is_the_comparisons_from_the_episodes_start() {
+    let mut n = WasmNavigator::from_builtin("vin28").unwrap();
+    let runs = json(&n.compare(vec!["expert".into()], 2.0).unwrap());
+    let budget = n.budget_steps(2.0).unwrap().unwrap();
+    assert_eq!(budget, runs[0]["budgetSteps"].as_f64().unwrap());
+    assert_eq!(
+        budget,
+        2.0 * runs[0]["steps"].as_f64().unwrap(),
+        "the expert's moves, twice"
+    );
+    n.step().unwrap();
+    assert_eq!(
+        n.budget_steps(2.0).unwrap(),
+        Some(budget),
+        "counted from the start"
+    );
+    assert_eq!(n.budget_steps(4.0).unwrap(), Some(2.0 * budget));
+    assert!(message(n.budget_steps(0.0).unwrap_err()).contains("budget"));
+    let text = "type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n";
+    let mut walled = WasmNavigator::from_movingai(text).unwrap();
+    walled.set_task(0.0, 1.0, 4.0, 1.0).unwrap();
+    assert_eq!(walled.budget_steps(2.0).unwrap(), None);
+}
+
+#[wasm_bindgen_test]
+fn state_exposes_path_visits_encoding_and_expert_path() {
+    let mut n = WasmNavigator::from_builtin("vin16").unwrap();
+    n.step().unwrap();
+    n.step().unwrap();
+    assert_eq!(n.path().len(), 6);
+    assert_eq!(n.visits().iter().sum::<u32>(), 2);
+    let s = n.encoding_size();
+    assert_eq!(n.encoding().len(), 6 * s * s);
+    let p = n.expert_path();
+    assert!(p.len() >= 4 && p.len() % 2 == 0);
+    // The optimal length is the episode's, from its start, not from where the robot is now.
+    let (start, goal) = (n.path()[..2].to_vec(), state(&n)["goal"].clone());
+    let mut fresh = WasmNavigator::from_builtin("vin16").unwrap();
+    assert_eq!(fresh.path()[..2], start[..]);
+    let before_steps = fresh.optimal_length().unwrap();
+    assert_eq!(n.optimal_length(), Some(before_steps));
+    // One move along the optimal path: nearer whatever the robot's own two steps did.
+    let e = fresh.expert_path();
+    fresh.set_robot(e[2] as f64, e[3] as f64).unwrap();
+    assert_eq!(state(&fresh)["goal"], goal);
+    assert!(
+        fresh.optimal_length().unwrap() < before_steps,
+        "one optimal move nearer"
+    );
+    let st = state(&n);
+    assert_eq!(st["scores"].as_array().unwrap().len(), 8);
+    assert!(n.to_movingai().starts_with("type octile"));
+}
+
+#[wasm_bindgen_test]
+fn unknown_terrain_shows_the_known_map_against_the_true_one() {
+    let mut n = WasmNavigator::from_builtin("default").unwrap();
+    let truth = n.cells();
+    assert!(n.known().is_empty(), "known terrain: nothing to show");
+    n.set_unknown_terrain(true);
+    assert_eq!(state(&n)["unknownTerrain"], true);
+    assert_eq!(n.cells(), truth, "cells() is still the true map");
+    let known = n.known();
+    assert_eq!(known.len(), truth.len());
+    assert!(
+        known.contains(&0) && known.contains(&2),
+        "some unseen, some seen walls"
+    );
+    for (k, t) in known.iter().zip(&truth) {
+        if *k == 2 {
+            assert_eq!(*t, 1, "a known wall is a true wall");
+        }
+    }
+    n.set_policy("expert").unwrap();
+    for _ in 0..2000 {
+        n.step().unwrap();
+        if state(&n)["status"] == "arrived" {
+            break;
+        }
+    }
+    assert_eq!(state(&n)["status"], "arrived");
+    let seen_later = n.known().iter().filter(|&&k| k != 0).count();
+    assert!(seen_later > known.iter().filter(|&&k| k != 0).count());
+    n.set_unknown_terrain(false);
+    assert!(n.known().is_empty());
+}
+
+#[wasm_bindgen_test]
+fn the_laser_fan_comes_in_unknown_terrain_only() {
+    let mut n = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    assert!(n.laser_fan().is_empty());
+    n.set_unknown_terrain(true);
+    let fan = n.laser_fan();
+    assert_eq!(fan.len(), 2 * 201);
+    assert!(fan
+        .chunks(2)
+        .all(|p| (0.0..=6.0).contains(&p[0]) && (0.0..=4.0).contains(&p[1])));
+}

@@ -1,0 +1,32 @@
+//! The wasm build, under `wasm-pack test --node --release`: the binding's entry points, their
+//! errors, and the golden encoding. One test binary (one wasm build), a module per concept.
+#![cfg(target_arch = "wasm32")]
+
+#[path = "../common/mod.rs"]
+mod common;
+mod episodes;
+mod maps;
+mod native;
+mod policies;
+
+use goselo::wasm::{encode_state, WasmNavigator};
+use goselo::{CornerRule, Dir};
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+fn message(e: wasm_bindgen::JsError) -> String {
+    let v: JsValue = e.into();
+    js_sys::Error::from(v).message().into()
+}
+
+/// A JS value as JSON (through `JSON.stringify`).
+fn json(v: &JsValue) -> serde_json::Value {
+    let s: String = js_sys::JSON::stringify(v).unwrap().into();
+    serde_json::from_str(&s).unwrap()
+}
+
+fn state(n: &WasmNavigator) -> serde_json::Value {
+    json(&n.state().unwrap())
+}
+
+const SMALL_MAP: &str = "type octile\nheight 4\nwidth 6\nmap\n......\n.@@@..\n......\n......\n";
