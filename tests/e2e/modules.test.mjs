@@ -1,5 +1,5 @@
 // The page's pure modules under node, no browser: the undo history, the step clock, the
-// scenario files, the tour's scoring and the browser check.
+// scenario files, the tour's scoring, the browser check and the cells of a fast stroke.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { EditHistory } from '../../www/history.js';
@@ -7,6 +7,7 @@ import { pace, budgetUse } from '../../www/ui.js';
 import { ScenarioSet } from '../../www/scen.js';
 import { Tour, episodeEnd } from '../../www/tour.js';
 import { unsupported } from '../../www/support.js';
+import { cellsAfter } from '../../www/input.js';
 
 test('a stroke is kept as the cells it changed, undone, redone, and dropped by a new stroke', () => {
   const h = new EditHistory();
@@ -112,4 +113,20 @@ test('a tour episode ends on the goal, past the 2x budget or cut off, and is tal
 
 test('node 20 passes the browser check: its WebAssembly has SIMD', () => {
   assert.equal(unsupported(), null);
+});
+
+test('a stroke that jumps cells fills the line between them, each cell touching the last', () => {
+  assert.deepEqual(cellsAfter({ x: 2, y: 3 }, { x: 2, y: 3 }), []);
+  assert.deepEqual(cellsAfter({ x: 2, y: 3 }, { x: 5, y: 3 }), [{ x: 3, y: 3 }, { x: 4, y: 3 }, { x: 5, y: 3 }]);
+  assert.deepEqual(cellsAfter({ x: 4, y: 4 }, { x: 2, y: 2 }), [{ x: 3, y: 3 }, { x: 2, y: 2 }]);
+  for (const [a, b] of [[{ x: 0, y: 0 }, { x: 30, y: 7 }], [{ x: 40, y: 5 }, { x: 3, y: 60 }], [{ x: 9, y: 9 }, { x: 8, y: 1 }]]) {
+    const cells = cellsAfter(a, b);
+    assert.equal(cells.length, Math.max(Math.abs(b.x - a.x), Math.abs(b.y - a.y)));
+    assert.deepEqual(cells.at(-1), b);
+    let prev = a;
+    for (const c of cells) {
+      assert.equal(Math.max(Math.abs(c.x - prev.x), Math.abs(c.y - prev.y)), 1, `${JSON.stringify(prev)} to ${JSON.stringify(c)}`);
+      prev = c;
+    }
+  }
 });

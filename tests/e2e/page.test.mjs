@@ -146,6 +146,37 @@ test('a painted stroke is undone and redone (buttons and Ctrl+Z), and a new map 
   await page.close();
 });
 
+test('a fast stroke leaves no gap: the cells between two pointer events are painted too', async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open40.map', openMap(40));
+  const s0 = await waitFor(page, (s) => s.width === 40);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await page.evaluate(() => { document.getElementById('brush').value = '0'; });
+  // A diagonal from (8, 30) to (31, 12) in three mouse moves, eight cells or more apart; the
+  // robot and the goal stand in far corners.
+  assert.ok([s0.agent, s0.goal].every((p) => Math.min(p.x, p.y) < 4 || Math.max(p.x, p.y) > 35));
+  const a = await cellPoint(page, 8, 30), b = await cellPoint(page, 31, 12);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(b.x, b.y, { steps: 3 });
+  await page.mouse.up();
+  await page.waitForFunction(() => !document.getElementById('undo').disabled, null, { timeout: 5000 });
+  const rows = (await page.evaluate(() => window.goselo.call('movingai'))).trim().split('\n').slice(4);
+  const walls = [];
+  for (let y = 0; y < 40; y++) for (let x = 0; x < 40; x++) if (rows[y][x] === '@' && x > 0 && y > 0 && x < 39 && y < 39) walls.push([x, y]);
+  // One wall cell in each column from 8 to 31 (the longer axis), the ends included.
+  assert.equal(walls.length, 24, JSON.stringify(walls));
+  for (let x = 8; x <= 31; x++) assert.equal(walls.filter(([wx]) => wx === x).length, 1, `column ${x}`);
+  assert.ok(walls.some(([x, y]) => x === 8 && y === 30) && walls.some(([x, y]) => x === 31 && y === 12));
+  // One stroke, undone at once.
+  await page.click('#undo');
+  await page.waitForFunction(() => !document.getElementById('redo').disabled);
+  const after = (await page.evaluate(() => window.goselo.call('movingai'))).trim().split('\n').slice(5, 39);
+  assert.ok(after.every((r) => !r.slice(1, 39).includes('@')));
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('the stats show the median ms per decision, cleared with a new map', async () => {
   const { page, errors } = await open(env);
   await uploadText(page, 'open.map', openMap(40));
