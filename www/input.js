@@ -1,7 +1,8 @@
 // Pointer input on the map: paint or erase walls, drag the goal or the robot.
 // Works with mouse, pen and touch (pointer events).
 
-/** `strokeStart()` / `strokeEnd()` bracket each painting or erasing stroke (for undo). */
+/** `strokeStart()` / `strokeEnd()` bracket each painting or erasing stroke (for undo);
+ * `paint(cells, radius, wall)` gets the cells a pointer event passed, in order. */
 export function attachInput(canvas, { cellAt, hit, paint, moveGoal, moveRobot, brush, tool, strokeStart, strokeEnd }) {
   let mode = null;
   let last = null; // the cell of the pointer's last event in this stroke or drag
@@ -17,25 +18,28 @@ export function attachInput(canvas, { cellAt, hit, paint, moveGoal, moveRobot, b
       strokeStart?.();
     }
     last = null;
-    act(c);
+    act([c]);
     e.preventDefault();
   };
-  // A pointer that stays in its cell does nothing more; one that jumps cells (a fast stroke)
-  // paints every cell between, so that a wall drawn quickly has no gaps.
-  const act = (c) => {
-    if (last && last.x === c.x && last.y === c.y) return;
-    if (mode === 'goal') moveGoal(c);
-    else if (mode === 'robot') moveRobot(c);
-    else if (mode) for (const p of last ? cellsAfter(last, c) : [c]) paint(p, brush(), mode === 'wall');
-    last = c;
+  // The cells of one pointer event (with its coalesced ones). A pointer that stays in its
+  // cell does nothing more; one that jumps cells (a fast stroke) paints every cell between,
+  // so that a wall drawn quickly has no gaps, all in one call.
+  const act = (cs) => {
+    const passed = [];
+    for (const c of cs) {
+      if (last && last.x === c.x && last.y === c.y) continue;
+      passed.push(...(last && mode !== 'goal' && mode !== 'robot' ? cellsAfter(last, c) : [c]));
+      last = c;
+    }
+    if (passed.length === 0) return;
+    if (mode === 'goal') moveGoal(passed.at(-1));
+    else if (mode === 'robot') moveRobot(passed.at(-1));
+    else if (mode) paint(passed, brush(), mode === 'wall');
   };
   canvas.addEventListener('pointerdown', onDown);
   canvas.addEventListener('pointermove', (e) => {
     if (!mode) return;
-    for (const ev of e.getCoalescedEvents ? e.getCoalescedEvents() : [e]) {
-      const c = cellAt(ev);
-      if (c) act(c);
-    }
+    act((e.getCoalescedEvents ? e.getCoalescedEvents() : [e]).map(cellAt).filter(Boolean));
   });
   const up = () => {
     if (mode === 'wall' || mode === 'erase') strokeEnd?.();

@@ -475,8 +475,8 @@ async function main() {
       const near = (p) => Math.max(Math.abs(c.x - p.x), Math.abs(c.y - p.y)) <= Math.max(1, Math.round(s.width / 64));
       return near(s.goal) ? 'goal' : near(s.agent) ? 'robot' : null;
     },
-    paint: (c, r, wall) => {
-      const done = edit('paint', { x: c.x, y: c.y, radius: r, wall }, refreshExpertPath);
+    paint: (cs, r, wall) => {
+      const done = edit('paint', { cells: cs, radius: r, wall }, refreshExpertPath);
       stroke?.calls.push(done);
     },
     strokeStart: () => { stroke = cells ? { before: cells.slice(), calls: [] } : null; },

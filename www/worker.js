@@ -39,7 +39,9 @@ const ops = {
     }
     return { ms: (performance.now() - t) / n, dir: last?.dir ?? null, avoided: last?.avoided ?? false, bumped: last?.bumped ?? false };
   },
-  paint({ x, y, radius, wall }) { return nav.paint(x, y, radius, wall); },
+  // Paints (or erases) discs of `radius` around each of `cells` ([{x, y}, ...], a stroke's
+  // cells from one pointer event); returns how many cells changed.
+  paint({ cells, radius, wall }) { return cells.reduce((n, c) => n + nav.paint(c.x, c.y, radius, wall), 0); },
   // Cells set one by one ([x, y, blocked] each; undo and redo). The robot's and the goal's
   // cells stay free, as when painting. Returns how many changed.
   cells({ changes }) { return changes.reduce((n, [x, y, wall]) => n + (nav.setCell(x, y, wall) ? 1 : 0), 0); },

@@ -124,7 +124,8 @@ test('compare runs every policy from this episode\'s start, and an unreachable g
   await waitFor(page, (s) => s.width === 20);
   await page.evaluate(() => window.goselo.setPlaying(false));
   const g = (await state(page)).goal;
-  for (let y = 1; y < 19; y++) await page.evaluate((a) => window.goselo.call('paint', a), { x: 10, y, radius: 0, wall: true });
+  const column = Array.from({ length: 18 }, (_, i) => ({ x: 10, y: i + 1 }));
+  await page.evaluate((a) => window.goselo.call('paint', a), { cells: column, radius: 0, wall: true });
   assert.ok(g.x > 10, 'the goal lies beyond the wall');
   await page.click('#compare');
   await page.waitForSelector('#error:not([hidden])');
