@@ -3,6 +3,9 @@
 // and VIN's value iteration over a 512² map takes about 13 s in the page, so a restart is the
 // only way to stop it.
 
+/** Why the worker failed when its scripts did not load. */
+const NOT_LOADED = 'its scripts did not load (is pkg/ built? bash scripts/demo.sh builds it and serves the page)';
+
 /** The message of the error that the call dropped by a restart rejects with. */
 export const INTERRUPTED = 'interrupted';
 
@@ -25,7 +28,8 @@ export class DecisionWorker {
       if (data.view) this.onView(data.view);
       if (data.ok) p?.ok(data.result); else p?.fail(new Error(data.error));
     };
-    w.onerror = (e) => this.onError(e.message);
+    // A module worker whose imports fail to load gets an error event with no message.
+    w.onerror = (e) => this.onError(e.message ?? NOT_LOADED);
     this.worker = w;
   }
 

@@ -42,6 +42,26 @@ test('a browser without WebAssembly SIMD is told so and nothing starts', async (
   await page.close();
 });
 
+test('a page whose scripts cannot load says why: pkg/ or a module missing, or opened from a file', async () => {
+  const page = await env.browser.newPage();
+  await page.route('**/pkg/goselo.js', (r) => r.fulfill({ status: 404, body: 'not found' }));
+  await page.goto(env.url);
+  await page.waitForSelector('#error:not([hidden])', { timeout: 20000 });
+  assert.equal(await page.textContent('#error'),
+    'The decision worker failed: its scripts did not load (is pkg/ built? bash scripts/demo.sh builds it and serves the page)');
+  await page.unroute('**/pkg/goselo.js');
+  await page.route('**/www/ui.js', (r) => r.fulfill({ status: 404, body: 'not found' }));
+  await page.goto(env.url);
+  await page.waitForSelector('#error:not([hidden])', { timeout: 20000 });
+  assert.equal(await page.textContent('#error'), "The page's scripts did not load: bash scripts/demo.sh builds and serves the page.");
+  assert.equal(await page.textContent('#status'), 'not started');
+  await page.goto(new URL('../../index.html', import.meta.url).href);
+  await page.waitForSelector('#error:not([hidden])', { timeout: 20000 });
+  assert.match(await page.textContent('#error'), /opened from a file.*only over HTTP: run bash scripts\/demo\.sh/);
+  assert.equal(await page.textContent('#status'), 'not started');
+  await page.close();
+});
+
 test('the robot reaches the goal on the default map', async () => {
   const { page, errors } = await open(env);
   await setSpeed(page, 60);
