@@ -64,3 +64,16 @@ export function openMap(n) {
 export async function uploadText(page, name, text) {
   await page.setInputFiles('#upload', { name, mimeType: 'text/plain', buffer: Buffer.from(text) });
 }
+
+/** A mouse drag with the left button from screen point `a` to `b` in `steps` moves. */
+export async function drag(page, a, b, steps) {
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(b.x, b.y, { steps });
+  await page.mouse.up();
+}
+
+/** The map's rows as the page exports them (`@` a wall), from the top. */
+export async function mapRows(page) {
+  return (await page.evaluate(() => window.goselo.call('movingai'))).trim().split('\n').slice(4);
+}

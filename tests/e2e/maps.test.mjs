@@ -2,7 +2,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readFileSync } from 'node:fs';
-import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, OUT } from './helpers.mjs';
+import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, drag, OUT } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -130,10 +130,7 @@ test('a MovingAI .scen file sets its tasks on the map; one for another map or on
   // Dragging the goal makes the task the user's own.
   await page.evaluate(() => window.goselo.setPlaying(false));
   const from = await cellPoint(page, 17, 17), to = await cellPoint(page, 10, 15);
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
-  await page.mouse.move(to.x, to.y, { steps: 5 });
-  await page.mouse.up();
+  await drag(page, from, to, 5);
   await waitFor(page, (s) => s.goal.x === 10 && s.goal.y === 15);
   assert.match(await page.textContent('#scen-info'), /3 scenarios; the task on the map is your own/);
   // A file for another map size: refused, the picker keeps the first file.

@@ -1,7 +1,7 @@
 // End-to-end tests of the demo page in headless Chromium: the page: loading, driving, painting, dragging, undo, and what it shows.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, OUT } from './helpers.mjs';
+import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, drag, mapRows, OUT } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -86,10 +86,7 @@ test('a wall painted across its route while it drives makes it go around', async
   // before the 60 mouse moves were done).
   await setSpeed(page, 1);
   const a = await cellPoint(page, 1, 20), b = await cellPoint(page, 30, 20);
-  await page.mouse.move(a.x, a.y);
-  await page.mouse.down();
-  await page.mouse.move(b.x, b.y, { steps: 60 });
-  await page.mouse.up();
+  await drag(page, a, b, 60);
   const before = await state(page);
   assert.ok(before.agent.y < 19, 'the wall lies ahead of the robot');
   await setSpeed(page, 60);
@@ -111,10 +108,7 @@ test('dragging the goal mid-run redirects the robot', async () => {
   await waitFor(page, (s) => s.steps >= 3);
   const s0 = await state(page);
   const from = await cellPoint(page, s0.goal.x, s0.goal.y), to = await cellPoint(page, 37, 3);
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
-  await page.mouse.move(to.x, to.y, { steps: 20 });
-  await page.mouse.up();
+  await drag(page, from, to, 20);
   const moved = await waitFor(page, (s) => s.goal.x === 37 && s.goal.y === 3, 5000);
   assert.notDeepEqual(moved.goal, s0.goal);
   await setSpeed(page, 60);
@@ -134,16 +128,13 @@ test('a painted stroke is undone and redone (buttons and Ctrl+Z), and a new map 
   assert.ok(Math.abs(s0.agent.y - 20) > 8 && Math.abs(s0.goal.y - 20) > 8);
   await page.evaluate(() => { document.getElementById('brush').value = '0'; });
   const walls = async () => {
-    const rows = (await page.evaluate(() => window.goselo.call('movingai'))).trim().split('\n').slice(4);
+    const rows = await mapRows(page);
     let n = 0;
     for (let x = 10; x <= 25; x++) n += rows[20][x] === '@' ? 1 : 0;
     return n;
   };
   const a = await cellPoint(page, 10, 20), b = await cellPoint(page, 25, 20);
-  await page.mouse.move(a.x, a.y);
-  await page.mouse.down();
-  await page.mouse.move(b.x, b.y, { steps: 30 });
-  await page.mouse.up();
+  await drag(page, a, b, 30);
   await page.waitForFunction(() => !document.getElementById('undo').disabled, null, { timeout: 5000 });
   assert.equal(await walls(), 16);
   await page.click('#undo');
@@ -176,12 +167,9 @@ test('a fast stroke leaves no gap: the cells between two pointer events are pain
   // robot and the goal stand in far corners.
   assert.ok([s0.agent, s0.goal].every((p) => Math.min(p.x, p.y) < 4 || Math.max(p.x, p.y) > 35));
   const a = await cellPoint(page, 8, 30), b = await cellPoint(page, 31, 12);
-  await page.mouse.move(a.x, a.y);
-  await page.mouse.down();
-  await page.mouse.move(b.x, b.y, { steps: 3 });
-  await page.mouse.up();
+  await drag(page, a, b, 3);
   await page.waitForFunction(() => !document.getElementById('undo').disabled, null, { timeout: 5000 });
-  const rows = (await page.evaluate(() => window.goselo.call('movingai'))).trim().split('\n').slice(4);
+  const rows = await mapRows(page);
   const walls = [];
   for (let y = 0; y < 40; y++) for (let x = 0; x < 40; x++) if (rows[y][x] === '@' && x > 0 && y > 0 && x < 39 && y < 39) walls.push([x, y]);
   // One wall cell in each column from 8 to 31 (the longer axis), the ends included.
@@ -191,7 +179,7 @@ test('a fast stroke leaves no gap: the cells between two pointer events are pain
   // One stroke, undone at once.
   await page.click('#undo');
   await page.waitForFunction(() => !document.getElementById('redo').disabled);
-  const after = (await page.evaluate(() => window.goselo.call('movingai'))).trim().split('\n').slice(5, 39);
+  const after = (await mapRows(page)).slice(1, 39);
   assert.ok(after.every((r) => !r.slice(1, 39).includes('@')));
   assert.deepEqual(errors, []);
   await page.close();
