@@ -10,6 +10,42 @@ pub(super) fn js_err(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
 }
 
+/// A string from a JS value. wasm-bindgen's own `&str` arguments are not checked in a release
+/// build: a number or an object there made the glue write out of bounds
+/// (`RuntimeError: memory access out of bounds`), so string arguments come in as `JsValue`.
+pub(super) fn js_string(name: &str, v: &JsValue) -> Result<String, JsError> {
+    v.as_string().ok_or_else(|| {
+        JsError::new(&format!(
+            "{name} must be a string, got {}",
+            v.js_typeof().as_string().unwrap_or_default()
+        ))
+    })
+}
+
+/// An optional string: `undefined` and `null` are `None`, else as [`js_string`].
+pub(super) fn optional_js_string(name: &str, v: &JsValue) -> Result<Option<String>, JsError> {
+    if v.is_undefined() || v.is_null() {
+        Ok(None)
+    } else {
+        js_string(name, v).map(Some)
+    }
+}
+
+/// An array of strings from a JS value.
+pub(super) fn js_strings(name: &str, v: &JsValue) -> Result<Vec<String>, JsError> {
+    if !js_sys::Array::is_array(v) {
+        return Err(JsError::new(&format!(
+            "{name} must be an array of strings, got {}",
+            v.js_typeof().as_string().unwrap_or_default()
+        )));
+    }
+    js_sys::Array::from(v)
+        .iter()
+        .enumerate()
+        .map(|(i, s)| js_string(&format!("{name}[{i}]"), &s))
+        .collect()
+}
+
 /// A whole number in `lo..=hi` from a JS number.
 pub(super) fn whole(name: &str, v: f64, lo: f64, hi: f64) -> Result<u32, JsError> {
     if !v.is_finite() || v.fract() != 0.0 || v < lo || v > hi {

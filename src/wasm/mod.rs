@@ -15,7 +15,10 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 mod args;
-use args::{cell, check_budget, js_err, named_cell, page_clock, to_js, whole};
+use args::{
+    cell, check_budget, js_err, js_string, js_strings, named_cell, optional_js_string, page_clock,
+    to_js, whole,
+};
 
 /// The types of the JS values the entry points return, in `pkg/goselo.d.ts`.
 #[wasm_bindgen(typescript_custom_section)]
@@ -138,8 +141,11 @@ impl WasmNavigator {
 
     /// A navigator on a built-in map.
     #[wasm_bindgen(js_name = fromBuiltin)]
-    pub fn from_builtin(name: &str) -> Result<WasmNavigator, JsError> {
-        let (g, s, t) = builtin::builtin(name).ok_or_else(|| {
+    pub fn from_builtin(
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+    ) -> Result<WasmNavigator, JsError> {
+        let name = js_string("name", &name)?;
+        let (g, s, t) = builtin::builtin(&name).ok_or_else(|| {
             JsError::new(&format!(
                 "unknown built-in map '{name}' (expected {})",
                 crate::names::or_list(builtin::NAMES.iter().copied())
@@ -150,8 +156,11 @@ impl WasmNavigator {
 
     /// A navigator on a MovingAI `.map` text; start and goal far apart.
     #[wasm_bindgen(js_name = fromMovingAi)]
-    pub fn from_movingai(text: &str) -> Result<WasmNavigator, JsError> {
-        Self::on_grid(formats::parse_movingai_map(text).map_err(js_err)?)
+    pub fn from_movingai(
+        #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
+    ) -> Result<WasmNavigator, JsError> {
+        let map = js_string("text", &text)?;
+        Self::on_grid(formats::parse_movingai_map(&map).map_err(js_err)?)
     }
 
     /// A navigator on RGBA pixels (dark opaque pixels are obstacles).
@@ -166,12 +175,12 @@ impl WasmNavigator {
     /// A navigator on a generated map (`vin`, `rooms`, `maze`, `noise`, `caves` or `offices`).
     #[wasm_bindgen(js_name = generate)]
     pub fn generate_map(
-        kind: &str,
+        #[wasm_bindgen(unchecked_param_type = "string")] kind: JsValue,
         width: f64,
         height: f64,
         seed: f64,
     ) -> Result<WasmNavigator, JsError> {
-        let kind: MapKind = kind.parse().map_err(js_err)?;
+        let kind: MapKind = js_string("kind", &kind)?.parse().map_err(js_err)?;
         let m = MAX_SIDE as f64;
         let w = whole("width", width, 1.0, m)?;
         let h = whole("height", height, 1.0, m)?;
@@ -237,8 +246,11 @@ impl WasmNavigator {
 
     /// Chooses the policy: `cnn` (GOSELO), `vin`, `expert` or `greedy`.
     #[wasm_bindgen(js_name = setPolicy)]
-    pub fn set_policy(&mut self, name: &str) -> Result<(), JsError> {
-        let kind: PolicyKind = name.parse().map_err(js_err)?;
+    pub fn set_policy(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+    ) -> Result<(), JsError> {
+        let kind: PolicyKind = js_string("name", &name)?.parse().map_err(js_err)?;
         self.nav
             .set_policy(make_policy(kind, self.weights.as_ref())?);
         self.policy = kind;
@@ -252,7 +264,12 @@ impl WasmNavigator {
     /// weights driving stay. If the robot drives with `cnn`, it goes on with the new weights
     /// from where it stands. Returns the network's number of parameters.
     #[wasm_bindgen(js_name = setWeights)]
-    pub fn set_weights(&mut self, bytes: &[u8], card: Option<String>) -> Result<u32, JsError> {
+    pub fn set_weights(
+        &mut self,
+        bytes: &[u8],
+        #[wasm_bindgen(unchecked_optional_param_type = "string | null")] card: JsValue,
+    ) -> Result<u32, JsError> {
+        let card = optional_js_string("card", &card)?;
         let net = crate::card::user_network(bytes, card.as_deref(), PAGE_ENCODING_SIZE)
             .map_err(js_err)?;
         let parameters = burn::module::Module::num_params(&net);
@@ -275,8 +292,12 @@ impl WasmNavigator {
 
     /// Chooses the corner rule: `cut` or `nocut`.
     #[wasm_bindgen(js_name = setCornerRule)]
-    pub fn set_corner_rule(&mut self, name: &str) -> Result<(), JsError> {
-        self.nav.set_rule(name.parse().map_err(js_err)?);
+    pub fn set_corner_rule(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+    ) -> Result<(), JsError> {
+        self.nav
+            .set_rule(js_string("name", &name)?.parse().map_err(js_err)?);
         Ok(())
     }
 
@@ -315,8 +336,11 @@ impl WasmNavigator {
     /// The scenarios of a MovingAI `.scen` text, in file order; an error names the line and
     /// the reason. Which map they fit is the caller's to check (their `width` and `height`).
     #[wasm_bindgen(js_name = parseScenarios, unchecked_return_type = "MovingAiScenario[]")]
-    pub fn parse_scenarios(text: &str) -> Result<JsValue, JsError> {
-        to_js(&formats::parse_movingai_scen(text).map_err(js_err)?)
+    pub fn parse_scenarios(
+        #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let scen = js_string("text", &text)?;
+        to_js(&formats::parse_movingai_scen(&scen).map_err(js_err)?)
     }
 
     /// Takes up an episode where it was: `path` is the robot's way so far as `[x0, y0, x1, y1,
@@ -418,7 +442,12 @@ impl WasmNavigator {
     /// number of moves (2 as VIN scores). This navigator does not move. Decisions are timed
     /// with `performance.now()`.
     #[wasm_bindgen(unchecked_return_type = "Comparison[]")]
-    pub fn compare(&self, policies: Vec<String>, budget: f64) -> Result<JsValue, JsError> {
+    pub fn compare(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string[]")] policies: JsValue,
+        budget: f64,
+    ) -> Result<JsValue, JsError> {
+        let policies = js_strings("policies", &policies)?;
         check_budget(budget)?;
         let kinds: Vec<PolicyKind> = if policies.is_empty() {
             WEB_POLICIES.to_vec()

@@ -5,7 +5,7 @@ use super::*;
 
 #[wasm_bindgen_test]
 fn builtin_default_map_is_driven_to_the_goal() {
-    let mut n = WasmNavigator::from_builtin("default").unwrap();
+    let mut n = WasmNavigator::from_builtin(js("default")).unwrap();
     for _ in 0..2000 {
         n.step().unwrap();
         if state(&n)["status"] == "arrived" {
@@ -19,12 +19,12 @@ fn builtin_default_map_is_driven_to_the_goal() {
 
 #[wasm_bindgen_test]
 fn an_episode_is_resumed_from_its_path_and_what_was_seen() {
-    let mut a = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    let mut a = WasmNavigator::from_movingai(js(SMALL_MAP)).unwrap();
     a.set_unknown_terrain(true);
     for _ in 0..3 {
         a.step().unwrap();
     }
-    let mut b = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    let mut b = WasmNavigator::from_movingai(js(SMALL_MAP)).unwrap();
     b.set_unknown_terrain(true);
     b.resume(&a.path(), Some(a.known())).unwrap();
     assert_eq!(b.path(), a.path());
@@ -54,9 +54,9 @@ fn a_wall_painted_mid_run_is_driven_around() {
         "type octile\nheight 20\nwidth 20\nmap\n{}",
         "....................\n".repeat(20)
     );
-    let mut n = WasmNavigator::from_movingai(&open).unwrap();
+    let mut n = WasmNavigator::from_movingai(js(&open)).unwrap();
     // The edit mechanics, with the expert (the CNN's quality is tested on its own).
-    n.set_policy("expert").unwrap();
+    n.set_policy(js("expert")).unwrap();
     n.set_robot(2.0, 10.0).unwrap();
     n.set_goal(17.0, 10.0).unwrap();
     for _ in 0..3 {
@@ -76,7 +76,7 @@ fn a_wall_painted_mid_run_is_driven_around() {
 #[wasm_bindgen_test]
 fn walled_off_goal_reports_no_path() {
     let text = "type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n";
-    let mut n = WasmNavigator::from_movingai(text).unwrap();
+    let mut n = WasmNavigator::from_movingai(js(text)).unwrap();
     // far_pair picks a connected pair; move the goal behind the wall.
     n.set_goal(4.0, 1.0).unwrap();
     n.set_robot(0.0, 1.0).unwrap();
@@ -88,8 +88,8 @@ fn walled_off_goal_reports_no_path() {
 
 #[wasm_bindgen_test]
 fn the_step_budget_is_the_comparisons_from_the_episodes_start() {
-    let mut n = WasmNavigator::from_builtin("vin28").unwrap();
-    let runs = json(&n.compare(vec!["expert".into()], 2.0).unwrap());
+    let mut n = WasmNavigator::from_builtin(js("vin28")).unwrap();
+    let runs = json(&n.compare(js_list(&["expert"]), 2.0).unwrap());
     let budget = n.budget_steps(2.0).unwrap().unwrap();
     assert_eq!(budget, runs[0]["budgetSteps"].as_f64().unwrap());
     assert_eq!(
@@ -106,14 +106,14 @@ fn the_step_budget_is_the_comparisons_from_the_episodes_start() {
     assert_eq!(n.budget_steps(4.0).unwrap(), Some(2.0 * budget));
     assert!(message(n.budget_steps(0.0).unwrap_err()).contains("budget"));
     let text = "type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n";
-    let mut walled = WasmNavigator::from_movingai(text).unwrap();
+    let mut walled = WasmNavigator::from_movingai(js(text)).unwrap();
     walled.set_task(0.0, 1.0, 4.0, 1.0).unwrap();
     assert_eq!(walled.budget_steps(2.0).unwrap(), None);
 }
 
 #[wasm_bindgen_test]
 fn state_exposes_path_visits_encoding_and_expert_path() {
-    let mut n = WasmNavigator::from_builtin("vin16").unwrap();
+    let mut n = WasmNavigator::from_builtin(js("vin16")).unwrap();
     n.step().unwrap();
     n.step().unwrap();
     assert_eq!(n.path().len(), 6);
@@ -124,7 +124,7 @@ fn state_exposes_path_visits_encoding_and_expert_path() {
     assert!(p.len() >= 4 && p.len() % 2 == 0);
     // The optimal length is the episode's, from its start, not from where the robot is now.
     let (start, goal) = (n.path()[..2].to_vec(), state(&n)["goal"].clone());
-    let mut fresh = WasmNavigator::from_builtin("vin16").unwrap();
+    let mut fresh = WasmNavigator::from_builtin(js("vin16")).unwrap();
     assert_eq!(fresh.path()[..2], start[..]);
     let before_steps = fresh.optimal_length().unwrap();
     assert_eq!(n.optimal_length(), Some(before_steps));
@@ -143,7 +143,7 @@ fn state_exposes_path_visits_encoding_and_expert_path() {
 
 #[wasm_bindgen_test]
 fn unknown_terrain_shows_the_known_map_against_the_true_one() {
-    let mut n = WasmNavigator::from_builtin("default").unwrap();
+    let mut n = WasmNavigator::from_builtin(js("default")).unwrap();
     let truth = n.cells();
     assert!(n.known().is_empty(), "known terrain: nothing to show");
     n.set_unknown_terrain(true);
@@ -160,7 +160,7 @@ fn unknown_terrain_shows_the_known_map_against_the_true_one() {
             assert_eq!(*t, 1, "a known wall is a true wall");
         }
     }
-    n.set_policy("expert").unwrap();
+    n.set_policy(js("expert")).unwrap();
     for _ in 0..2000 {
         n.step().unwrap();
         if state(&n)["status"] == "arrived" {
@@ -176,7 +176,7 @@ fn unknown_terrain_shows_the_known_map_against_the_true_one() {
 
 #[wasm_bindgen_test]
 fn the_laser_fan_comes_in_unknown_terrain_only() {
-    let mut n = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    let mut n = WasmNavigator::from_movingai(js(SMALL_MAP)).unwrap();
     assert!(n.laser_fan().is_empty());
     n.set_unknown_terrain(true);
     let fan = n.laser_fan();

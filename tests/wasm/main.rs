@@ -19,6 +19,20 @@ fn message(e: wasm_bindgen::JsError) -> String {
     js_sys::Error::from(v).message().into()
 }
 
+/// A JS string, as the entry points take strings.
+fn js(s: &str) -> JsValue {
+    JsValue::from_str(s)
+}
+
+/// A JS array of strings.
+fn js_list(items: &[&str]) -> JsValue {
+    items
+        .iter()
+        .map(|s| JsValue::from_str(s))
+        .collect::<js_sys::Array>()
+        .into()
+}
+
 /// A JS value as JSON (through `JSON.stringify`).
 fn json(v: &JsValue) -> serde_json::Value {
     let s: String = js_sys::JSON::stringify(v).unwrap().into();

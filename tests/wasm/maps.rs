@@ -6,25 +6,25 @@ use super::*;
 #[wasm_bindgen_test]
 fn every_builtin_loads() {
     for name in WasmNavigator::builtin_names() {
-        let n = WasmNavigator::from_builtin(&name).unwrap();
+        let n = WasmNavigator::from_builtin(js(&name)).unwrap();
         assert!(n.width() > 0);
     }
-    let e = WasmNavigator::from_builtin("nowhere").err().unwrap();
+    let e = WasmNavigator::from_builtin(js("nowhere")).err().unwrap();
     assert!(message(e).contains("unknown built-in map"));
 }
 
 #[wasm_bindgen_test]
 fn movingai_text_loads_and_bad_text_names_the_line() {
-    let n = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    let n = WasmNavigator::from_movingai(js(SMALL_MAP)).unwrap();
     assert_eq!((n.width(), n.height()), (6, 4));
     let bad = "type octile\nheight 4\nwidth 6\nmap\n......\n.@x@..\n";
-    let m = message(WasmNavigator::from_movingai(bad).err().unwrap());
+    let m = message(WasmNavigator::from_movingai(js(bad)).err().unwrap());
     assert!(m.contains("line 6") && m.contains("unknown terrain"), "{m}");
-    let m = message(WasmNavigator::from_movingai("").err().unwrap());
+    let m = message(WasmNavigator::from_movingai(js("")).err().unwrap());
     assert!(m.contains("line 1"), "{m}");
     // A map with no two connected free cells.
     let m = message(
-        WasmNavigator::from_movingai("type octile\nheight 1\nwidth 2\nmap\n@@\n")
+        WasmNavigator::from_movingai(js("type octile\nheight 1\nwidth 2\nmap\n@@\n"))
             .err()
             .unwrap(),
     );
@@ -54,18 +54,18 @@ fn rgba_bytes_load_and_bad_sizes_are_errors() {
 
 #[wasm_bindgen_test]
 fn generate_validates_its_arguments() {
-    let n = WasmNavigator::generate_map("maze", 40.0, 30.0, 7.0).unwrap();
+    let n = WasmNavigator::generate_map(js("maze"), 40.0, 30.0, 7.0).unwrap();
     assert_eq!((n.width(), n.height()), (40, 30));
-    assert!(WasmNavigator::generate_map("swamp", 40.0, 30.0, 7.0).is_err());
-    assert!(WasmNavigator::generate_map("vin", 40.5, 30.0, 7.0).is_err());
-    assert!(WasmNavigator::generate_map("vin", 40.0, -1.0, 7.0).is_err());
-    assert!(WasmNavigator::generate_map("vin", 40.0, 30.0, f64::INFINITY).is_err());
-    assert!(WasmNavigator::generate_map("vin", 0.0, 30.0, 1.0).is_err());
+    assert!(WasmNavigator::generate_map(js("swamp"), 40.0, 30.0, 7.0).is_err());
+    assert!(WasmNavigator::generate_map(js("vin"), 40.5, 30.0, 7.0).is_err());
+    assert!(WasmNavigator::generate_map(js("vin"), 40.0, -1.0, 7.0).is_err());
+    assert!(WasmNavigator::generate_map(js("vin"), 40.0, 30.0, f64::INFINITY).is_err());
+    assert!(WasmNavigator::generate_map(js("vin"), 0.0, 30.0, 1.0).is_err());
 }
 
 #[wasm_bindgen_test]
 fn edits_validate_cells() {
-    let mut n = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    let mut n = WasmNavigator::from_movingai(js(SMALL_MAP)).unwrap();
     assert!(n.set_cell(5.0, 0.0, true).is_ok());
     for (x, y) in [
         (6.0, 0.0),
@@ -90,7 +90,7 @@ fn edits_validate_cells() {
 fn a_scen_file_is_parsed_and_its_task_set_or_refused_whole() {
     let text = "version 1\n0\tmaps/x.map\t6\t4\t0\t0\t5\t3\t5.82842712\n\
                 1\tmaps/x.map\t6\t4\t0\t3\t5\t0\t6.2\n";
-    let list = json(&WasmNavigator::parse_scenarios(text).unwrap());
+    let list = json(&WasmNavigator::parse_scenarios(js(text)).unwrap());
     assert_eq!(list.as_array().unwrap().len(), 2);
     assert_eq!(list[1]["bucket"], 1);
     assert_eq!(list[1]["map"], "maps/x.map");
@@ -102,10 +102,10 @@ fn a_scen_file_is_parsed_and_its_task_set_or_refused_whole() {
     assert_eq!(list[1]["goal"], serde_json::json!({ "x": 5, "y": 0 }));
     assert_eq!(list[1]["optimal"], 6.2);
     let bad = "version 1\n0\tm\t6\t4\t0\t0\t5\t3\t5.8\n0\tm\t6\t4\t0\n";
-    let m = message(WasmNavigator::parse_scenarios(bad).err().unwrap());
+    let m = message(WasmNavigator::parse_scenarios(js(bad)).err().unwrap());
     assert_eq!(m, "line 3: expected 9 tab-separated fields, got 5");
 
-    let mut n = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
+    let mut n = WasmNavigator::from_movingai(js(SMALL_MAP)).unwrap();
     n.step().unwrap();
     n.set_task(0.0, 3.0, 5.0, 0.0).unwrap();
     let s = state(&n);

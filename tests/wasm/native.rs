@@ -58,7 +58,7 @@ fn encode_state_rejects_bad_input() {
 #[wasm_bindgen_test]
 fn generated_maps_equal_the_native_ones() {
     for (name, want) in common::GENERATED_40X30_SEED7 {
-        let n = WasmNavigator::generate_map(name, 40.0, 30.0, 7.0).unwrap();
+        let n = WasmNavigator::generate_map(js(name), 40.0, 30.0, 7.0).unwrap();
         let got = common::map_fingerprint(n.cells().iter().map(|&c| c == 1));
         assert_eq!(got, want, "{name}");
     }
@@ -66,7 +66,7 @@ fn generated_maps_equal_the_native_ones() {
 
 #[wasm_bindgen_test]
 fn random_goals_equal_the_native_ones_and_a_walled_in_robot_gets_an_error() {
-    let mut n = WasmNavigator::generate_map("rooms", 40.0, 30.0, 7.0).unwrap();
+    let mut n = WasmNavigator::generate_map(js("rooms"), 40.0, 30.0, 7.0).unwrap();
     for (seed, (x, y)) in common::ROOMS_40X30_SEED7_RANDOM_GOALS
         .into_iter()
         .enumerate()
@@ -80,7 +80,7 @@ fn random_goals_equal_the_native_ones_and_a_walled_in_robot_gets_an_error() {
 
     // (4, 2) is walled in: no goal, and the goal stays where it was.
     let map = "type octile\nheight 3\nwidth 5\nmap\n.....\n...@@\n...@.\n";
-    let mut n = WasmNavigator::from_movingai(map).unwrap();
+    let mut n = WasmNavigator::from_movingai(js(map)).unwrap();
     let goal = state(&n)["goal"].clone();
     n.set_robot(4.0, 2.0).unwrap();
     let m = message(n.random_goal(1.0).err().unwrap());

@@ -5,22 +5,22 @@ use super::*;
 
 #[wasm_bindgen_test]
 fn policy_and_corner_rule_names_are_checked() {
-    let mut n = WasmNavigator::from_movingai(SMALL_MAP).unwrap();
-    assert!(n.set_policy("greedy").is_ok());
-    assert!(n.set_policy("expert").is_ok());
-    assert!(n.set_policy("telepathy").is_err());
-    assert!(n.set_corner_rule("cut").is_ok());
-    assert!(n.set_corner_rule("sideways").is_err());
+    let mut n = WasmNavigator::from_movingai(js(SMALL_MAP)).unwrap();
+    assert!(n.set_policy(js("greedy")).is_ok());
+    assert!(n.set_policy(js("expert")).is_ok());
+    assert!(n.set_policy(js("telepathy")).is_err());
+    assert!(n.set_corner_rule(js("cut")).is_ok());
+    assert!(n.set_corner_rule(js("sideways")).is_err());
     assert_eq!(state(&n)["cornerRule"], "cut");
     assert_eq!(state(&n)["policy"], "expert");
 }
 
 #[wasm_bindgen_test]
 fn compare_runs_the_web_policies_on_this_task_and_checks_its_arguments() {
-    let mut n = WasmNavigator::from_builtin("vin16").unwrap();
+    let mut n = WasmNavigator::from_builtin(js("vin16")).unwrap();
     n.step().unwrap();
     let before = state(&n);
-    let runs = json(&n.compare(vec![], 2.0).unwrap());
+    let runs = json(&n.compare(js_list(&[]), 2.0).unwrap());
     let runs = runs.as_array().unwrap();
     let names: Vec<&str> = runs.iter().map(|r| r["policy"].as_str().unwrap()).collect();
     assert_eq!(names, ["cnn", "vin", "expert", "greedy"]);
@@ -51,35 +51,32 @@ fn compare_runs_the_web_policies_on_this_task_and_checks_its_arguments() {
 
     // In unknown terrain each robot explores with its laser; the optimal length is the true
     // map's (the known map starts empty, where it would be the straight line).
-    let mut dark = WasmNavigator::from_builtin("vin16").unwrap();
+    let mut dark = WasmNavigator::from_builtin(js("vin16")).unwrap();
     dark.set_unknown_terrain(true);
-    let dark_runs = json(&dark.compare(vec!["expert".into()], 4.0).unwrap());
-    let fresh_optimal = WasmNavigator::from_builtin("vin16")
+    let dark_runs = json(&dark.compare(js_list(&["expert"]), 4.0).unwrap());
+    let fresh_optimal = WasmNavigator::from_builtin(js("vin16"))
         .unwrap()
         .optimal_length()
         .unwrap();
     assert_eq!(dark_runs[0]["optimal"].as_f64().unwrap(), fresh_optimal);
     assert!(dark_runs[0]["pathLength"].as_f64().unwrap() >= fresh_optimal - 1e-9);
     // A run that falls short has a null ratio (not a missing one), as the types declare.
-    let short = n.compare(vec!["expert".into()], 0.5).unwrap();
+    let short = n.compare(js_list(&["expert"]), 0.5).unwrap();
     let run = js_sys::Reflect::get(&short, &JsValue::from(0)).unwrap();
     let ratio = js_sys::Reflect::get(&run, &JsValue::from_str("pathRatio")).unwrap();
     assert!(ratio.is_null(), "{ratio:?}");
-    let bad = |p: &[&str], budget: f64| {
-        let names = p.iter().map(|s| s.to_string()).collect();
-        message(n.compare(names, budget).unwrap_err())
-    };
+    let bad = |p: &[&str], budget: f64| message(n.compare(js_list(p), budget).unwrap_err());
     assert!(bad(&["astar"], 2.0).contains("astar"));
     assert!(bad(&["reactive"], 2.0).contains("goselo eval"));
     assert!(bad(&["expert"], f64::NAN).contains("budget"));
     assert!(bad(&["expert"], 0.0).contains("budget"));
 
     let text = "type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n";
-    let mut walled = WasmNavigator::from_movingai(text).unwrap();
+    let mut walled = WasmNavigator::from_movingai(js(text)).unwrap();
     walled.set_goal(4.0, 1.0).unwrap();
     walled.set_robot(0.0, 1.0).unwrap();
     assert_eq!(walled.optimal_length(), None);
-    let e = message(walled.compare(vec!["expert".into()], 2.0).unwrap_err());
+    let e = message(walled.compare(js_list(&["expert"]), 2.0).unwrap_err());
     assert!(e.contains("cannot be reached"), "{e}");
 }
 
@@ -87,7 +84,7 @@ fn compare_runs_the_web_policies_on_this_task_and_checks_its_arguments() {
 fn shipped_weights_load_in_wasm_and_drive_by_default() {
     let net = goselo::model::shipped().expect("weights load in wasm");
     assert!(!net.to_bytes().is_empty());
-    let n = WasmNavigator::from_builtin("vin16").unwrap();
+    let n = WasmNavigator::from_builtin(js("vin16")).unwrap();
     assert_eq!(state(&n)["policy"], "cnn");
 }
 
@@ -102,16 +99,16 @@ fn cnn_floor_in_wasm() {
 
 #[wasm_bindgen_test]
 fn vin_is_a_web_policy_and_the_other_baselines_say_where_they_run() {
-    let mut n = WasmNavigator::from_builtin("vin16").unwrap();
-    n.set_policy("vin").unwrap();
-    n.set_corner_rule("cut").unwrap(); // VIN's rule, as it was trained
+    let mut n = WasmNavigator::from_builtin(js("vin16")).unwrap();
+    n.set_policy(js("vin")).unwrap();
+    n.set_corner_rule(js("cut")).unwrap(); // VIN's rule, as it was trained
     assert_eq!(state(&n)["policy"], "vin");
     n.step().unwrap();
     assert_eq!(state(&n)["steps"], 1);
     // The shipped VIN in wasm on fixed 16² worlds (validation measured 92 % natively).
     let wins = wins_on_fixed_worlds(8, || Box::new(goselo::vin::VinPolicy::shipped().unwrap()));
     assert!(wins >= 6, "VIN reached the goal in {wins}/10 worlds");
-    let m = message(n.set_policy("reactive").err().unwrap());
+    let m = message(n.set_policy(js("reactive")).err().unwrap());
     assert!(m.contains("goselo eval"), "{m}");
     assert_eq!(
         state(&n)["policy"],
@@ -149,10 +146,10 @@ fn wins_on_fixed_worlds(size: usize, make: impl Fn() -> Box<dyn goselo::Policy>)
 #[wasm_bindgen_test]
 fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
     use goselo::model::{Cpu, GoseloNetConfig, SHIPPED_WEIGHTS};
-    let mut n = WasmNavigator::from_builtin("vin16").unwrap();
+    let mut n = WasmNavigator::from_builtin(js("vin16")).unwrap();
     n.step().unwrap();
     for bad in [&b"not weights"[..], &[], &SHIPPED_WEIGHTS[..1000]] {
-        let m = message(n.set_weights(bad, None).err().unwrap());
+        let m = message(n.set_weights(bad, JsValue::NULL).err().unwrap());
         assert!(m.starts_with("cannot read the weights: "), "{m}");
     }
     assert_eq!(state(&n)["customWeights"], false);
@@ -162,7 +159,7 @@ fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
     for i in 0..300 {
         let mut m = SHIPPED_WEIGHTS.to_vec();
         m[i] ^= 0xff;
-        refused += n.set_weights(&m, None).is_err() as u32;
+        refused += n.set_weights(&m, JsValue::NULL).is_err() as u32;
     }
     assert!(refused > 100, "{refused} of 300 refused");
     n.use_shipped_weights().unwrap();
@@ -171,7 +168,7 @@ fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
     // A network of another shape: refused without its card, driving with it.
     let narrow = GoseloNetConfig::new().with_hidden(64);
     let bytes = narrow.init::<Cpu>(&Default::default()).to_bytes();
-    let m = message(n.set_weights(&bytes, None).err().unwrap());
+    let m = message(n.set_weights(&bytes, JsValue::NULL).err().unwrap());
     assert!(
         m.contains("fc1.weight is [768, 64], in this network [768, 192]"),
         "{m}"
@@ -179,10 +176,7 @@ fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
     let card =
         r#"{"network": {"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 64}}"#;
     let parameters = narrow.parameters().unwrap() as u32;
-    assert_eq!(
-        n.set_weights(&bytes, Some(card.into())).unwrap(),
-        parameters
-    );
+    assert_eq!(n.set_weights(&bytes, js(card)).unwrap(), parameters);
     let s = state(&n);
     assert_eq!(
         (&s["customWeights"], &s["steps"]),
@@ -190,10 +184,50 @@ fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
     );
     n.step().unwrap();
     assert_eq!(state(&n)["steps"], 2, "the episode goes on");
-    let runs = json(&n.compare(vec!["cnn".into()], 2.0).unwrap());
+    let runs = json(&n.compare(js_list(&["cnn"]), 2.0).unwrap());
     assert_eq!(runs[0]["policy"], "cnn");
     // The shipped weights given back as a file drive as the shipped ones do.
-    n.set_weights(SHIPPED_WEIGHTS, None).unwrap();
+    n.set_weights(SHIPPED_WEIGHTS, JsValue::NULL).unwrap();
     n.use_shipped_weights().unwrap();
     assert_eq!(state(&n)["customWeights"], false);
+}
+
+/// Where a string is due, any other value is an error that names the argument and what came
+/// (wasm-bindgen's own `&str` glue wrote out of bounds on a number in a release build).
+#[wasm_bindgen_test]
+fn a_value_that_is_not_a_string_where_one_is_due_is_named() {
+    let num = JsValue::from(3);
+    let m = message(WasmNavigator::from_builtin(num.clone()).err().unwrap());
+    assert_eq!(m, "name must be a string, got number");
+    let m = message(WasmNavigator::from_movingai(JsValue::TRUE).err().unwrap());
+    assert_eq!(m, "text must be a string, got boolean");
+    let m = message(WasmNavigator::parse_scenarios(JsValue::NULL).err().unwrap());
+    assert_eq!(m, "text must be a string, got object");
+    let m = message(
+        WasmNavigator::generate_map(num.clone(), 40.0, 30.0, 7.0)
+            .err()
+            .unwrap(),
+    );
+    assert_eq!(m, "kind must be a string, got number");
+    let mut n = WasmNavigator::from_builtin(js("vin16")).unwrap();
+    let before = state(&n);
+    let m = message(n.set_policy(js_sys::Object::new().into()).unwrap_err());
+    assert_eq!(m, "name must be a string, got object");
+    let m = message(n.set_corner_rule(JsValue::UNDEFINED).unwrap_err());
+    assert_eq!(m, "name must be a string, got undefined");
+    let m = message(
+        n.set_weights(goselo::model::SHIPPED_WEIGHTS, num.clone())
+            .unwrap_err(),
+    );
+    assert_eq!(m, "card must be a string, got number");
+    let m = message(n.compare(js("cnn"), 2.0).unwrap_err());
+    assert_eq!(m, "policies must be an array of strings, got string");
+    let mixed: js_sys::Array = [js("expert"), num].into_iter().collect();
+    let m = message(n.compare(mixed.into(), 2.0).unwrap_err());
+    assert_eq!(m, "policies[1] must be a string, got number");
+    assert_eq!(state(&n), before, "nothing changed");
+    // An absent card is the shipped shape, as before.
+    assert!(n
+        .set_weights(goselo::model::SHIPPED_WEIGHTS, JsValue::UNDEFINED)
+        .is_ok());
 }
