@@ -129,9 +129,15 @@ async function refreshOptimal() {
   expertPath = await call('expertPath');
 }
 
+/** How many map loads have begun, and how many maps were picked from the list: a picked map,
+ * which loads after its file arrives and then fetches its scenario file, goes no further once
+ * another map was picked or another load has begun. */
+let loads = 0, picks = 0;
+
 /** Loads a map (`extra`: robot and goal). A new map forgets the scenario file unless
  * `keepScenarios` (the same map, cleared or rebuilt). */
 async function load(src, extra = {}, { keepScenarios = rebuilding } = {}) {
+  loads++;
   try {
     if (!rebuilding) await dropSlowDecision();
     await call('load', { source: src, policy: $('policy').value, corner: $('corner').value, unknown: $('unknown').checked, weights: workerWeights(), ...extra });
@@ -396,14 +402,21 @@ async function main() {
   }).catch(() => {});
   $('map').onchange = async () => {
     const [kind, name] = $('map').value.split(/:(.*)/s);
+    const pick = ++picks;
     if (kind === 'builtin') await load({ kind: 'builtin', name });
     else {
-      const r = await fetch(`www/maps/${name}`);
-      if (await load({ kind: 'movingai', text: await r.text() })) {
-        // Its scenario file, where the build copied one.
+      const before = loads;
+      const text = await (await fetch(`www/maps/${name}`)).text();
+      if (pick !== picks || loads !== before) return; // another map was picked or loaded meanwhile
+      const mine = before + 1; // the count this load makes
+      if (await load({ kind: 'movingai', text })) {
+        // Its scenario file, where the build copied one, unless another map came meanwhile.
         const scen = await fetch(`www/maps/${name}.scen`).catch(() => null);
-        if (scen?.ok) {
-          try { tasks.show(await tasks.fromFile(`${name}.scen`, await scen.text())); } catch (e) { showError(`${name}.scen: ${e.message}`); }
+        try {
+          const set = scen?.ok ? await tasks.fromFile(`${name}.scen`, await scen.text()) : null;
+          if (set && loads === mine) tasks.show(set);
+        } catch (e) {
+          if (loads === mine) showError(`${name}.scen: ${e.message}`);
         }
       }
     }

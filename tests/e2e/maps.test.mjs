@@ -2,7 +2,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readFileSync } from 'node:fs';
-import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, drag, OUT } from './helpers.mjs';
+import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, drag, mapRows, OUT } from './helpers.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -172,6 +172,31 @@ test('a MovingAI sample map from the list brings its scenario file', { skip: !ex
     return v.path[0] === sx && v.path[1] === sy && v.state.goal.x === gx && v.state.goal.y === gy;
   }, [sx, sy, gx, gy], { timeout: 10000 });
   assert.equal((await state(page)).width, Number(f[2]));
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a map picked while the one picked before is still loading: the last pick wins, with its own scenario file', { skip: !existsSync(new URL('../../www/maps/8room_000.map.scen', import.meta.url)) && 'no sample maps in www/maps' }, async () => {
+  const { page, errors } = await open(env);
+  const info = () => page.evaluate(() => ({
+    error: document.getElementById('error').hidden ? '' : document.getElementById('error').textContent,
+    scen: document.getElementById('scen-row').hidden ? null : document.getElementById('scen-info').textContent,
+  }));
+  // A 512² map, then at once a built-in one: its scenario file arrived late and was checked
+  // against the built-in map ("scenario 1 is for a 512×512 map … load that map first").
+  await page.selectOption('#map', 'movingai:random512-10-0.map');
+  await page.selectOption('#map', 'builtin:vin16');
+  await page.waitForTimeout(3000);
+  assert.equal((await state(page)).width, 16);
+  assert.deepEqual(await info(), { error: '', scen: null });
+  // Two maps of one size: the second one's map and scenarios, not the first one's.
+  await page.selectOption('#map', 'movingai:maze512-32-0.map');
+  await page.selectOption('#map', 'movingai:8room_000.map');
+  await page.waitForFunction(() => /^8room_000/.test(document.getElementById('scen-info').textContent), null, { timeout: 10000 });
+  await page.waitForTimeout(2000);
+  const file = readFileSync(new URL('../../www/maps/8room_000.map', import.meta.url), 'utf8').trim().split('\n').slice(4);
+  assert.deepEqual((await mapRows(page)).map((r) => r.replace(/[^@]/g, '.')), file.map((r) => r.replace(/[^.G S]/g, '@').replace(/[G S]/g, '.')));
+  assert.match((await info()).scen, /^8room_000\.map\.scen: 1940 scenarios/);
   assert.deepEqual(errors, []);
   await page.close();
 });
