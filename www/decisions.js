@@ -56,6 +56,16 @@ export class DecisionWorker {
     return first.done ? null : { op: first.value.op, ms: performance.now() - first.value.at };
   }
 
+  /** Whether a call of `op` waits behind the one the worker is on. */
+  queued(op) {
+    return [...this.pending.values()].slice(1).some((p) => p.op === op) || this.waiting.some(([, p]) => p.op === op);
+  }
+
+  /** After a restart: gives the waiting calls of `op` the arguments `amend(args)`. */
+  amendWaiting(op, amend) {
+    for (const [, p] of this.waiting) if (p.op === op) p.args = amend(p.args);
+  }
+
   /** Drops the worker, and with it the call it is on, which rejects with INTERRUPTED, and
    * starts a fresh one. The fresh worker has no map: the next call must give it one (`load`);
    * the calls that were waiting behind the dropped one (edits, settings, even another load)

@@ -82,11 +82,17 @@ async function dropSlowDecision({ resume = false } = {}) {
   try {
     const s = snap.state;
     const memory = { path: snap.path, known: s.unknownTerrain ? known : null };
+    // A map loaded meanwhile (waiting behind the decision) replaces this one: no episode to
+    // take up there.
+    const mapComing = worker.queued('load');
     worker.restart();
+    // That map takes the page's settings as they are now, not as they were when it was called
+    // (the policy change that dropped the decision would be undone).
+    worker.amendWaiting('load', (args) => ({ ...args, ...settings() }));
     const text = toMovingAi(s.width, s.height, cells);
     if (!(await load({ kind: 'movingai', text }, { robot: s.agent, goal: s.goal }))) return false;
-    let outcome = 'a new episode starts where the robot stood';
-    if (resume) {
+    let outcome = mapComing ? 'a new episode starts on the map loaded meanwhile' : 'a new episode starts where the robot stood';
+    if (resume && !mapComing) {
       try {
         await call('resume', memory);
         await refreshOptimal();
@@ -129,6 +135,11 @@ async function refreshOptimal() {
   expertPath = await call('expertPath');
 }
 
+/** The page's policy, corner rule, terrain and weights, as a map load gives them the worker. */
+function settings() {
+  return { policy: $('policy').value, corner: $('corner').value, unknown: $('unknown').checked, weights: workerWeights() };
+}
+
 /** How many map loads have begun, and how many maps were picked from the list: a picked map,
  * which loads after its file arrives and then fetches its scenario file, goes no further once
  * another map was picked or another load has begun. */
@@ -140,7 +151,7 @@ async function load(src, extra = {}, { keepScenarios = rebuilding } = {}) {
   loads++;
   try {
     if (!rebuilding) await dropSlowDecision();
-    await call('load', { source: src, policy: $('policy').value, corner: $('corner').value, unknown: $('unknown').checked, weights: workerWeights(), ...extra });
+    await call('load', { source: src, ...settings(), ...extra });
     if (!keepScenarios) tasks.show(null);
     source = src;
     prev = null;

@@ -85,6 +85,26 @@ test('a slow VIN plan is dropped when the policy changes and the episode goes on
   await page.close();
 });
 
+test('a map loaded while a slow VIN plan runs comes after it is dropped, with a new episode there', async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open512.map', openMap(512));
+  await waitFor(page, (s) => s.width === 512 && s.steps >= 3);
+  await page.selectOption('#policy', 'vin');
+  await waitFor(page, (s) => s.policy === 'vin');
+  // Within VIN's first second: the new map waits behind the plan.
+  await uploadText(page, 'open30.map', openMap(30));
+  await page.waitForFunction(() => /vin is deciding: \d+ s so far/.test(document.getElementById('status').textContent), null, { timeout: 10000 });
+  await page.selectOption('#policy', 'cnn');
+  // The 512² episode was taken up on the 30² map before ("the episode could not be taken up:
+  // the robot's cell … is an obstacle").
+  await page.waitForFunction(() => /^stopped vin's decision after \d+ s; a new episode starts on the map loaded meanwhile$/.test(document.getElementById('status').textContent), null, { timeout: 10000 });
+  const s = await waitFor(page, (s) => s.width === 30 && s.policy === 'cnn' && s.steps >= 3, 10000);
+  assert.equal(s.status === 'moving' || s.status === 'arrived', true, s.message);
+  assert.equal(await page.isHidden('#error'), true);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('compare runs every policy from this episode\'s start, and an unreachable goal is reported', async () => {
   const { page, errors } = await open(env);
   await waitFor(page, (s) => s.steps >= 3);
