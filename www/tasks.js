@@ -26,7 +26,7 @@ export class Tasks {
     /** On the tour, between an episode's end and its next task: no step is to be taken. */
     this.waiting = false;
     $('scen-n').onchange = () => this.run($('scen-n').value);
-    $('scen-bucket').onchange = () => this.run(this.scens.firstOfBucket($('scen-bucket').value));
+    $('scen-bucket').onchange = () => this.scens && this.run(this.scens.firstOfBucket($('scen-bucket').value));
     $('scen-next').onclick = () => this.next();
     $('random-goal').onclick = () => this.randomGoal();
     $('goal-seed').onchange = () => this.seedTyped();
@@ -84,7 +84,7 @@ export class Tasks {
   }
 
   /** The file's next scenario (after the last, the first). */
-  next() { return this.run((Number($('scen-n').value) % this.scens.size) + 1); }
+  next() { return this.scens ? this.run((Number($('scen-n').value) % this.scens.size) + 1) : false; }
 
   /** The seed field: the next random goal's seed, a whole number as the navigator takes it. */
   seedTyped() {
