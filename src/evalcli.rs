@@ -282,6 +282,9 @@ pub fn movingai_outcomes(
             vec![maps.to_path_buf()]
         };
         files.sort();
+        if files.is_empty() {
+            return Err(format!("{} holds no .map files", maps.display()));
+        }
         for m in files {
             let sp = m.with_extension("map.scen");
             let s =
@@ -323,6 +326,9 @@ pub fn movingai_outcomes(
             })
         })
         .collect();
+    if episodes.is_empty() {
+        return Err("the scenario files hold no scenario".into());
+    }
     Ok(run_all(&episodes, settings, make)
         .into_iter()
         .flatten()
@@ -332,6 +338,30 @@ pub fn movingai_outcomes(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_folder_without_maps_or_a_scenario_file_without_scenarios_is_an_error() {
+        let dir = std::env::temp_dir().join(format!("goselo-evalcli-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let make = policy_maker(PolicyKind::Expert, None, None).unwrap();
+        let settings = Settings::new(CornerRule::NoCut);
+        let e = movingai_outcomes(&dir, None, 0, &settings, &*make).unwrap_err();
+        assert_eq!(e, format!("{} holds no .map files", dir.display()));
+        let map = dir.join("open.map");
+        std::fs::write(&map, "type octile\nheight 2\nwidth 3\nmap\n...\n...\n").unwrap();
+        std::fs::write(dir.join("open.map.scen"), "version 1\n").unwrap();
+        let e = movingai_outcomes(&dir, None, 0, &settings, &*make).unwrap_err();
+        assert_eq!(e, "the scenario files hold no scenario");
+        // One scenario: it runs.
+        std::fs::write(
+            dir.join("open.map.scen"),
+            "version 1\n0\topen.map\t3\t2\t0\t0\t2\t1\t2.41421356\n",
+        )
+        .unwrap();
+        let o = movingai_outcomes(&map, None, 0, &settings, &*make).unwrap();
+        assert_eq!(o.len(), 1);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 
     #[test]
     fn decisions_run_on_a_pool_of_one_thread_and_give_the_same_outcomes() {

@@ -23,22 +23,28 @@ mod cli {
         command: Command,
     }
 
+    /// A count that must be at least 1 (no episodes, epochs or steps would make figures of
+    /// nothing, or weights trained on nothing written over the shipped ones).
+    fn at_least_one() -> clap::builder::RangedU64ValueParser<usize> {
+        clap::builder::RangedU64ValueParser::new().range(1..)
+    }
+
     #[derive(Subcommand)]
     enum Command {
         /// Train the GOSELO CNN from nothing and write the weights and their card.
         Train {
             #[arg(long, default_value_t = goselo::train::TrainConfig::default().seed)]
             seed: u64,
-            #[arg(long, default_value_t = goselo::train::TrainConfig::default().expert_episodes)]
+            #[arg(long, default_value_t = goselo::train::TrainConfig::default().expert_episodes, value_parser = clap::value_parser!(u64).range(1..))]
             expert_episodes: u64,
             /// DAgger rounds after the expert round.
             #[arg(long, default_value_t = goselo::train::TrainConfig::default().dagger_rounds)]
             dagger_rounds: u32,
-            #[arg(long, default_value_t = goselo::train::TrainConfig::default().dagger_episodes)]
+            #[arg(long, default_value_t = goselo::train::TrainConfig::default().dagger_episodes, value_parser = clap::value_parser!(u64).range(1..))]
             dagger_episodes: u64,
-            #[arg(long, default_value_t = goselo::train::TrainConfig::default().epochs_per_round)]
+            #[arg(long, default_value_t = goselo::train::TrainConfig::default().epochs_per_round, value_parser = clap::value_parser!(u32).range(1..))]
             epochs: u32,
-            #[arg(long, default_value_t = goselo::train::TrainConfig::default().validation_episodes)]
+            #[arg(long, default_value_t = goselo::train::TrainConfig::default().validation_episodes, value_parser = at_least_one())]
             validation_episodes: usize,
             /// Let the last round's learning rate fall linearly towards zero.
             #[arg(long, default_value_t = goselo::train::TrainConfig::default().anneal)]
@@ -62,10 +68,10 @@ mod cli {
             #[arg(long, default_value_t = goselo::train::TrainConfig::default().mix)]
             mix: goselo::dataset::MixKind,
             /// Channels of the three convolutions (default: the shipped network's).
-            #[arg(long, value_delimiter = ',')]
+            #[arg(long, value_delimiter = ',', value_parser = at_least_one())]
             channels: Option<Vec<usize>>,
             /// Width of the hidden layer (default: the shipped network's).
-            #[arg(long)]
+            #[arg(long, value_parser = at_least_one())]
             hidden: Option<usize>,
             /// Where to write the weights (the card goes beside them, `.json`); default
             /// `weights/<input>.bin`.
@@ -76,11 +82,11 @@ mod cli {
         TrainVin {
             #[arg(long, default_value_t = 1)]
             seed: u64,
-            #[arg(long, default_value_t = 5000)]
+            #[arg(long, default_value_t = 5000, value_parser = at_least_one())]
             steps: usize,
             #[arg(long, default_value_t = 3e-3)]
             learning_rate: f64,
-            #[arg(long, default_value_t = 100)]
+            #[arg(long, default_value_t = 100, value_parser = at_least_one())]
             validation_episodes: usize,
             #[arg(long, default_value = "weights/vin.bin")]
             out: std::path::PathBuf,
@@ -102,7 +108,7 @@ mod cli {
             /// Generated VIN-style worlds of this side instead of MovingAI files.
             #[arg(long)]
             size: Option<u32>,
-            #[arg(long, default_value_t = 100)]
+            #[arg(long, default_value_t = 100, value_parser = at_least_one())]
             count: usize,
             #[arg(long, default_value_t = 1000)]
             seed: u64,

@@ -281,3 +281,26 @@ fn eval_refuses_a_weights_file_that_does_not_fit() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Counts of nothing are refused before anything runs: `train --epochs 0` would have collected
+/// its data for minutes and written untrained weights over the shipped ones.
+#[test]
+fn counts_of_zero_are_refused_before_anything_runs() {
+    for args in [
+        &["eval", "--size", "8", "--count", "0"][..],
+        &["train", "--epochs", "0"],
+        &["train", "--expert-episodes", "0"],
+        &["train", "--hidden", "0"],
+        &["train", "--channels", "8,0,16"],
+        &["train-vin", "--steps", "0"],
+    ] {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_goselo"))
+            .args(args)
+            .output()
+            .expect("goselo runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{args:?}");
+        assert!(err.contains("0 is not in 1.."), "{args:?}: {err}");
+        assert!(out.stdout.is_empty(), "{args:?}: nothing ran");
+    }
+}
