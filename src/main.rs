@@ -29,6 +29,16 @@ mod cli {
         clap::builder::RangedU64ValueParser::new().range(1..)
     }
 
+    /// A step budget in times the optimal number of moves, as the wasm binding takes it.
+    fn budget_times(s: &str) -> Result<f64, String> {
+        match s.parse::<f64>() {
+            Ok(b) if (0.1..=100.0).contains(&b) => Ok(b),
+            _ => Err(format!(
+                "the budget must be a number from 0.1 to 100, not '{s}'"
+            )),
+        }
+    }
+
     #[derive(Subcommand)]
     enum Command {
         /// Train the GOSELO CNN from nothing and write the weights and their card.
@@ -106,7 +116,7 @@ mod cli {
             #[arg(long, default_value_t = 200)]
             per_map: usize,
             /// Generated VIN-style worlds of this side instead of MovingAI files.
-            #[arg(long)]
+            #[arg(long, conflicts_with_all = ["maps", "scen"])]
             size: Option<u32>,
             #[arg(long, default_value_t = 100, value_parser = at_least_one())]
             count: usize,
@@ -114,8 +124,8 @@ mod cli {
             seed: u64,
             #[arg(long, default_value = "nocut")]
             corner: goselo::CornerRule,
-            /// Step budget, in multiples of the optimal number of moves.
-            #[arg(long, default_value_t = 2.0)]
+            /// Step budget, in multiples of the optimal number of moves (0.1 to 100).
+            #[arg(long, default_value_t = 2.0, value_parser = budget_times)]
             budget: f64,
             /// Unknown terrain: the robot starts knowing nothing and sees with its laser
             /// (±50°, 100 cells); every policy plans on what it has seen.
@@ -176,8 +186,9 @@ mod cli {
         },
         /// Median time of one encoding and one expert replan on generated maps.
         Bench {
-            /// Map sides.
-            #[arg(long, value_delimiter = ',', default_value = "32,128,512,1024")]
+            /// Map sides (8 or more: a VIN-style world needs room for its tasks).
+            #[arg(long, value_delimiter = ',', default_value = "32,128,512,1024",
+                  value_parser = clap::value_parser!(u32).range(8..=goselo::grid::MAX_SIDE as i64))]
             sizes: Vec<u32>,
             /// Encoding side.
             #[arg(long, default_value_t = goselo::encoder::DEFAULT_SIZE)]

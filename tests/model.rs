@@ -282,17 +282,28 @@ fn eval_refuses_a_weights_file_that_does_not_fit() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// Counts of nothing are refused before anything runs: `train --epochs 0` would have collected
-/// its data for minutes and written untrained weights over the shipped ones.
+/// Arguments out of range are refused, with the reason, before anything runs: `train --epochs
+/// 0` would have collected its data for minutes and written untrained weights over the shipped
+/// ones, `eval --count 0` or `--budget 0` printed a table of nothing, `bench --sizes 3`
+/// panicked, and `eval --maps … --size N` ran the generated worlds without a word.
 #[test]
-fn counts_of_zero_are_refused_before_anything_runs() {
-    for args in [
-        &["eval", "--size", "8", "--count", "0"][..],
-        &["train", "--epochs", "0"],
-        &["train", "--expert-episodes", "0"],
-        &["train", "--hidden", "0"],
-        &["train", "--channels", "8,0,16"],
-        &["train-vin", "--steps", "0"],
+fn arguments_out_of_range_are_refused_before_anything_runs() {
+    let zero = "0 is not in 1..";
+    let budget = "the budget must be a number from 0.1 to 100";
+    for (args, says) in [
+        (&["eval", "--size", "8", "--count", "0"][..], zero),
+        (&["train", "--epochs", "0"], zero),
+        (&["train", "--expert-episodes", "0"], zero),
+        (&["train", "--hidden", "0"], zero),
+        (&["train", "--channels", "8,0,16"], zero),
+        (&["train-vin", "--steps", "0"], zero),
+        (&["eval", "--size", "8", "--budget", "0"], budget),
+        (&["eval", "--size", "8", "--budget", "nan"], budget),
+        (&["bench", "--sizes", "3"], "3 is not in 8..=2048"),
+        (
+            &["eval", "--maps", "x.map", "--size", "8"],
+            "'--maps <MAPS>' cannot be used with '--size <SIZE>'",
+        ),
     ] {
         let out = std::process::Command::new(env!("CARGO_BIN_EXE_goselo"))
             .args(args)
@@ -300,7 +311,8 @@ fn counts_of_zero_are_refused_before_anything_runs() {
             .expect("goselo runs");
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(!out.status.success(), "{args:?}");
-        assert!(err.contains("0 is not in 1.."), "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
         assert!(out.stdout.is_empty(), "{args:?}: nothing ran");
     }
 }
