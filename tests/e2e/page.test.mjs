@@ -293,3 +293,14 @@ test('the goal and the robot are drawn whole at the edges of a big map', async (
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('the package\'s minimal browser example (examples/browser/) drives its robot to the goal', async () => {
+  const page = await env.browser.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(`${env.url}examples/browser/`);
+  await page.waitForFunction(() => /^goal reached, \d+ steps$/.test(document.getElementById('s').textContent), null, { timeout: 20000 });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
