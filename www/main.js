@@ -148,7 +148,7 @@ let loads = 0, picks = 0;
 /** Loads a map (`extra`: robot and goal). A new map forgets the scenario file unless
  * `keepScenarios` (the same map, cleared or rebuilt). */
 async function load(src, extra = {}, { keepScenarios = rebuilding } = {}) {
-  loads++;
+  if (!rebuilding) loads++; // (a dropped decision's rebuild, inside a load or not, is no new map)
   try {
     if (!rebuilding) await dropSlowDecision();
     await call('load', { source: src, ...settings(), ...extra });

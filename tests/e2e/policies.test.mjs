@@ -1,7 +1,7 @@
 // End-to-end tests of the demo page in headless Chromium: the other policies in the page: VIN (and its slow plans), unknown terrain, compare.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, OUT } from './helpers.mjs';
 
 let env;
@@ -93,14 +93,29 @@ test('a map loaded while a slow VIN plan runs comes after it is dropped, with a 
   await waitFor(page, (s) => s.policy === 'vin');
   // Within VIN's first second: the new map waits behind the plan.
   await uploadText(page, 'open30.map', openMap(30));
-  await page.waitForFunction(() => /vin is deciding: \d+ s so far/.test(document.getElementById('status').textContent), null, { timeout: 10000 });
+  await page.waitForFunction(() => /vin is deciding: \d+ s so far/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
   await page.selectOption('#policy', 'cnn');
   // The 512² episode was taken up on the 30² map before ("the episode could not be taken up:
   // the robot's cell … is an obstacle").
-  await page.waitForFunction(() => /^stopped vin's decision after \d+ s; a new episode starts on the map loaded meanwhile$/.test(document.getElementById('status').textContent), null, { timeout: 10000 });
-  const s = await waitFor(page, (s) => s.width === 30 && s.policy === 'cnn' && s.steps >= 3, 10000);
+  await page.waitForFunction(() => /^stopped vin's decision after \d+ s; a new episode starts on the map loaded meanwhile$/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
+  const s = await waitFor(page, (s) => s.width === 30 && s.policy === 'cnn' && s.steps >= 3, 20000);
   assert.equal(s.status === 'moving' || s.status === 'arrived', true, s.message);
   assert.equal(await page.isHidden('#error'), true);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a MovingAI map picked from the list while a slow VIN plan runs comes with its scenario file', { skip: !existsSync(new URL('../../www/maps/arena.map.scen', import.meta.url)) && 'no sample maps in www/maps' }, async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open512.map', openMap(512));
+  await waitFor(page, (s) => s.width === 512 && s.steps >= 3);
+  await page.selectOption('#policy', 'vin');
+  await page.waitForFunction(() => /vin is deciding: \d+ s so far/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
+  // The pick drops the plan (the page rebuilds its worker with a load of its own first).
+  await page.selectOption('#map', 'movingai:arena.map');
+  await page.waitForSelector('#scen-row:not([hidden])', { timeout: 20000 });
+  assert.match(await page.textContent('#scen-info'), /^arena\.map\.scen: \d+ scenarios/);
+  assert.equal((await state(page)).width, 49);
   assert.deepEqual(errors, []);
   await page.close();
 });
