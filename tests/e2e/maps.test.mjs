@@ -94,6 +94,9 @@ test('a MovingAI .scen file sets its tasks on the map; one for another map or on
   assert.match(await page.textContent('#scen-info'), /scenario 2 of 3, bucket 1, optimal 21\.2 by the file/);
   s = await waitFor(page, (s) => s.status === 'arrived');
   assert.equal((await page.textContent('#stats')).includes('21.2'), true, 'the page\'s optimal is the file\'s');
+  // (The stats are drawn on the next frame after the snapshot that says arrived.)
+  await page.waitForFunction(() => /2× budget\d+ of 30: reached within/.test(document.getElementById('stats').textContent), null, { timeout: 5000 })
+    .catch(() => {});
   assert.match(await page.textContent('#stats'), /2× budget\d+ of 30: reached within/, 'twice the 15 moves');
   // Next goes to 3, whose start is the border wall: refused, the task stays.
   await page.click('#scen-next');

@@ -91,7 +91,9 @@ test('a map loaded while a slow VIN plan runs comes after it is dropped, with a 
   await waitFor(page, (s) => s.width === 512 && s.steps >= 3);
   await page.selectOption('#policy', 'vin');
   await waitFor(page, (s) => s.policy === 'vin');
-  // Within VIN's first second: the new map waits behind the plan.
+  // Within VIN's first second (its first step is due within 1/15 s; its plan takes about
+  // 13 s): the new map waits behind the plan.
+  await page.waitForTimeout(300);
   await uploadText(page, 'open30.map', openMap(30));
   await page.waitForFunction(() => /vin is deciding: \d+ s so far/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
   await page.selectOption('#policy', 'cnn');
