@@ -2,7 +2,8 @@
 // Works with mouse, pen and touch (pointer events).
 
 /** `strokeStart()` / `strokeEnd()` bracket each painting or erasing stroke (for undo);
- * `paint(cells, radius, wall)` gets the cells a pointer event passed, in order. */
+ * `paint(cells, radius, wall)`, `moveGoal(cells)` and `moveRobot(cells)` get the cells a
+ * pointer event passed, in order. */
 export function attachInput(canvas, { cellAt, hit, paint, moveGoal, moveRobot, brush, tool, strokeStart, strokeEnd }) {
   let mode = null;
   let last = null; // the cell of the pointer's last event in this stroke or drag
@@ -22,18 +23,19 @@ export function attachInput(canvas, { cellAt, hit, paint, moveGoal, moveRobot, b
     e.preventDefault();
   };
   // The cells of one pointer event (with its coalesced ones). A pointer that stays in its
-  // cell does nothing more; one that jumps cells (a fast stroke) paints every cell between,
-  // so that a wall drawn quickly has no gaps, all in one call.
+  // cell does nothing more; one that jumps cells (a fast stroke) passes every cell between,
+  // so that a wall drawn quickly has no gaps (all in one call), and a goal dragged onto a
+  // wall can stop at the last free cell on its way.
   const act = (cs) => {
     const passed = [];
     for (const c of cs) {
       if (last && last.x === c.x && last.y === c.y) continue;
-      passed.push(...(last && mode !== 'goal' && mode !== 'robot' ? cellsAfter(last, c) : [c]));
+      passed.push(...(last ? cellsAfter(last, c) : [c]));
       last = c;
     }
     if (passed.length === 0) return;
-    if (mode === 'goal') moveGoal(passed.at(-1));
-    else if (mode === 'robot') moveRobot(passed.at(-1));
+    if (mode === 'goal') moveGoal(passed);
+    else if (mode === 'robot') moveRobot(passed);
     else if (mode) paint(passed, brush(), mode === 'wall');
   };
   canvas.addEventListener('pointerdown', onDown);

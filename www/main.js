@@ -135,6 +135,14 @@ async function refreshOptimal() {
   expertPath = await call('expertPath');
 }
 
+/** Calls `move(cell)` with the last free cell of `cs` on the map, if any (a refusal, a map
+ * changed meanwhile, is dropped: the goal or the robot stays). */
+function onFree(cs, move) {
+  const w = snap.state.width;
+  const c = cs.findLast((c) => c.x < w && c.y < snap.state.height && !cells[c.y * w + c.x]);
+  if (c) move(c).catch(() => {});
+}
+
 /** The page's policy, corner rule, terrain and weights, as a map load gives them the worker. */
 function settings() {
   return { policy: $('policy').value, corner: $('corner').value, unknown: $('unknown').checked, weights: workerWeights() };
@@ -505,8 +513,9 @@ async function main() {
     },
     strokeStart: () => { stroke = cells ? { before: cells.slice(), calls: [] } : null; },
     strokeEnd: endStroke,
-    moveGoal: (c) => call('goal', c).then(() => { view.resetVisits(); tasks.left(); refreshOptimal(); setPlaying(true); }).catch(() => {}),
-    moveRobot: (c) => call('robot', c).then(() => { prev = null; view.resetVisits(); tasks.left(); refreshOptimal(); }).catch(() => {}),
+    // The goal or the robot to the last free cell the pointer passed (none: it stays).
+    moveGoal: (cs) => onFree(cs, (c) => call('goal', c).then(() => { view.resetVisits(); tasks.left(); refreshOptimal(); setPlaying(true); })),
+    moveRobot: (cs) => onFree(cs, (c) => call('robot', c).then(() => { prev = null; view.resetVisits(); tasks.left(); refreshOptimal(); })),
     brush: () => Number($('brush').value),
     tool: () => document.querySelector('input[name=tool]:checked').value,
   });

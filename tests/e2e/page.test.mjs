@@ -2,6 +2,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, drag, mapRows, OUT } from './helpers.mjs';
+import { cellsAfter } from '../../www/input.js';
 
 let env;
 before(async () => { env = await start(); });
@@ -115,6 +116,29 @@ test('dragging the goal mid-run redirects the robot', async () => {
   const s = await waitFor(page, (s) => s.status === 'arrived', 40000);
   assert.deepEqual(s.agent, { x: 37, y: 3 });
   await page.screenshot({ path: `${OUT}/goal-dragged.png` });
+  await page.close();
+});
+
+test('the goal dropped on a wall in one quick move stops at the last free cell on its way', async () => {
+  const { page, errors } = await open(env);
+  // An open 40² map with a wall down column 30, rows 1 to 37 (the text's first 4 lines are
+  // the header).
+  const rows = openMap(40).trim().split('\n');
+  for (let y = 1; y <= 37; y++) rows[4 + y] = `${rows[4 + y].slice(0, 30)}@${rows[4 + y].slice(31)}`;
+  await uploadText(page, 'wall.map', `${rows.join('\n')}\n`);
+  await waitFor(page, (s) => s.width === 40);
+  await page.evaluate(() => window.goselo.setPlaying(false)); // the goal not reached meanwhile
+  const s0 = await state(page);
+  const onWall = { x: 30, y: s0.goal.y === 20 ? 21 : 20 };
+  // Where the drag goes, cell by cell (as the page fills a quick move), and its last free cell.
+  const blocked = (c) => c.x === 0 || c.y === 0 || c.x === 39 || c.y === 39 || (c.x === 30 && c.y <= 37);
+  const want = [s0.goal, ...cellsAfter(s0.goal, onWall)].filter((c) => !blocked(c)).at(-1);
+  assert.ok(want.x !== 30);
+  await drag(page, await cellPoint(page, s0.goal.x, s0.goal.y), await cellPoint(page, onWall.x, onWall.y), 1);
+  // Before, the one event's cell was the wall: the goal stayed where it was.
+  const s = await waitFor(page, (s) => s.goal.x === want.x && s.goal.y === want.y, 5000);
+  assert.notDeepEqual(s.goal, s0.goal);
+  assert.deepEqual(errors, []);
   await page.close();
 });
 
