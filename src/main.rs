@@ -162,7 +162,7 @@ mod cli {
         /// Every policy (GOSELO, VIN, reactive CNN, GOSELO without visits, expert) on the same
         /// scenarios, known and unknown terrain; writes a Markdown table.
         Results {
-            #[arg(long, default_value_t = goselo::results::ResultsConfig::default().count)]
+            #[arg(long, default_value_t = goselo::results::ResultsConfig::default().count, value_parser = at_least_one())]
             count: usize,
             #[arg(long, default_value_t = goselo::results::ResultsConfig::default().per_map)]
             per_map: usize,
@@ -170,7 +170,7 @@ mod cli {
             vin_per_map: usize,
             #[arg(long, default_value_t = goselo::results::ResultsConfig::default().unknown_per_map)]
             unknown_per_map: usize,
-            #[arg(long, default_value_t = goselo::results::ResultsConfig::default().vin_unknown_count)]
+            #[arg(long, default_value_t = goselo::results::ResultsConfig::default().vin_unknown_count, value_parser = at_least_one())]
             vin_unknown_count: usize,
             /// Seed of the generated worlds (not used in training or tuning).
             #[arg(long, default_value_t = goselo::results::ResultsConfig::default().seed)]

@@ -297,6 +297,7 @@ fn arguments_out_of_range_are_refused_before_anything_runs() {
         (&["train", "--hidden", "0"], zero),
         (&["train", "--channels", "8,0,16"], zero),
         (&["train-vin", "--steps", "0"], zero),
+        (&["results", "--count", "0"], zero),
         (&["eval", "--size", "8", "--budget", "0"], budget),
         (&["eval", "--size", "8", "--budget", "nan"], budget),
         (&["bench", "--sizes", "3"], "3 is not in 8..=2048"),
