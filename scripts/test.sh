@@ -1,10 +1,16 @@
 #!/usr/bin/env bash
-# Runs every test: native (cargo test), wasm under node (wasm-pack test --node), and the
-# browser and npm-package tests when present.
+# Runs the lint (cargo fmt, clippy and doc) and every test: native (cargo test), wasm under
+# node (wasm-pack test --node), and the browser and npm-package tests when present.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 export GOSELO_MOVINGAI="${GOSELO_MOVINGAI:-$(cd .. && pwd)/shared/data/movingai}"
+
+echo "== lint (cargo fmt --check; cargo clippy and cargo doc, warnings as errors)"
+cargo fmt --check
+cargo clippy --all-targets -- -D warnings
+cargo clippy --target wasm32-unknown-unknown --tests -- -D warnings
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 
 echo "== native tests (cargo test --release)"
 cargo test --release

@@ -101,7 +101,7 @@ impl<B: Backend> GoseloNet<B> {
     }
 
     /// The same logits as [`GoseloNet::forward`], each convolution computed as patches times
-    /// its weight matrix ([`conv_as_matmul`]): what the policy runs. In wasm under node burn's
+    /// its weight matrix (`conv_as_matmul`): what the policy runs. In wasm under node burn's
     /// direct stride-2 convolution made one mirrored decision's network pass 1.4-2.2 ms, this
     /// 1.0-1.6 ms (README, "Decision time"). Not for training: the gradients of `forward` are
     /// the ones measured.

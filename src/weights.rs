@@ -5,7 +5,7 @@
 //! burn 0.21 panics on a bad record in several places: `BinBytesRecorder` unwraps its decoder,
 //! a tensor's bytes that do not fill its shape (or are stored as another type) panic when
 //! converted, and so does a parameter id that is not one. In wasm a panic aborts, so
-//! [`load`] first walks the record itself ([`check_record`]): the layout burn writes for a
+//! [`load`] first walks the record itself (`check_record`): the layout burn writes for a
 //! network of `Conv2d` and `Linear` layers, the two kinds the project's networks are made of.
 
 use burn::module::{Module, ModuleVisitor, Param, ParamId};
