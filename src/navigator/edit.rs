@@ -58,22 +58,21 @@ impl Navigator {
     }
 
     /// Blocks or frees every cell within `radius` (Euclidean, cells) of `centre`; cells
-    /// outside the map are skipped. Returns how many cells changed.
+    /// outside the map are skipped. Returns how many cells changed. Only the map's cells
+    /// are visited, so a radius larger than the map costs no more than one that covers it.
     pub fn paint(&mut self, centre: Cell, radius: u32, blocked: bool) -> Result<u32, EditError> {
         self.check_inside(centre.x as i64, centre.y as i64)?;
-        let r = radius as i64;
+        let (w, h) = (self.grid.width() as i64, self.grid.height() as i64);
+        // Past the map's width plus height every cell of it is within the radius.
+        let r = (radius as i64).min(w + h);
+        let (cx, cy) = (centre.x as i64, centre.y as i64);
         let mut changed = 0;
-        for dy in -r..=r {
-            for dx in -r..=r {
-                if dx * dx + dy * dy > r * r {
-                    continue;
-                }
-                let (x, y) = (centre.x as i64 + dx, centre.y as i64 + dy);
-                if x < 0 || y < 0 || x >= self.grid.width() as i64 || y >= self.grid.height() as i64
+        for y in (cy - r).max(0)..=(cy + r).min(h - 1) {
+            for x in (cx - r).max(0)..=(cx + r).min(w - 1) {
+                let (dx, dy) = (x - cx, y - cy);
+                if dx * dx + dy * dy <= r * r
+                    && self.set_cell(Cell::new(x as u32, y as u32), blocked)?
                 {
-                    continue;
-                }
-                if self.set_cell(Cell::new(x as u32, y as u32), blocked)? {
                     changed += 1;
                 }
             }

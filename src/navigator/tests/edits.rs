@@ -34,6 +34,26 @@ fn edits_are_validated() {
 }
 
 #[test]
+fn a_brush_wider_than_the_map_paints_the_map_and_stops() {
+    let mut nav = Navigator::new(
+        open(6, 4),
+        Cell::new(0, 0),
+        Cell::new(5, 3),
+        CornerRule::Cut,
+        Box::new(GreedyPolicy),
+        8,
+    )
+    .unwrap();
+    // Every cell but the robot's and the goal's; before, the loop ran over the whole square
+    // of side 2 × radius + 1 (2^33 + 1 here) and its squares overflowed.
+    assert_eq!(nav.paint(Cell::new(5, 0), u32::MAX, true), Ok(22));
+    assert_eq!(nav.paint(Cell::new(0, 3), u32::MAX, false), Ok(22));
+    assert!(nav.grid().free_cells().count() == 24);
+    // A disc cut by the map's edge: radius 1 at a corner covers it and two neighbours.
+    assert_eq!(nav.paint(Cell::new(5, 0), 1, true), Ok(3));
+}
+
+#[test]
 fn a_new_task_moves_robot_and_goal_at_once_or_changes_nothing() {
     let mut g = open(12, 10);
     g.set_blocked(Cell::new(6, 6), true);
