@@ -114,6 +114,16 @@ impl<B: Backend> GoseloNet<B> {
         self.fc2.forward(x)
     }
 
+    /// The input this network takes: its channels, and the largest side (a multiple of 8;
+    /// every side from 7 less up to it gives the same feature map).
+    pub fn input_shape(&self) -> (usize, usize) {
+        let [_, channels, _, _] = self.conv1.weight.val().dims();
+        let [c3, _, _, _] = self.conv3.weight.val().dims();
+        let [flat, _] = self.fc1.weight.val().dims();
+        let side = ((flat / c3.max(1)) as f64).sqrt().round() as usize;
+        (channels, side * 8)
+    }
+
     /// The weights as bytes (half precision).
     pub fn to_bytes(&self) -> Vec<u8> {
         BinBytesRecorder::<HalfPrecisionSettings>::default()
@@ -322,6 +332,20 @@ impl<B: Backend> Policy for CnnPolicy<B> {
         Some(self.input)
     }
 
+    fn check_encoding_size(&self, size: usize) -> Result<(), String> {
+        let (channels, side) = self.net.input_shape();
+        let want = self.input.channels();
+        if channels == want && size.div_ceil(8) * 8 == side {
+            return Ok(());
+        }
+        Err(format!(
+            "the {} policy's network takes {channels} channels of side {} to {side}; the \
+             navigator encodes {want} channels of side {size}",
+            self.name(),
+            side.saturating_sub(7),
+        ))
+    }
+
     fn escapes_loops(&self) -> bool {
         self.escape
     }
@@ -342,6 +366,53 @@ impl<B: Backend> Policy for CnnPolicy<B> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_navigator_refuses_a_network_made_for_another_input_side() {
+        use crate::grid::{Cell, CornerRule, Grid};
+        use crate::navigator::Navigator;
+        let net = GoseloNetConfig::new()
+            .with_input(20)
+            .init::<Cpu>(&Default::default());
+        assert_eq!(net.input_shape(), (6, 24));
+        assert_eq!(shipped().unwrap().input_shape(), (6, 32));
+        let nav = |size: usize, policy: Box<dyn crate::policy::Policy>| {
+            let (s, g) = (Cell::new(1, 1), Cell::new(8, 8));
+            Navigator::new(
+                Grid::new(10, 10).unwrap(),
+                s,
+                g,
+                CornerRule::Cut,
+                policy,
+                size,
+            )
+        };
+        // Before, the navigator took it and its first step panicked in burn's matmul.
+        let err = nav(8, Box::new(CnnPolicy::shipped().unwrap()))
+            .err()
+            .unwrap()
+            .to_string();
+        assert_eq!(
+            err,
+            "the cnn policy's network takes 6 channels of side 25 to 32; the navigator \
+             encodes 6 channels of side 8"
+        );
+        for size in [17, 24] {
+            let policy = CnnPolicy::new(net.clone(), Default::default());
+            let mut n = nav(size, Box::new(policy)).unwrap();
+            n.step();
+            assert_eq!(n.steps(), 1);
+        }
+        let mut n = nav(32, Box::new(crate::policy::GreedyPolicy)).unwrap();
+        let policy = CnnPolicy::new(net.clone(), Default::default());
+        assert!(n.set_policy(Box::new(policy)).is_err());
+        assert_eq!(n.policy_name(), "greedy", "the policy is kept");
+        let local = CnnPolicy::with_input(net, Default::default(), InputKind::GoseloLocal);
+        assert!(
+            nav(24, Box::new(local)).is_err(),
+            "6 channels, the local view has 8"
+        );
+    }
 
     #[test]
     fn the_parameter_count_is_what_init_builds() {

@@ -104,6 +104,9 @@ impl Navigator {
         check_free(&grid, goal)?;
         let visits = vec![0; grid.len()];
         let encoder = Encoder::new(&grid, &visits, encoding_size)?;
+        policy
+            .check_encoding_size(encoding_size)
+            .map_err(NavigatorError::Policy)?;
         let mut nav = Navigator {
             grid,
             visits,
@@ -236,8 +239,14 @@ impl Navigator {
             .encode_as(kind, self.agent, self.goal, self.heading)
     }
 
-    pub fn set_policy(&mut self, policy: Box<dyn Policy>) {
+    /// Drives with `policy` from the next step; an error, and the policy unchanged, if it
+    /// cannot take this navigator's encodings.
+    pub fn set_policy(&mut self, policy: Box<dyn Policy>) -> Result<(), NavigatorError> {
+        policy
+            .check_encoding_size(self.encoder.size())
+            .map_err(NavigatorError::Policy)?;
         self.policy = policy;
+        Ok(())
     }
 
     pub fn set_rule(&mut self, rule: CornerRule) {
@@ -463,6 +472,9 @@ pub enum NavigatorError {
     Edit(#[from] EditError),
     #[error("{0}")]
     Size(#[from] SizeError),
+    /// The policy cannot take this navigator's encodings.
+    #[error("{0}")]
+    Policy(String),
 }
 
 fn check_free(grid: &Grid, c: Cell) -> Result<(), EditError> {

@@ -35,6 +35,13 @@ pub trait Policy {
         None
     }
 
+    /// Whether this policy can drive a navigator that encodes at side `size`, and why not
+    /// if it cannot (a network made for another input side).
+    fn check_encoding_size(&self, size: usize) -> Result<(), String> {
+        let _ = size;
+        Ok(())
+    }
+
     /// Whether the navigator applies loop escape to this policy's choices
     /// ([`crate::navigator::LOOP_VISITS`]).
     fn escapes_loops(&self) -> bool {

@@ -252,7 +252,8 @@ impl WasmNavigator {
     ) -> Result<(), JsError> {
         let kind: PolicyKind = js_string("name", &name)?.parse().map_err(js_err)?;
         self.nav
-            .set_policy(make_policy(kind, self.weights.as_ref())?);
+            .set_policy(make_policy(kind, self.weights.as_ref())?)
+            .map_err(js_err)?;
         self.policy = kind;
         Ok(())
     }
@@ -273,20 +274,24 @@ impl WasmNavigator {
         let net = crate::card::user_network(bytes, card.as_deref(), PAGE_ENCODING_SIZE)
             .map_err(js_err)?;
         let parameters = burn::module::Module::num_params(&net);
-        self.weights = Some(net);
         if self.policy == PolicyKind::Cnn {
             self.nav
-                .set_policy(make_policy(self.policy, self.weights.as_ref())?);
+                .set_policy(make_policy(self.policy, Some(&net))?)
+                .map_err(js_err)?;
         }
+        self.weights = Some(net);
         Ok(parameters as u32)
     }
 
     /// Back to the shipped weights (after [`setWeights`](WasmNavigator::set_weights)).
     #[wasm_bindgen(js_name = useShippedWeights)]
     pub fn use_shipped_weights(&mut self) -> Result<(), JsError> {
-        if self.weights.take().is_some() && self.policy == PolicyKind::Cnn {
-            self.nav.set_policy(make_policy(self.policy, None)?);
+        if self.weights.is_some() && self.policy == PolicyKind::Cnn {
+            self.nav
+                .set_policy(make_policy(self.policy, None)?)
+                .map_err(js_err)?;
         }
+        self.weights = None;
         Ok(())
     }
 
