@@ -244,7 +244,7 @@ function frame(now) {
     da = Math.atan2(Math.sin(da), Math.cos(da));
     const pose = { x: p.x + (cur.x - p.x) * t, y: p.y + (cur.y - p.y) * t, angle: p.angle + da * t };
     if (t >= 1) prev = { ...cur };
-    view.draw({ pose, goal: snap.state.goal, path: snap.path, expertPath, showVisits: $('show-visits').checked, showExpert: $('show-expert').checked, fan: snap.fan, from: snap.state.agent });
+    view.draw({ pose, goal: snap.state.goal, expertPath, showVisits: $('show-visits').checked, showExpert: $('show-expert').checked, fan: snap.fan, from: snap.state.agent });
     drawChannels(channelCanvases, snap.encoding, snap.encodingSize);
     // Before the first step of an episode there are no scores to show.
     const stepped = snap.state.steps > 0;

@@ -1,5 +1,8 @@
 // Drawing the world: a cached 1-pixel-per-cell map layer scaled without smoothing (crisp at any
-// size and pixel ratio), the visit heat map, paths, the robot and the goal.
+// size and pixel ratio), the visit heat map, paths, the robot and the goal. The robot's own path
+// is drawn onto a layer of its own as it grows, a few segments a step: stroked whole every
+// frame, a path that crosses itself thousands of times took the frame from 17 ms at 5 000
+// steps to 1.4 s at 60 000.
 
 export class WorldView {
   constructor(canvas) {
@@ -7,9 +10,11 @@ export class WorldView {
     this.ctx = canvas.getContext('2d');
     this.mapLayer = document.createElement('canvas');
     this.visitLayer = document.createElement('canvas');
+    this.trailLayer = document.createElement('canvas');
     this.width = 1; this.height = 1; this.cell = 1;
     this.counts = new Uint32Array(1);
     this.pathSeen = 0;
+    this.path = [];
   }
 
   /** New map contents (row-major 0/1); in unknown terrain `known` (0 unseen, 1 seen free,
@@ -37,14 +42,17 @@ export class WorldView {
     this.counts = new Uint32Array(this.width * this.height);
     this.pathSeen = 0;
     this.visitLayer.width = this.width; this.visitLayer.height = this.height;
+    this.trailLayer.width = this.canvas.width; this.trailLayer.height = this.canvas.height;
   }
 
-  /** Counts visits from the path (flat x, y pairs); only the new part is drawn. */
+  /** Counts visits from the path (flat x, y pairs) and draws its moves; only the new part. */
   setPath(path) {
     const n = path.length / 2;
     if (n < this.pathSeen) this.resetVisits();
+    this.path = path;
     const ctx = this.visitLayer.getContext('2d');
-    // The path's last cell is where the robot stands: it is counted when it leaves.
+    // The path's last cell is where the robot stands: it is counted when it leaves, and the
+    // move from cell k to k + 1 is drawn once k + 1 is on the path.
     for (let k = this.pathSeen; k < n - 1; k++) {
       const i = path[2 * k + 1] * this.width + path[2 * k];
       const v = ++this.counts[i];
@@ -52,7 +60,17 @@ export class WorldView {
       ctx.fillStyle = `rgba(230, 80, 40, ${Math.min(0.2 + 0.15 * v, 0.85)})`;
       ctx.fillRect(path[2 * k], path[2 * k + 1], 1, 1);
     }
+    this.drawTrail(this.pathSeen, n - 1);
     this.pathSeen = Math.max(n - 1, 0);
+  }
+
+  /** Draws the path's moves from cell `from` to cell `to` onto the trail layer, a few hundred
+   * a stroke (opaque, so the strokes' overlaps look as one line does). */
+  drawTrail(from, to) {
+    const ctx = this.trailLayer.getContext('2d');
+    for (let a = from; a < to; a += TRAIL_CHUNK) {
+      polyline(ctx, this.path.slice(2 * a, 2 * (Math.min(a + TRAIL_CHUNK, to) + 1)), this.cell, PATH_COLOR, [], 'round');
+    }
   }
 
   visitsAt(x, y) { return this.counts[y * this.width + x] ?? 0; }
@@ -65,6 +83,8 @@ export class WorldView {
     this.canvas.width = Math.round(css * dpr);
     this.canvas.height = Math.round(cssH * dpr);
     this.cell = this.canvas.width / this.width;
+    this.trailLayer.width = this.canvas.width; this.trailLayer.height = this.canvas.height;
+    this.drawTrail(0, this.pathSeen);
   }
 
   /** Map cell under a pointer event, or null. */
@@ -77,14 +97,14 @@ export class WorldView {
 
   /** `fan`: in unknown terrain, the ends of the laser's rays from cell `from` ([x0, y0, …],
    * cells), drawn as its field of view. */
-  draw({ pose, goal, path, expertPath, showVisits, showExpert, fan, from }) {
+  draw({ pose, goal, expertPath, showVisits, showExpert, fan, from }) {
     const { ctx, cell } = this;
     ctx.imageSmoothingEnabled = false;
     ctx.drawImage(this.mapLayer, 0, 0, this.width * cell, this.height * cell);
     if (showVisits) ctx.drawImage(this.visitLayer, 0, 0, this.width * cell, this.height * cell);
     if (fan?.length && from) drawFan(ctx, from, fan, cell);
     if (showExpert && expertPath?.length > 2) polyline(ctx, expertPath, cell, '#2a9d8f', [cell * 0.8, cell * 0.5]);
-    if (path?.length > 2) polyline(ctx, path, cell, '#1d4ed8');
+    ctx.drawImage(this.trailLayer, 0, 0);
     if (goal) drawGoal(ctx, goal, cell, this.canvas);
     if (pose) drawRobot(ctx, pose, cell, this.canvas);
   }
@@ -104,12 +124,17 @@ function drawFan(ctx, from, fan, cell) {
   ctx.restore();
 }
 
-function polyline(ctx, flat, cell, color, dash = []) {
+/** The robot's path: its colour, and how many moves one stroke of the trail layer draws. */
+const PATH_COLOR = '#1d4ed8';
+const TRAIL_CHUNK = 256;
+
+function polyline(ctx, flat, cell, color, dash = [], cap = 'butt') {
   ctx.save();
   ctx.strokeStyle = color;
   ctx.lineWidth = Math.max(1.5, cell * 0.25);
   ctx.setLineDash(dash);
   ctx.lineJoin = 'round';
+  ctx.lineCap = cap;
   ctx.beginPath();
   for (let i = 0; i < flat.length; i += 2) {
     const x = (flat[i] + 0.5) * cell, y = (flat[i + 1] + 0.5) * cell;

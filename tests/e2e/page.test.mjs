@@ -318,6 +318,64 @@ test('the goal and the robot are drawn whole at the edges of a big map', async (
   await page.close();
 });
 
+test('a path of 20 000 moves is drawn, kept through a resize and gone in a new episode; the frame time printed', async () => {
+  const { page, errors } = await open(env);
+  // The goal walled off in a corner: the robot keeps moving and its path crosses itself.
+  const n = 64;
+  const rows = [];
+  for (let y = 0; y < n; y++) {
+    let r = '';
+    for (let x = 0; x < n; x++) r += (x === 60 && y >= 58) || (y === 58 && x >= 60) ? '@' : '.';
+    rows.push(r);
+  }
+  await uploadText(page, 'box.map', `type octile\nheight ${n}\nwidth ${n}\nmap\n${rows.join('\n')}\n`);
+  await waitFor(page, (s) => s.width === n);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await page.uncheck('#show-visits');
+  await page.evaluate(() => window.goselo.call('policy', { name: 'greedy' }));
+  await page.evaluate(() => window.goselo.call('goal', { x: 62, y: 62 }));
+  for (let k = 0; k < 4; k++) await page.evaluate(() => window.goselo.call('step', { n: 5000 }));
+  const s = await state(page);
+  assert.equal(s.status, 'no_path');
+  assert.ok(s.steps >= 20000, `${s.steps} steps`);
+  const frameMs = await page.evaluate(() => new Promise((done) => {
+    const t = [];
+    const tick = (now) => { t.push(now); if (t.length < 11) requestAnimationFrame(tick); else done((t[10] - t[0]) / 10); };
+    requestAnimationFrame(tick);
+  }));
+  console.log(`a path of ${s.steps} moves: ${frameMs.toFixed(1)} ms a frame`);
+  // The share of `cells` whose centre pixel on the map canvas is the path's blue.
+  const blue = (cells) => page.evaluate((cells) => {
+    const { view } = window.goselo;
+    const ctx = document.getElementById('world').getContext('2d');
+    return cells.filter(([x, y]) => {
+      const [r, g, b] = ctx.getImageData(Math.floor((x + 0.5) * view.cell), Math.floor((y + 0.5) * view.cell), 1, 1).data;
+      return b > 150 && r < 90 && g < 140;
+    }).length / cells.length;
+  }, cells);
+  const flat = await path(page);
+  const seen = new Map();
+  for (let i = 0; i < flat.length - 2; i += 2) seen.set(`${flat[i]},${flat[i + 1]}`, [flat[i], flat[i + 1]]);
+  // Away from the robot and the goal, whose markers cover the path.
+  const far = (c) => Math.max(Math.abs(c[0] - s.agent.x), Math.abs(c[1] - s.agent.y)) > 2 && Math.max(Math.abs(c[0] - 62), Math.abs(c[1] - 62)) > 2;
+  const cells = [...seen.values()].filter(far);
+  assert.ok(cells.length > 40, `${cells.length} cells visited`);
+  assert.ok(await blue(cells) > 0.99, `drawn: ${await blue(cells)}`);
+  await page.setViewportSize({ width: 1000, height: 900 });
+  await page.waitForTimeout(300);
+  assert.ok(await blue(cells) > 0.99, `after a resize: ${await blue(cells)}`);
+  // A new episode from the map's other corner: the old path is gone.
+  await page.evaluate(() => window.goselo.call('robot', { x: 3, y: 3 }));
+  await page.click('#reset');
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await waitFor(page, (t) => t.steps <= 1 && t.agent.x === 3);
+  await page.waitForTimeout(100);
+  const old = cells.filter((c) => c[0] > 8 || c[1] > 8);
+  assert.ok(old.length > 40 && await blue(old) < 0.01, `after Reset: ${await blue(old)} of ${old.length}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('the package\'s minimal browser example (examples/browser/) drives its robot to the goal', async () => {
   const page = await env.browser.newPage();
   const errors = [];
