@@ -368,9 +368,12 @@ function currentScenario() {
 
 async function importScenario(text) {
   const o = parseScenario(text);
+  // The load takes the policy and corner rule from the page; they stay as they were if it fails.
+  const before = [$('policy').value, $('corner').value];
   if (o.policy) $('policy').value = o.policy;
   if (o.corner) $('corner').value = o.corner;
   if (!(await load({ kind: 'movingai', text: toMovingAi(o.width, o.height, o.cells) }, { robot: o.robot, goal: o.goal }))) {
+    [$('policy').value, $('corner').value] = before;
     throw new Error(lastLoadError);
   }
   say($('status'), 'scenario imported', 'ok');

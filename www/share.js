@@ -1,6 +1,11 @@
 // Export and import a scenario (map, robot, goal, settings) as JSON and as a URL.
 
 const FORMAT = 'goselo-scenario';
+/** The largest map side (the crate's `grid::MAX_SIDE`). */
+export const MAX_SIDE = 2048;
+/** The policies and corner rules a scenario may name: the page's choices. */
+export const POLICIES = ['cnn', 'vin', 'expert', 'greedy'];
+export const CORNERS = ['nocut', 'cut'];
 
 /** Run-length encoding of row-major 0/1 cells: base-36 run lengths, free run first. */
 export function encodeCells(cells) {
@@ -47,8 +52,13 @@ export function parseScenario(text) {
   try { o = JSON.parse(text); } catch (e) { throw new Error(`not JSON: ${e.message}`); }
   if (o?.format !== FORMAT) throw new Error(`not a GOSELO scenario (format must be '${FORMAT}')`);
   const whole = (v, name) => { if (!Number.isInteger(v) || v < 0) throw new Error(`${name} must be a whole number`); return v; };
-  whole(o.width, 'width'); whole(o.height, 'height');
+  for (const k of ['width', 'height']) {
+    if (!Number.isInteger(o[k]) || o[k] < 1 || o[k] > MAX_SIDE) throw new Error(`${k} must be a whole number from 1 to ${MAX_SIDE}, got ${JSON.stringify(o[k])}`);
+  }
   for (const k of ['robot', 'goal']) { whole(o[k]?.x, `${k}.x`); whole(o[k]?.y, `${k}.y`); }
+  for (const [k, names] of [['policy', POLICIES], ['corner', CORNERS]]) {
+    if (o[k] !== undefined && !names.includes(o[k])) throw new Error(`${k} must be one of ${names.join(', ')}, got ${JSON.stringify(o[k])}`);
+  }
   const cells = decodeCells(o.cells, o.width * o.height);
   return { ...o, cells };
 }

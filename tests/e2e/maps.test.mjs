@@ -76,6 +76,38 @@ test('a scenario exported as a link opens the same map, robot and goal', async (
   await page.close();
 });
 
+test('a scenario JSON that names no policy of the page, too big a map or a robot on a wall is refused, and the policy and corner rule stay', async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open.map', openMap(12));
+  await waitFor(page, (s) => s.width === 12);
+  await page.selectOption('#policy', 'expert');
+  await waitFor(page, (s) => s.policy === 'expert');
+  const scenario = { format: 'goselo-scenario', version: 1, width: 4, height: 3, cells: 'c', robot: { x: 0, y: 0 }, goal: { x: 3, y: 2 } };
+  const cases = [
+    [{ policy: 'telepathy' }, /policy must be one of cnn, vin, expert, greedy, got "telepathy"/],
+    [{ corner: 'sideways' }, /corner must be one of nocut, cut, got "sideways"/],
+    [{ width: 40000, height: 40000, cells: '0' }, /width must be a whole number from 1 to 2048, got 40000/],
+    // Read, then refused by the map: the policy and corner the file named are taken back.
+    [{ policy: 'vin', corner: 'cut', cells: '0,1,b', robot: { x: 0, y: 0 } }, /cell \(0, 0\) is an obstacle/],
+  ];
+  for (const [change, reason] of cases) {
+    await uploadText(page, `s${cases.indexOf(change)}.json`, JSON.stringify({ ...scenario, ...change }));
+    await page.waitForSelector('#error:not([hidden])', { timeout: 5000 });
+    assert.match(await page.textContent('#error'), reason);
+    assert.deepEqual(await page.evaluate(() => [document.getElementById('policy').value, document.getElementById('corner').value]), ['expert', 'nocut'], JSON.stringify(change));
+    const s = await state(page);
+    assert.deepEqual([s.width, s.policy, s.cornerRule], [12, 'expert', 'nocut'], JSON.stringify(change));
+    await page.click('#error');
+  }
+  // Before, the page took the first two: its list showed no policy (or no corner rule) while
+  // the robot drove with the worker's default.
+  await uploadText(page, 'good.json', JSON.stringify({ ...scenario, policy: 'greedy', corner: 'cut' }));
+  const s = await waitFor(page, (t) => t.width === 4 && t.policy === 'greedy' && t.cornerRule === 'cut');
+  assert.deepEqual(s.goal, { x: 3, y: 2 });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('a MovingAI .scen file sets its tasks on the map; one for another map or onto a wall is refused', async () => {
   const { page, errors } = await open(env);
   await uploadText(page, 'open20.map', openMap(20));

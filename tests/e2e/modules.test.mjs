@@ -8,6 +8,8 @@ import { ScenarioSet } from '../../www/scen.js';
 import { Tour, episodeEnd } from '../../www/tour.js';
 import { unsupported } from '../../www/support.js';
 import { cellsAfter } from '../../www/input.js';
+import { POLICIES, CORNERS } from '../../www/share.js';
+import { readFileSync } from 'node:fs';
 
 test('a stroke is kept as the cells it changed, undone, redone, and dropped by a new stroke', () => {
   const h = new EditHistory();
@@ -129,4 +131,14 @@ test('a stroke that jumps cells fills the line between them, each cell touching 
       prev = c;
     }
   }
+});
+
+test('a scenario file may name the policies and corner rules the page offers, no others', () => {
+  const html = readFileSync(new URL('../../index.html', import.meta.url), 'utf8');
+  const options = (id) => {
+    const select = new RegExp(`<select id="${id}">([\\s\\S]*?)</select>`).exec(html)[1];
+    return [...select.matchAll(/<option value="([^"]+)"/g)].map((m) => m[1]);
+  };
+  assert.deepEqual(POLICIES, options('policy'));
+  assert.deepEqual(CORNERS, options('corner'));
 });
