@@ -364,11 +364,13 @@ test('a path of 20 000 moves is drawn, kept through a resize and gone in a new e
   await page.setViewportSize({ width: 1000, height: 900 });
   await page.waitForTimeout(300);
   assert.ok(await blue(cells) > 0.99, `after a resize: ${await blue(cells)}`);
-  // A new episode from the map's other corner: the old path is gone.
+  // A new episode in the map's other corner, the goal one move away: the old path is gone.
+  // (Reset plays once the worker has answered, so the robot may take that move before the
+  // check; it then stops at the goal, and its new path stays in that corner.)
   await page.evaluate(() => window.goselo.call('robot', { x: 3, y: 3 }));
+  await page.evaluate(() => window.goselo.call('goal', { x: 2, y: 2 }));
   await page.click('#reset');
-  await page.evaluate(() => window.goselo.setPlaying(false));
-  await waitFor(page, (t) => t.steps <= 1 && t.agent.x === 3);
+  await waitFor(page, (t) => t.steps <= 1 && t.agent.x <= 3 && t.agent.y <= 3 && t.goal.x === 2);
   await page.waitForTimeout(100);
   const old = cells.filter((c) => c[0] > 8 || c[1] > 8);
   assert.ok(old.length > 40 && await blue(old) < 0.01, `after Reset: ${await blue(old)} of ${old.length}`);
