@@ -75,6 +75,8 @@ pub struct Navigator {
     rule: CornerRule,
     policy: Box<dyn Policy>,
     path: Vec<Cell>,
+    /// Counts the episodes begun (each replaced the path).
+    episode: u64,
     path_length: f64,
     steps: u64,
     map_version: u64,
@@ -117,6 +119,7 @@ impl Navigator {
             rule,
             policy,
             path: vec![start],
+            episode: 0,
             path_length: 0.0,
             steps: 0,
             map_version: 0,
@@ -186,6 +189,12 @@ impl Navigator {
     /// that bumped into an unseen obstacle (unknown terrain) repeats the cell it was spent on.
     pub fn path(&self) -> &[Cell] {
         &self.path
+    }
+    /// Changes whenever an episode begins ([`Navigator::new_episode`], which a new robot cell,
+    /// a resumed path and the terrain switch call too): until then [`Navigator::path`] only
+    /// grows, so a copy of its first cells stays a prefix of it.
+    pub fn episode(&self) -> u64 {
+        self.episode
     }
     pub fn path_length(&self) -> f64 {
         self.path_length
@@ -318,6 +327,7 @@ impl Navigator {
             }
         }
         self.path = vec![self.agent];
+        self.episode += 1;
         self.path_length = 0.0;
         self.steps = 0;
         self.last_encoding = None;

@@ -9,6 +9,31 @@ const NOT_LOADED = 'its scripts did not load (is pkg/ built? bash scripts/demo.s
 /** The message of the error that the call dropped by a restart rejects with. */
 export const INTERRUPTED = 'interrupted';
 
+/** The robot's path put together from the snapshots' parts (`[x0, y0, …]`): a part from cell 0
+ * starts a new path, any other extends it. A new path gets a new buffer, so a path handed out
+ * before stays as it was: within an episode the buffer is only appended to. */
+export class GrowingPath {
+  constructor() { this.buf = new Uint32Array(0); this.length = 0; }
+
+  /** Takes the part that starts at cell `from`; returns the whole path (a view of the buffer). */
+  take(from, part) {
+    if (from === 0) {
+      this.buf = new Uint32Array(Math.max(1024, part.length));
+      this.length = 0;
+    } else if (2 * from !== this.length) {
+      throw new Error(`a path part from cell ${from}, but the page holds ${this.length / 2} cells`);
+    }
+    if (this.length + part.length > this.buf.length) {
+      const grown = new Uint32Array(Math.max(2 * this.buf.length, this.length + part.length));
+      grown.set(this.buf.subarray(0, this.length));
+      this.buf = grown;
+    }
+    this.buf.set(part, this.length);
+    this.length += part.length;
+    return this.buf.subarray(0, this.length);
+  }
+}
+
 export class DecisionWorker {
   /** `onView(view)`: every answer's snapshot; `onError(message)`: the worker itself failed. */
   constructor({ onView, onError }) {
@@ -22,10 +47,19 @@ export class DecisionWorker {
 
   spawn() {
     const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    // A fresh worker sends its first path whole.
+    const path = new GrowingPath();
     w.onmessage = ({ data }) => {
       const p = this.pending.get(data.id);
       this.pending.delete(data.id);
-      if (data.view) this.onView(data.view);
+      if (data.view) {
+        try {
+          data.view.path = path.take(data.view.pathFrom, data.view.path);
+          this.onView(data.view);
+        } catch (e) {
+          this.onError(e.message);
+        }
+      }
       if (data.ok) p?.ok(data.result); else p?.fail(new Error(data.error));
     };
     // A module worker whose imports fail to load gets an error event with no message.

@@ -3,6 +3,8 @@ import init, { Navigator } from '../pkg/goselo.js';
 
 let nav = null;
 let cellsVersion = -1;
+/** The path the page holds: its episode and how many cells (decisions.js puts it together). */
+let sentEpisode = -1, sentCells = 0;
 const ready = init();
 
 function make(source) {
@@ -29,6 +31,7 @@ const ops = {
     if (nav) nav.free();
     nav = next;
     cellsVersion = -1;
+    sentEpisode = -1;
   },
   step({ n = 1 }) {
     const t = performance.now();
@@ -61,6 +64,8 @@ const ops = {
   scenarios({ text }) { return Navigator.parseScenarios(text); },
   // Takes up an episode from its path ([x0, y0, ...]) and, in unknown terrain, what was seen.
   resume({ path, known }) { nav.resume(path, known ?? undefined); },
+  // The whole path (snapshots carry only the cells the page lacks).
+  path() { return nav.path(); },
   expertPath() { return nav.expertPath(); },
   optimal() { return nav.optimalLength() ?? 0; },
   budget({ times = 2 }) { return nav.budgetSteps(times) ?? null; },
@@ -71,7 +76,12 @@ const ops = {
 function snapshot() {
   if (!nav) return null;
   const state = nav.state();
-  const view = { state, path: nav.path(), encoding: nav.encoding(), encodingSize: nav.encodingSize() };
+  // The path: whole on a new map or episode, otherwise its cells from `pathFrom` on.
+  const pathFrom = state.episode === sentEpisode ? sentCells : 0;
+  const path = nav.pathFrom(pathFrom);
+  sentEpisode = state.episode;
+  sentCells = pathFrom + path.length / 2;
+  const view = { state, path, pathFrom, encoding: nav.encoding(), encodingSize: nav.encodingSize() };
   // Unknown terrain: where the laser's rays from the robot end (the field of view drawn).
   view.fan = state.unknownTerrain ? nav.laserFan() : null;
   if (state.mapVersion !== cellsVersion) {

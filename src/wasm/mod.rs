@@ -87,6 +87,7 @@ struct State {
     status: crate::navigator::Status,
     message: &'static str,
     steps: u64,
+    episode: u64,
     path_length: f64,
     scores: [f32; 8],
     policy: PolicyKind,
@@ -390,6 +391,7 @@ impl WasmNavigator {
             status: n.status(),
             message: n.status().message(),
             steps: n.steps(),
+            episode: n.episode(),
             path_length: n.path_length(),
             scores: n.last_scores(),
             policy: self.policy,
@@ -404,7 +406,19 @@ impl WasmNavigator {
     /// Where the robot stood after each step, the start first, as `[x0, y0, x1, y1, ...]` (a
     /// bump into an unseen wall, in unknown terrain, repeats the cell).
     pub fn path(&self) -> Vec<u32> {
-        self.nav.path().iter().flat_map(|c| [c.x, c.y]).collect()
+        self.path_from(0)
+    }
+
+    /// The path from its cell `start` on (`path()` without its first `start` cells; empty when
+    /// `start` is past its end): within one `episode` (see `state()`) the path only grows, so a
+    /// caller holding its first cells fetches just the new ones.
+    #[wasm_bindgen(js_name = pathFrom)]
+    pub fn path_from(&self, start: usize) -> Vec<u32> {
+        let path = self.nav.path();
+        path[start.min(path.len())..]
+            .iter()
+            .flat_map(|c| [c.x, c.y])
+            .collect()
     }
 
     /// Visit counts, row-major.

@@ -11,6 +11,8 @@ export interface StepReport { status: Status; dir: Dir | null; avoided: boolean;
 export interface NavState {
   width: number; height: number; agent: Cell; goal: Cell; heading: number;
   status: Status; message: string; steps: number; pathLength: number; scores: number[];
+  /** Changes when an episode begins (the path is replaced); until then `path()` only grows. */
+  episode: number;
   policy: "cnn" | "vin" | "expert" | "greedy"; cornerRule: "cut" | "nocut"; mapVersion: number;
   /** Unknown terrain: the robot sees with its laser and plans on what it has seen. */
   unknownTerrain: boolean;

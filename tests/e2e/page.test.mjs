@@ -318,7 +318,7 @@ test('the goal and the robot are drawn whole at the edges of a big map', async (
   await page.close();
 });
 
-test('a path of 20 000 moves is drawn, kept through a resize and gone in a new episode; the frame time printed', async () => {
+test('a path of 20 000 moves is drawn, kept through a resize and gone in a new episode; the page's path is the worker's; frame and one-step call times printed', async () => {
   const { page, errors } = await open(env);
   // The goal walled off in a corner: the robot keeps moving and its path crosses itself.
   const n = 64;
@@ -335,6 +335,17 @@ test('a path of 20 000 moves is drawn, kept through a resize and gone in a new e
   await page.evaluate(() => window.goselo.call('policy', { name: 'greedy' }));
   await page.evaluate(() => window.goselo.call('goal', { x: 62, y: 62 }));
   for (let k = 0; k < 4; k++) await page.evaluate(() => window.goselo.call('step', { n: 5000 }));
+  // One step's round trip from the page (the worker's decision, its snapshot, the page's
+  // taking it in), median of 21.
+  const callMs = await page.evaluate(async () => {
+    const t = [];
+    for (let k = 0; k < 21; k++) {
+      const t0 = performance.now();
+      await window.goselo.call('step', { n: 1 });
+      t.push(performance.now() - t0);
+    }
+    return t.sort((a, b) => a - b)[10];
+  });
   const s = await state(page);
   assert.equal(s.status, 'no_path');
   assert.ok(s.steps >= 20000, `${s.steps} steps`);
@@ -343,7 +354,7 @@ test('a path of 20 000 moves is drawn, kept through a resize and gone in a new e
     const tick = (now) => { t.push(now); if (t.length < 11) requestAnimationFrame(tick); else done((t[10] - t[0]) / 10); };
     requestAnimationFrame(tick);
   }));
-  console.log(`a path of ${s.steps} moves: ${frameMs.toFixed(1)} ms a frame`);
+  console.log(`a path of ${s.steps} moves: ${frameMs.toFixed(1)} ms a frame, ${callMs.toFixed(2)} ms a one-step call`);
   // The share of `cells` whose centre pixel on the map canvas is the path's blue.
   const blue = (cells) => page.evaluate((cells) => {
     const { view } = window.goselo;
@@ -354,6 +365,10 @@ test('a path of 20 000 moves is drawn, kept through a resize and gone in a new e
     }).length / cells.length;
   }, cells);
   const flat = await path(page);
+  // The page puts the path together from the snapshots' new cells: it is the worker's.
+  const whole = () => page.evaluate(async () => Array.from(await window.goselo.call('path')));
+  assert.equal(flat.length, 2 * (s.steps + 1));
+  assert.deepEqual(flat, await whole());
   const seen = new Map();
   for (let i = 0; i < flat.length - 2; i += 2) seen.set(`${flat[i]},${flat[i + 1]}`, [flat[i], flat[i + 1]]);
   // Away from the robot and the goal, whose markers cover the path.
@@ -374,6 +389,11 @@ test('a path of 20 000 moves is drawn, kept through a resize and gone in a new e
   await page.waitForTimeout(100);
   const old = cells.filter((c) => c[0] > 8 || c[1] > 8);
   assert.ok(old.length > 40 && await blue(old) < 0.01, `after Reset: ${await blue(old)} of ${old.length}`);
+  // At the goal the robot stops, so the page's path and the worker's stay still to compare.
+  await waitFor(page, (t) => t.status === 'arrived');
+  const fresh = await path(page);
+  assert.ok(fresh.length <= 4, `${fresh.length / 2} cells after Reset`);
+  assert.deepEqual(fresh, await whole());
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -142,6 +142,25 @@ fn state_exposes_path_visits_encoding_and_expert_path() {
 }
 
 #[wasm_bindgen_test]
+fn the_path_is_fetched_in_parts_within_an_episode() {
+    let mut n = WasmNavigator::from_builtin(js("vin16")).unwrap();
+    let episode = state(&n)["episode"].clone();
+    let mut held = n.path_from(0);
+    assert_eq!(held, n.path());
+    for _ in 0..5 {
+        n.step().unwrap();
+        held.extend(n.path_from(held.len() / 2));
+        assert_eq!(held, n.path());
+    }
+    assert_eq!(state(&n)["episode"], episode, "steps keep the episode");
+    assert!(n.path_from(100).is_empty(), "past the end");
+    // A new episode replaces the path and says so.
+    n.new_episode();
+    assert_ne!(state(&n)["episode"], episode);
+    assert_eq!(n.path().len(), 2);
+}
+
+#[wasm_bindgen_test]
 fn unknown_terrain_shows_the_known_map_against_the_true_one() {
     let mut n = WasmNavigator::from_builtin(js("default")).unwrap();
     let truth = n.cells();

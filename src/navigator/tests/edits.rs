@@ -178,3 +178,47 @@ fn a_random_goal_starts_an_episode_on_the_true_map_or_changes_nothing() {
     assert_eq!(boxed.random_goal(1), None);
     assert_eq!(boxed.goal(), Cell::new(0, 0));
 }
+
+#[test]
+fn the_episode_changes_whenever_the_path_is_replaced_and_only_then() {
+    let mut nav = Navigator::new(
+        open(8, 8),
+        Cell::new(0, 0),
+        Cell::new(7, 7),
+        CornerRule::Cut,
+        Box::new(GreedyPolicy),
+        8,
+    )
+    .unwrap();
+    let mut last = nav.episode();
+    // Steps and painted walls keep the episode, and the path held before stays its prefix.
+    let held = nav.path().to_vec();
+    nav.step();
+    nav.set_cell(Cell::new(4, 0), true).unwrap();
+    nav.step();
+    assert_eq!(nav.episode(), last);
+    assert_eq!(nav.path()[..held.len()], held[..]);
+    let mut changes = |nav: &mut Navigator, what: &str| {
+        assert_ne!(nav.episode(), last, "{what}");
+        assert_eq!(nav.path().len(), 1, "{what}");
+        last = nav.episode();
+    };
+    nav.new_episode();
+    changes(&mut nav, "new episode");
+    nav.step();
+    nav.set_goal(Cell::new(6, 7)).unwrap();
+    changes(&mut nav, "goal");
+    nav.step();
+    nav.set_robot(Cell::new(0, 1)).unwrap();
+    changes(&mut nav, "robot");
+    nav.step();
+    nav.set_task(Cell::new(0, 0), Cell::new(7, 7)).unwrap();
+    changes(&mut nav, "task");
+    nav.step();
+    nav.random_goal(3).unwrap();
+    changes(&mut nav, "random goal");
+    // A resumed path of two cells: a new episode too.
+    nav.resume(&[Cell::new(0, 0), Cell::new(1, 1)], None)
+        .unwrap();
+    assert_ne!(nav.episode(), last, "resume");
+}
