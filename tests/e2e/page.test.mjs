@@ -318,7 +318,7 @@ test('the goal and the robot are drawn whole at the edges of a big map', async (
   await page.close();
 });
 
-test('a path of 20 000 moves is drawn, kept through a resize and gone in a new episode; the page's path is the worker's; frame and one-step call times printed', async () => {
+test('a path of 20 000 moves is drawn, kept through a resize and gone in a new episode; the path the page holds is the worker\'s; frame and one-step call times printed', async () => {
   const { page, errors } = await open(env);
   // The goal walled off in a corner: the robot keeps moving and its path crosses itself.
   const n = 64;
