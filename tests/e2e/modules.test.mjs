@@ -1,5 +1,6 @@
 // The page's pure modules under node, no browser: the undo history, the step clock, the
-// scenario files, the tour's scoring, the browser check and the cells of a fast stroke.
+// scenario files, the tour's scoring, the browser check, the cells of a fast stroke and the
+// robot's path put together from the worker's parts.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { EditHistory } from '../../www/history.js';
@@ -9,6 +10,7 @@ import { Tour, episodeEnd } from '../../www/tour.js';
 import { unsupported } from '../../www/support.js';
 import { cellsAfter } from '../../www/input.js';
 import { POLICIES, CORNERS } from '../../www/share.js';
+import { GrowingPath } from '../../www/decisions.js';
 import { readFileSync } from 'node:fs';
 
 test('a stroke is kept as the cells it changed, undone, redone, and dropped by a new stroke', () => {
@@ -141,4 +143,25 @@ test('a scenario file may name the policies and corner rules the page offers, no
   };
   assert.deepEqual(POLICIES, options('policy'));
   assert.deepEqual(CORNERS, options('corner'));
+});
+
+test('the path is put together from its parts; a path handed out stays as it was', () => {
+  const p = new GrowingPath();
+  const first = p.take(0, Uint32Array.of(0, 0, 1, 1));
+  assert.deepEqual(Array.from(first), [0, 0, 1, 1]);
+  // Past the first buffer's 1 024 numbers: it grows, the cells kept.
+  let whole = first;
+  for (let k = 2; k < 800; k++) whole = p.take(k, Uint32Array.of(k, k));
+  assert.equal(whole.length, 1600);
+  assert.deepEqual(Array.from(whole.subarray(0, 6)), [0, 0, 1, 1, 2, 2]);
+  assert.deepEqual(Array.from(whole.subarray(1596)), [798, 798, 799, 799]);
+  assert.deepEqual(Array.from(p.take(800, new Uint32Array(0))), Array.from(whole), 'no new cells');
+  // A new episode: a new path, and the one handed out before is unchanged.
+  const next = p.take(0, Uint32Array.of(5, 5));
+  assert.deepEqual(Array.from(next), [5, 5]);
+  assert.equal(whole.length, 1600);
+  assert.deepEqual(Array.from(whole.subarray(0, 4)), [0, 0, 1, 1]);
+  // A part that does not follow the cells held is refused, and the path held stays.
+  assert.throws(() => p.take(3, Uint32Array.of(9, 9)), /a path part from cell 3, but the page holds 1 cells/);
+  assert.deepEqual(Array.from(p.take(1, Uint32Array.of(6, 6))), [5, 5, 6, 6]);
 });
