@@ -53,12 +53,9 @@ export class DecisionWorker {
       const p = this.pending.get(data.id);
       this.pending.delete(data.id);
       if (data.view) {
-        try {
-          data.view.path = path.take(data.view.pathFrom, data.view.path);
-          this.onView(data.view);
-        } catch (e) {
-          this.onError(e.message);
-        }
+        let whole = null;
+        try { whole = path.take(data.view.pathFrom, data.view.path); } catch (e) { this.onError(e.message); }
+        if (whole) this.onView({ ...data.view, path: whole });
       }
       if (data.ok) p?.ok(data.result); else p?.fail(new Error(data.error));
     };
