@@ -6,7 +6,8 @@
 /** Why the worker failed when its scripts did not load. */
 const NOT_LOADED = 'its scripts did not load (is pkg/ built? bash scripts/demo.sh builds it and serves the page)';
 
-/** The message of the error that the call dropped by a restart rejects with. */
+/** The message of the error that a dropped call rejects with: the call a restart dropped, or
+ * an edit aimed at a map that a load has replaced since (worker.js, `aimed`). */
 export const INTERRUPTED = 'interrupted';
 
 /** The robot's path put together from the snapshots' parts (`[x0, y0, …]`): a part from cell 0
@@ -57,7 +58,7 @@ export class DecisionWorker {
         try { whole = path.take(data.view.pathFrom, data.view.path); } catch (e) { this.onError(e.message); }
         if (whole) this.onView({ ...data.view, path: whole });
       }
-      if (data.ok) p?.ok(data.result); else p?.fail(new Error(data.error));
+      if (data.ok) p?.ok(data.result); else p?.fail(new Error(data.stale ? INTERRUPTED : data.error));
     };
     // A module worker whose imports fail to load gets an error event with no message.
     w.onerror = (e) => this.onError(e.message ?? NOT_LOADED);

@@ -153,13 +153,19 @@ function settings() {
  * another map was picked or another load has begun. */
 let loads = 0, picks = 0;
 
+/** The last id given to a map (`load`'s `map`; the worker's snapshots say which it holds).
+ * The edits name the map the page showed when the user made them: one that reaches the
+ * worker after a load has replaced that map is dropped there (worker.js, `aimed`). */
+let mapIds = 0;
+
 /** Loads a map (`extra`: robot and goal). A new map forgets the scenario file unless
  * `keepScenarios` (the same map, cleared or rebuilt). */
 async function load(src, extra = {}, { keepScenarios = rebuilding } = {}) {
   if (!rebuilding) loads++; // (a dropped decision's rebuild, inside a load or not, is no new map)
   try {
     if (!rebuilding) await dropSlowDecision();
-    await call('load', { source: src, ...settings(), ...extra });
+    // A rebuild after a dropped decision is the same map: the edits aimed at it still apply.
+    await call('load', { source: src, ...settings(), ...extra, map: rebuilding ? snap.map : ++mapIds });
     if (!keepScenarios) tasks.show(null);
     source = src;
     prev = null;
@@ -272,7 +278,9 @@ function endStroke() {
   stroke = null;
   if (!done) return;
   Promise.allSettled(done.calls).then(() => {
-    if (cells && cells.length === done.before.length) edits.record(snap.state.width, done.before, cells);
+    // (Not if a load replaced the map meanwhile: the stroke was dropped, and the cells the
+    // page holds are the new map's.)
+    if (cells && snap.map === done.map) edits.record(snap.state.width, done.before, cells);
     showHistory();
   });
 }
@@ -282,7 +290,7 @@ function undoRedo(redo) {
   if (stroke) return;
   const changes = redo ? edits.redo() : edits.undo();
   showHistory();
-  if (changes) edit('cells', { changes }, refreshExpertPath);
+  if (changes) edit('cells', { changes, map: snap.map }, refreshExpertPath);
 }
 
 /** A change of policy, corner rule or terrain, or Reset: made at once on a fresh worker if a
@@ -511,14 +519,15 @@ async function main() {
       return near(s.goal) ? 'goal' : near(s.agent) ? 'robot' : null;
     },
     paint: (cs, r, wall) => {
-      const done = edit('paint', { cells: cs, radius: r, wall }, refreshExpertPath);
+      // A stroke is aimed at the map it began on: all of it is dropped if a load replaced it.
+      const done = edit('paint', { cells: cs, radius: r, wall, map: stroke?.map ?? snap.map }, refreshExpertPath);
       stroke?.calls.push(done);
     },
-    strokeStart: () => { stroke = cells ? { before: cells.slice(), calls: [] } : null; },
+    strokeStart: () => { stroke = cells ? { before: cells.slice(), calls: [], map: snap.map } : null; },
     strokeEnd: endStroke,
     // The goal or the robot to the last free cell the pointer passed (none: it stays).
-    moveGoal: (cs) => onFree(cs, (c) => call('goal', c).then(() => { view.resetVisits(); tasks.left(); refreshOptimal(); setPlaying(true); })),
-    moveRobot: (cs) => onFree(cs, (c) => call('robot', c).then(() => { prev = null; view.resetVisits(); tasks.left(); refreshOptimal(); })),
+    moveGoal: (cs) => onFree(cs, (c) => call('goal', { ...c, map: snap.map }).then(() => { view.resetVisits(); tasks.left(); refreshOptimal(); setPlaying(true); })),
+    moveRobot: (cs) => onFree(cs, (c) => call('robot', { ...c, map: snap.map }).then(() => { prev = null; view.resetVisits(); tasks.left(); refreshOptimal(); })),
     brush: () => Number($('brush').value),
     tool: () => document.querySelector('input[name=tool]:checked').value,
   });

@@ -70,9 +70,11 @@ export class Tasks {
     $('scen-n').value = String(k);
     const { start, goal, bucket } = set.at(k);
     $('scen-bucket').value = String(bucket);
+    // The file's map, which a load may replace before the task reaches the worker.
+    const map = this.page.snap().map;
     await this.page.dropSlowDecision();
     try {
-      await this.page.call('task', { start, goal });
+      await this.page.call('task', { start, goal, map });
     } catch (e) {
       if (e.message !== INTERRUPTED) this.page.showError(`Scenario ${k}: ${e.message} (the task is unchanged)`);
       return false;

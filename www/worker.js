@@ -5,7 +5,18 @@ let nav = null;
 let cellsVersion = -1;
 /** The path the page holds: its episode and how many cells (decisions.js puts it together). */
 let sentEpisode = -1, sentCells = 0;
+/** The page's id of the map this worker holds (`load`'s `map`, in every snapshot). */
+let mapId = null;
 const ready = init();
+
+/** Thrown by an edit aimed at another map than the one held: the page acted on a map that a
+ * load has replaced since (its answer still on the way). The edit is dropped. */
+class Stale extends Error {}
+
+/** Refuses an edit whose `map` (the id of the map the page showed) is not the one held. */
+function aimed(map) {
+  if (map !== undefined && map !== mapId) throw new Stale(`an edit of map ${map} reached map ${mapId}`);
+}
 
 function make(source) {
   switch (source.kind) {
@@ -18,7 +29,7 @@ function make(source) {
 }
 
 const ops = {
-  load({ source, robot, goal, policy, corner, unknown, weights }) {
+  load({ source, robot, goal, policy, corner, unknown, weights, map }) {
     const next = make(source);
     try {
       if (weights) next.setWeights(weights.bytes, weights.card ?? undefined);
@@ -30,6 +41,7 @@ const ops = {
     } catch (e) { next.free(); throw e; }
     if (nav) nav.free();
     nav = next;
+    mapId = map ?? null;
     cellsVersion = -1;
     sentEpisode = -1;
   },
@@ -42,14 +54,15 @@ const ops = {
     }
     return { ms: (performance.now() - t) / n, dir: last?.dir ?? null, avoided: last?.avoided ?? false, bumped: last?.bumped ?? false };
   },
+  // The edits name the map they were aimed at (`map`, see `aimed`).
   // Paints (or erases) discs of `radius` around each of `cells` ([{x, y}, ...], a stroke's
   // cells from one pointer event); returns how many cells changed.
-  paint({ cells, radius, wall }) { return cells.reduce((n, c) => n + nav.paint(c.x, c.y, radius, wall), 0); },
+  paint({ cells, radius, wall, map }) { aimed(map); return cells.reduce((n, c) => n + nav.paint(c.x, c.y, radius, wall), 0); },
   // Cells set one by one ([x, y, blocked] each; undo and redo). The robot's and the goal's
   // cells stay free, as when painting. Returns how many changed.
-  cells({ changes }) { return changes.reduce((n, [x, y, wall]) => n + (nav.setCell(x, y, wall) ? 1 : 0), 0); },
-  goal({ x, y }) { nav.setGoal(x, y); },
-  robot({ x, y }) { nav.setRobot(x, y); },
+  cells({ changes, map }) { aimed(map); return changes.reduce((n, [x, y, wall]) => n + (nav.setCell(x, y, wall) ? 1 : 0), 0); },
+  goal({ x, y, map }) { aimed(map); nav.setGoal(x, y); },
+  robot({ x, y, map }) { aimed(map); nav.setRobot(x, y); },
   policy({ name }) { nav.setPolicy(name); },
   // Other weights for the cnn policy (a goselo train file and its card): their parameter count.
   weights({ bytes, card }) { return nav.setWeights(bytes, card ?? undefined); },
@@ -58,7 +71,7 @@ const ops = {
   unknown({ on }) { nav.setUnknownTerrain(on); },
   reset() { nav.newEpisode(); },
   // A new task (a MovingAI scenario): robot and goal at once, or neither.
-  task({ start, goal }) { nav.setTask(start.x, start.y, goal.x, goal.y); },
+  task({ start, goal, map }) { aimed(map); nav.setTask(start.x, start.y, goal.x, goal.y); },
   // A random goal connected to the robot, from a seed (the tour, Random goal); a new episode.
   randomGoal({ seed }) { return nav.randomGoal(seed); },
   scenarios({ text }) { return Navigator.parseScenarios(text); },
@@ -81,7 +94,7 @@ function snapshot() {
   const path = nav.pathFrom(pathFrom);
   sentEpisode = state.episode;
   sentCells = pathFrom + path.length / 2;
-  const view = { state, path, pathFrom, encoding: nav.encoding(), encodingSize: nav.encodingSize() };
+  const view = { state, map: mapId, path, pathFrom, encoding: nav.encoding(), encodingSize: nav.encodingSize() };
   // Unknown terrain: where the laser's rays from the robot end (the field of view drawn).
   view.fan = state.unknownTerrain ? nav.laserFan() : null;
   if (state.mapVersion !== cellsVersion) {
@@ -98,6 +111,6 @@ self.onmessage = async ({ data: { id, op, args } }) => {
     const result = ops[op](args ?? {});
     self.postMessage({ id, ok: true, result, view: snapshot() });
   } catch (e) {
-    self.postMessage({ id, ok: false, error: String(e?.message ?? e), view: snapshot() });
+    self.postMessage({ id, ok: false, stale: e instanceof Stale, error: String(e?.message ?? e), view: snapshot() });
   }
 };

@@ -237,3 +237,67 @@ test('a map picked while the one picked before is still loading: the last pick w
 });
 
 /** The tour's first `n` goals on an open 20² map, the robot driving from far_pair's start. */
+
+test('a stroke and a goal drag made while a new map loads are dropped, not made on the new map', async () => {
+  const { page, errors } = await open(env);
+  await page.evaluate(() => { document.getElementById('brush').value = '0'; });
+  const mapId = () => page.evaluate(() => window.goselo.snap.map);
+  // The new map: a generated 40² world (seed 3), as it loads.
+  const generate = async () => {
+    await page.selectOption('#gen-kind', 'vin');
+    await page.fill('#gen-size', '40');
+    await page.fill('#gen-seed', '3');
+    await page.click('#generate');
+  };
+  let before = await mapId();
+  await generate();
+  await page.waitForFunction((m) => window.goselo.snap.map !== m, before);
+  const fresh = await state(page);
+  const freshRows = await mapRows(page);
+  // The map shown: an open 40² map of the same size, the robot paused.
+  before = await mapId();
+  await uploadText(page, 'open40.map', openMap(40));
+  await page.waitForFunction((m) => window.goselo.snap.map !== m, before);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  const open40 = await state(page);
+  before = await mapId();
+  // The worker busy (a long scenario file to read), and the new map's load waiting behind it:
+  // the page still shows the open map while the user paints and drags the goal on it.
+  const scen = 'version 1\n' + '0\tx.map\t40\t40\t1\t1\t2\t2\t1.41421356\n'.repeat(150000);
+  const busyMs = page.evaluate((text) => {
+    const t = performance.now();
+    const read = window.goselo.call('scenarios', { text });
+    window.busy = true;
+    return read.then(() => performance.now() - t);
+  }, scen);
+  await page.waitForFunction(() => window.busy);
+  await generate();
+  // The goal dragged to (20, 10), and a stroke begun along row 20 from x 5 to 20 ...
+  await drag(page, await cellPoint(page, open40.goal.x, open40.goal.y), await cellPoint(page, 20, 10), 5);
+  await page.mouse.move(...Object.values(await cellPoint(page, 5, 20)));
+  await page.mouse.down();
+  await page.mouse.move(...Object.values(await cellPoint(page, 20, 20)), { steps: 4 });
+  assert.equal(await mapId(), before, 'the drag and the stroke were begun while the open map was shown');
+  console.log(`worker busy for ${Math.round(await busyMs)} ms`);
+  // ... and ended to x 34 once the new map is shown.
+  await page.waitForFunction((m) => window.goselo.snap.map !== m, before);
+  await page.mouse.move(...Object.values(await cellPoint(page, 34, 20)), { steps: 4 });
+  await page.mouse.up();
+  await page.waitForTimeout(300);
+  // Neither reached the new map: its walls and goal are its own, nothing is shown, and there
+  // is no stroke to undo (not the difference between the two maps).
+  assert.deepEqual(await mapRows(page), freshRows);
+  assert.deepEqual((await state(page)).goal, fresh.goal);
+  assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
+  assert.equal(await page.isDisabled('#undo'), true, 'nothing to undo on the new map');
+  // Edits on the map shown are made as before (the robot paused away from the stroke).
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await page.waitForTimeout(200);
+  const s = await state(page);
+  const y = [5, 20, 35].find((r) => Math.abs(r - s.agent.y) > 2 && Math.abs(r - s.goal.y) > 2);
+  await drag(page, await cellPoint(page, 3, y), await cellPoint(page, 12, y), 5);
+  await page.waitForFunction(() => !document.getElementById('undo').disabled, null, { timeout: 5000 });
+  assert.ok((await mapRows(page))[y].slice(3, 13).split('').every((c) => c === '@'), `row ${y}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
