@@ -36,6 +36,11 @@ let stroke = null;        // the stroke being painted: the cells before it and i
 /** A notice the status line keeps for a few seconds over "driving to the goal". */
 let notice = null;
 const NOTICE_MS = 4000;
+/** What each part of the page was last drawn from: a part is drawn again only when one of
+ * its inputs changed, so that a page at rest (arrived, paused) does no work each frame. */
+const drawn = { world: null, rose: null, encoding: null };
+/** Whether the inputs `now` differ from those a part was last drawn from (`last`). */
+const changed = (now, last) => !last || now.some((v, i) => v !== last[i]);
 
 const worker = new DecisionWorker({ onView: accept, onError: (m) => showError(`The decision worker failed: ${m}`) });
 const call = (op, args) => worker.call(op, args);
@@ -250,11 +255,24 @@ function frame(now) {
     da = Math.atan2(Math.sin(da), Math.cos(da));
     const pose = { x: p.x + (cur.x - p.x) * t, y: p.y + (cur.y - p.y) * t, angle: p.angle + da * t };
     if (t >= 1) prev = { ...cur };
-    view.draw({ pose, goal: snap.state.goal, expertPath, showVisits: $('show-visits').checked, showExpert: $('show-expert').checked, fan: snap.fan, from: snap.state.agent });
-    drawChannels(channelCanvases, snap.encoding, snap.encodingSize);
-    // Before the first step of an episode there are no scores to show.
-    const stepped = snap.state.steps > 0;
-    drawRose($('rose').getContext('2d'), stepped ? snap.state.scores : Array(8).fill(-Infinity), stepped ? lastDir : null, { probabilities: ['cnn', 'vin'].includes(snap.state.policy), blocked: blockedAtDecision() });
+    const showVisits = $('show-visits').checked, showExpert = $('show-expert').checked;
+    // (The view's version counts the changes to its map, visit and trail layers and size.)
+    const world = [snap, view.version, expertPath, showVisits, showExpert, pose.x, pose.y, pose.angle];
+    if (changed(world, drawn.world)) {
+      view.draw({ pose, goal: snap.state.goal, expertPath, showVisits, showExpert, fan: snap.fan, from: snap.state.agent });
+      drawn.world = world;
+    }
+    if (snap.encoding !== drawn.encoding) {
+      drawChannels(channelCanvases, snap.encoding, snap.encodingSize);
+      drawn.encoding = snap.encoding;
+    }
+    const rose = [snap, lastDir, decidedAt];
+    if (changed(rose, drawn.rose)) {
+      // Before the first step of an episode there are no scores to show.
+      const stepped = snap.state.steps > 0;
+      drawRose($('rose').getContext('2d'), stepped ? snap.state.scores : Array(8).fill(-Infinity), stepped ? lastDir : null, { probabilities: ['cnn', 'vin'].includes(snap.state.policy), blocked: blockedAtDecision() });
+      drawn.rose = rose;
+    }
     showStats($('stats'), snap.state, { optimal, budget, ms: lastMs, medianMs: plot.median() });
   }
   requestAnimationFrame(frame);

@@ -15,12 +15,16 @@ export class WorldView {
     this.counts = new Uint32Array(1);
     this.pathSeen = 0;
     this.path = [];
+    /** Counts the changes to the map, visit and trail layers and the canvas size: the page
+     * draws the world again only when this, the pose or what it shows changed. */
+    this.version = 0;
   }
 
   /** New map contents (row-major 0/1); in unknown terrain `known` (0 unseen, 1 seen free,
    * 2 seen obstacle) shows what the robot knows against the true map: unseen cells are tinted
    * and unseen walls faint. */
   setMap(width, height, cells, known) {
+    this.version++;
     if (width !== this.width || height !== this.height) {
       this.width = width; this.height = height;
       this.resetVisits();
@@ -39,6 +43,7 @@ export class WorldView {
   }
 
   resetVisits() {
+    this.version++;
     this.counts = new Uint32Array(this.width * this.height);
     this.pathSeen = 0;
     this.visitLayer.width = this.width; this.visitLayer.height = this.height;
@@ -47,6 +52,7 @@ export class WorldView {
 
   /** Counts visits from the path (flat x, y pairs) and draws its moves; only the new part. */
   setPath(path) {
+    this.version++;
     const n = path.length / 2;
     if (n < this.pathSeen) this.resetVisits();
     this.path = path;
@@ -76,6 +82,7 @@ export class WorldView {
   visitsAt(x, y) { return this.counts[y * this.width + x] ?? 0; }
 
   resize() {
+    this.version++;
     const dpr = window.devicePixelRatio || 1;
     const css = this.canvas.clientWidth || 600;
     this.canvas.style.aspectRatio = `${this.width} / ${this.height}`;

@@ -1,9 +1,13 @@
 // Small UI helpers: status line, stats, the ms-per-decision plot.
 
 export function say(el, text, kind = 'info') {
-  el.textContent = text;
-  el.dataset.kind = kind;
+  if (el.textContent !== text) el.textContent = text;
+  if (el.dataset.kind !== kind) el.dataset.kind = kind;
 }
+
+/** The stats each element shows (its HTML): set again only when it changes, since the page
+ * calls `showStats` every frame. */
+const shown = new WeakMap();
 
 export function showStats(el, s, extra) {
   const ratio = extra.optimal > 0 && s.status === 'arrived' ? (s.pathLength / extra.optimal).toFixed(3) : '–';
@@ -15,7 +19,8 @@ export function showStats(el, s, extra) {
     ['last decision', extra.ms == null ? '–' : `${extra.ms.toFixed(2)} ms`], ['policy', s.policy], ['map', `${s.width}×${s.height}`],
     ['terrain', s.unknownTerrain ? 'unknown (laser)' : 'known'],
   ];
-  el.innerHTML = rows.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join('');
+  const html = rows.map(([k, v]) => `<dt>${k}</dt><dd>${v}</dd>`).join('');
+  if (shown.get(el) !== html) { el.innerHTML = html; shown.set(el, html); }
 }
 
 /**

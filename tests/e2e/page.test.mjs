@@ -209,6 +209,66 @@ test('a fast stroke leaves no gap: the cells between two pointer events are pain
   await page.close();
 });
 
+test('a page at rest draws nothing and lays nothing out each frame; a change is drawn; main-thread time printed', async () => {
+  const page = await env.browser.newPage({ viewport: { width: 1200, height: 900 } });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  // Counts the canvas calls that draw the world (drawImage) and the network's view (putImageData).
+  await page.addInitScript(() => {
+    window.draws = { drawImage: 0, putImageData: 0 };
+    for (const name of Object.keys(window.draws)) {
+      const f = CanvasRenderingContext2D.prototype[name];
+      CanvasRenderingContext2D.prototype[name] = function (...a) { window.draws[name]++; return f.apply(this, a); };
+    }
+  });
+  await page.goto(env.url);
+  await page.waitForSelector('body[data-ready="1"]', { timeout: 20000 });
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Performance.enable');
+  const metrics = async () => Object.fromEntries((await cdp.send('Performance.getMetrics')).metrics.map((m) => [m.name, m.value]));
+  const counts = () => page.evaluate(() => ({ ...window.draws }));
+  /** Canvas calls, layouts and main-thread task time over `ms` of the page as it is. */
+  const over = async (ms) => {
+    const [c0, m0] = [await counts(), await metrics()];
+    await page.waitForTimeout(ms);
+    const [c1, m1] = [await counts(), await metrics()];
+    return { drawImage: c1.drawImage - c0.drawImage, putImageData: c1.putImageData - c0.putImageData,
+      layouts: m1.LayoutCount - m0.LayoutCount, taskMsPerS: ((m1.TaskDuration - m0.TaskDuration) * 1000) / (ms / 1000) };
+  };
+  const driving = await over(2000);
+  await waitFor(page, (s) => s.status === 'arrived', 30000);
+  await page.waitForTimeout(500);
+  const rest = await over(2000);
+  console.log(`main-thread task time: driving ${driving.taskMsPerS.toFixed(0)} ms/s (${driving.layouts} layouts in 2 s), at rest ${rest.taskMsPerS.toFixed(0)} ms/s (${rest.layouts} layouts)`);
+  assert.ok(driving.drawImage > 0 && driving.putImageData > 0, JSON.stringify(driving));
+  assert.deepEqual([rest.drawImage, rest.putImageData], [0, 0], 'nothing drawn at rest');
+  assert.ok(rest.layouts <= 1, `${rest.layouts} layouts at rest`);
+  // What changes at rest is drawn: the heat map turned off, then a wall painted.
+  await page.click('#show-visits');
+  await page.waitForTimeout(100);
+  assert.ok((await counts()).drawImage > 0);
+  const before = await counts();
+  const s = await state(page);
+  await page.evaluate(() => { document.getElementById('brush').value = '0'; });
+  const x = s.agent.x > s.width / 2 ? 5 : s.width - 6;
+  const p = await cellPoint(page, x, 5);
+  await page.mouse.click(p.x, p.y);
+  await waitFor(page, (st) => st.mapVersion > s.mapVersion, 5000);
+  await page.waitForTimeout(100);
+  const after = await counts();
+  assert.ok(after.drawImage > before.drawImage && after.putImageData > before.putImageData, JSON.stringify([before, after]));
+  assert.ok((await over(1000)).drawImage === 0, 'at rest again');
+  // A narrower window resizes (and so clears) the canvas: drawn again.
+  const width = await page.evaluate(() => document.getElementById('world').width);
+  const resized = await counts();
+  await page.setViewportSize({ width: 900, height: 900 });
+  await page.waitForTimeout(300);
+  assert.notEqual(await page.evaluate(() => document.getElementById('world').width), width);
+  assert.ok((await counts()).drawImage > resized.drawImage, 'drawn after the resize');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('the stats show the median ms per decision, cleared with a new map', async () => {
   const { page, errors } = await open(env);
   await uploadText(page, 'open.map', openMap(40));
