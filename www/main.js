@@ -537,6 +537,7 @@ async function main() {
       return near(s.goal) ? 'goal' : near(s.agent) ? 'robot' : null;
     },
     paint: (cs, r, wall) => {
+      if (!snap) return; // (before the first map)
       // A stroke is aimed at the map it began on: all of it is dropped if a load replaced it.
       const done = edit('paint', { cells: cs, radius: r, wall, map: stroke?.map ?? snap.map }, refreshExpertPath);
       stroke?.calls.push(done);

@@ -29,6 +29,27 @@ test('the page loads with no console error; first interactive and bytes measured
   await page.close();
 });
 
+test('a click on the map before the first map has loaded does nothing', async () => {
+  const page = await env.browser.newPage({ viewport: { width: 1200, height: 900 } });
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  // The module held back for a second: the page is up, its map not yet.
+  await page.route('**/pkg/goselo_bg.wasm', async (r) => { await new Promise((ok) => setTimeout(ok, 1000)); await r.continue(); });
+  await page.goto(env.url);
+  await page.waitForSelector('#world');
+  const box = await page.locator('#world').boundingBox();
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.click(box.x + 10, box.y + 10, { button: 'right' });
+  assert.equal(await page.evaluate(() => document.body.dataset.ready), undefined, 'clicked before the map');
+  await page.waitForSelector('body[data-ready="1"]', { timeout: 20000 });
+  await page.waitForTimeout(300);
+  assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
+  assert.equal((await state(page)).mapVersion, 0, 'the map as it loaded');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('a browser without WebAssembly SIMD is told so and nothing starts', async () => {
   const page = await env.browser.newPage();
   // This Chromium has SIMD: make the probe fail, as an older browser's would.
