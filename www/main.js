@@ -474,7 +474,9 @@ async function main() {
     const n = Number($('gen-size').value), seed = Number($('gen-seed').value);
     if (await load({ kind: 'generate', map: $('gen-kind').value, width: n, height: n, seed })) setPlaying(true);
   };
+  // (Clear, Export and Copy link wait for the first map: before it there is nothing to take.)
   $('clear').onclick = () => {
+    if (!snap) return;
     const s = snap.state;
     load({ kind: 'movingai', text: toMovingAi(s.width, s.height, new Uint8Array(s.width * s.height)) }, { robot: s.agent, goal: s.goal }, { keepScenarios: true });
   };
@@ -491,11 +493,13 @@ async function main() {
   $('reset').onclick = () => setting('reset', {}, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
   $('speed').oninput = () => { $('speed-v').textContent = $('speed').value; };
   $('export').onclick = () => {
+    if (!snap) return;
     const blob = new Blob([currentScenario()], { type: 'application/json' });
     const a = Object.assign(document.createElement('a'), { href: URL.createObjectURL(blob), download: 'goselo-scenario.json' });
     a.click();
   };
   $('share').onclick = async () => {
+    if (!snap) return;
     const url = location.href.split('#')[0] + toUrlHash(currentScenario());
     history.replaceState(null, '', url);
     try { await navigator.clipboard.writeText(url); say($('status'), 'link copied', 'ok'); } catch { say($('status'), 'link in the address bar', 'ok'); }

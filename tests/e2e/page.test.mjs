@@ -29,7 +29,7 @@ test('the page loads with no console error; first interactive and bytes measured
   await page.close();
 });
 
-test('a click on the map before the first map has loaded does nothing', async () => {
+test('a click on the map, a button or a key before the first map has loaded does nothing', async () => {
   const page = await env.browser.newPage({ viewport: { width: 1200, height: 900 } });
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
@@ -41,6 +41,11 @@ test('a click on the map before the first map has loaded does nothing', async ()
   const box = await page.locator('#world').boundingBox();
   await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
   await page.mouse.click(box.x + 10, box.y + 10, { button: 'right' });
+  // And every button and key (the buttons work as soon as the page's script has run).
+  for (const id of ['play', 'step', 'reset', 'random-goal', 'clear', 'export', 'share', 'compare']) {
+    await page.evaluate((id) => document.getElementById(id).click(), id);
+  }
+  for (const key of [' ', 's', 'r', 'g', 'n', 'Control+z', 'Control+y']) await page.locator('h1').press(key);
   assert.equal(await page.evaluate(() => document.body.dataset.ready), undefined, 'clicked before the map');
   await page.waitForSelector('body[data-ready="1"]', { timeout: 20000 });
   await page.waitForTimeout(300);
