@@ -418,8 +418,14 @@ async function comparePolicies() {
   $('comparison').replaceChildren();
   say($('compare-status'), 'running…');
   try {
+    const text = await call('movingai');
+    // Robot and goal from the snapshot that came with the map's text: the same map, even when
+    // a load waited in the worker ahead of this call.
     const s = snap.state;
-    const task = { text: await call('movingai'), robot: { x: snap.path[0], y: snap.path[1] }, goal: s.goal, corner: $('corner').value, unknown: $('unknown').checked, weights: workerWeights() };
+    const task = { text, robot: { x: snap.path[0], y: snap.path[1] }, goal: s.goal, corner: $('corner').value, unknown: $('unknown').checked, weights: workerWeights() };
+    if (cells[task.robot.y * s.width + task.robot.x]) {
+      throw new Error(`this episode's start (${task.robot.x}, ${task.robot.y}) has been painted over since; Reset starts an episode where the robot stands`);
+    }
     await compareTask(task, (runs, next) => {
       if (runs.length) showComparison($('comparison'), runs, task);
       say($('compare-status'), next ? `running ${next}…` : '');

@@ -238,6 +238,21 @@ test('a map picked while the one picked before is still loading: the last pick w
 
 /** The tour's first `n` goals on an open 20² map, the robot driving from far_pair's start. */
 
+/** Keeps the page's worker busy for a few seconds (a long scenario file to read), so that the
+ * calls the page makes meanwhile wait behind it; resolves once the reading has begun, to
+ * `{ took }`: a promise of how long it took, in ms. */
+async function busyWorker(page) {
+  const text = 'version 1\n' + '0\tx.map\t40\t40\t1\t1\t2\t2\t1.41421356\n'.repeat(150000);
+  const took = page.evaluate((text) => {
+    const t = performance.now();
+    const read = window.goselo.call('scenarios', { text });
+    window.busy = true;
+    return read.then(() => performance.now() - t);
+  }, text);
+  await page.waitForFunction(() => window.busy);
+  return { took };
+}
+
 test('a stroke and a goal drag made while a new map loads are dropped, not made on the new map', async () => {
   const { page, errors } = await open(env);
   await page.evaluate(() => { document.getElementById('brush').value = '0'; });
@@ -263,14 +278,7 @@ test('a stroke and a goal drag made while a new map loads are dropped, not made 
   before = await mapId();
   // The worker busy (a long scenario file to read), and the new map's load waiting behind it:
   // the page still shows the open map while the user paints and drags the goal on it.
-  const scen = 'version 1\n' + '0\tx.map\t40\t40\t1\t1\t2\t2\t1.41421356\n'.repeat(150000);
-  const busyMs = page.evaluate((text) => {
-    const t = performance.now();
-    const read = window.goselo.call('scenarios', { text });
-    window.busy = true;
-    return read.then(() => performance.now() - t);
-  }, scen);
-  await page.waitForFunction(() => window.busy);
+  const { took: busyMs } = await busyWorker(page);
   await generate();
   // The goal dragged to (20, 10), and a stroke begun along row 20 from x 5 to 20 ...
   await drag(page, await cellPoint(page, open40.goal.x, open40.goal.y), await cellPoint(page, 20, 10), 5);
@@ -298,6 +306,29 @@ test('a stroke and a goal drag made while a new map loads are dropped, not made 
   await drag(page, await cellPoint(page, 3, y), await cellPoint(page, 12, y), 5);
   await page.waitForFunction(() => !document.getElementById('undo').disabled, null, { timeout: 5000 });
   assert.ok((await mapRows(page))[y].slice(3, 13).split('').every((c) => c === '@'), `row ${y}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('Compare pressed while a new map loads compares on the new map, with its robot and goal', async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open40.map', openMap(40));
+  const open40 = await waitFor(page, (s) => s.width === 40);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  const { took: busy } = await busyWorker(page);
+  await page.selectOption('#map', 'builtin:vin16');
+  await page.click('#compare');
+  assert.equal((await state(page)).width, 40, 'Compare pressed while the open map was shown');
+  await busy;
+  await page.waitForFunction(() => document.querySelectorAll('#comparison tr').length >= 5, null, { timeout: 60000 });
+  const s = await state(page);
+  assert.equal(s.width, 16);
+  assert.notDeepEqual(s.goal, open40.goal);
+  // The table's caption names the task: the new map's episode start and goal.
+  const [x, y] = await path(page);
+  const caption = await page.textContent('#comparison caption');
+  assert.ok(caption.startsWith(`(${x}, ${y}) → (${s.goal.x}, ${s.goal.y})`), caption);
+  assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -169,6 +169,18 @@ test('compare runs every policy from this episode\'s start, and an unreachable g
   assert.equal(await page.textContent('#compare-status'), '');
   assert.match(await page.textContent('#error'), /Could not compare: the goal cannot be reached/);
   assert.equal(await page.textContent('#compare'), 'Compare policies');
+  // The episode's start painted over once the robot has left it: said so.
+  await uploadText(page, 'open.map', openMap(20));
+  await waitFor(page, (s) => s.width === 20 && s.steps === 0 && s.mapVersion === 0);
+  await page.evaluate(() => window.goselo.setPlaying(true));
+  await waitFor(page, (s) => s.steps >= 2);
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  const [sx, sy] = await path(page);
+  await page.evaluate((a) => window.goselo.call('paint', a), { cells: [{ x: sx, y: sy }], radius: 0, wall: true });
+  await page.click('#compare');
+  await page.waitForFunction(() => /start/.test(document.getElementById('error').textContent));
+  assert.equal(await page.textContent('#error'), `Could not compare: this episode's start (${sx}, ${sy}) has been painted over since; Reset starts an episode where the robot stands`);
+  assert.equal(await page.textContent('#compare'), 'Compare policies');
   // On a 512² map VIN's plan takes tens of seconds: the button stops it, the rows so far stay.
   await page.evaluate(() => { document.getElementById('error').hidden = true; });
   await page.selectOption('#map', 'movingai:random512-10-0.map');
