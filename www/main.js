@@ -16,8 +16,14 @@ const view = new WorldView($('world'));
 const plot = new Plot($('plot'));
 const channelCanvases = [];
 /** A decision running longer than this (VIN on a big map) is dropped when the user changes the
- * policy, the map, the corner rule or the terrain, or resets, instead of being waited for. */
+ * policy, the map, the corner rule or the terrain, or resets, instead of being waited for: at
+ * once if it has run this long already, else as soon as it has (see `STOPPING`). */
 const SLOW_MS = 1000;
+/** The calls that stop a slow decision when they wait behind it (made while it was still
+ * under SLOW_MS): each replaces what the decision was for. Those in `RESUMING` go on with
+ * the episode (a policy, corner rule or weights changed); the others start a new one. */
+const STOPPING = ['policy', 'corner', 'weights', 'shippedWeights', 'unknown', 'reset', 'load', 'task', 'randomGoal'];
+const RESUMING = new Set(['policy', 'corner', 'weights', 'shippedWeights']);
 
 let snap = null;          // the worker's latest view
 let cells = null, known = null;
@@ -245,7 +251,10 @@ function frame(now) {
       if (p.due) step();
     }
     const slow = slowDecision();
-    if (slow) {
+    const stopping = slow && !rebuilding ? STOPPING.filter((op) => worker.queued(op)) : [];
+    // (The calls that waited follow the fresh worker's load and resolve as they would have.)
+    if (stopping.length) dropSlowDecision({ resume: stopping.every((op) => RESUMING.has(op)) });
+    else if (slow) {
       const why = slow.policy === 'vin' ? ` (VIN plans over the whole ${snap.state.width}×${snap.state.height} map)` : '';
       say($('status'), `${slow.policy} is deciding: ${slow.seconds.toFixed(0)} s so far${why}; another policy, map, corner rule or Reset stops it`, 'warn');
     }

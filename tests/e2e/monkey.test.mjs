@@ -88,9 +88,14 @@ test('a random user (seeded) breaks nothing: no page error, the settings agree w
     await page.waitForTimeout(30);
   }
   assert.deepEqual(errors, []);
-  // Quiet (a VIN plan over a 512² map takes up to about 13 s): the page's settings are the
-  // worker's.
-  await page.waitForFunction(() => !/is deciding/.test(document.getElementById('status').textContent), null, { timeout: 30000 });
+  // Once quiet, the page's settings are the worker's. (A VIN plan over a 512² map takes about
+  // 13 s; a setting made in its first second waits until it has run a second, then drops it.)
+  const agree = () => {
+    const st = window.goselo.snap.state;
+    return document.getElementById('policy').value === st.policy && document.getElementById('corner').value === st.cornerRule
+      && document.getElementById('unknown').checked === st.unknownTerrain;
+  };
+  await page.waitForFunction(agree, null, { timeout: 30000 }).catch(() => {});
   const seen = await page.evaluate(() => ({
     page: [document.getElementById('policy').value, document.getElementById('corner').value, document.getElementById('unknown').checked],
     worker: ((st) => [st.policy, st.cornerRule, st.unknownTerrain])(window.goselo.snap.state),

@@ -85,24 +85,62 @@ test('a slow VIN plan is dropped when the policy changes and the episode goes on
   await page.close();
 });
 
-test('a map loaded while a slow VIN plan runs comes after it is dropped, with a new episode there', async () => {
-  const { page, errors } = await open(env);
+/** A 512² open map driven by VIN, and a wait into its first plan (its first step is due
+ * within 1/15 s of the policy change, and takes about 13 s): a call made now waits behind it
+ * while it is still under the second after which the page drops a slow decision. */
+async function inVinsFirstSecond(page) {
   await uploadText(page, 'open512.map', openMap(512));
   await waitFor(page, (s) => s.width === 512 && s.steps >= 3);
   await page.selectOption('#policy', 'vin');
   await waitFor(page, (s) => s.policy === 'vin');
-  // Within VIN's first second (its first step is due within 1/15 s; its plan takes about
-  // 13 s): the new map waits behind the plan.
   await page.waitForTimeout(300);
+}
+
+test('a map loaded in a slow VIN plan\'s first second stops it once it has run a second, with a new episode there', async () => {
+  const { page, errors } = await open(env);
+  await inVinsFirstSecond(page);
+  const t = Date.now();
   await uploadText(page, 'open30.map', openMap(30));
-  await page.waitForFunction(() => /vin is deciding: \d+ s so far/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
-  await page.selectOption('#policy', 'cnn');
   // The 512² episode was taken up on the 30² map before ("the episode could not be taken up:
-  // the robot's cell … is an obstacle").
-  await page.waitForFunction(() => /^stopped vin's decision after \d+ s; a new episode starts on the map loaded meanwhile$/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
-  const s = await waitFor(page, (s) => s.width === 30 && s.policy === 'cnn' && s.steps >= 3, 20000);
+  // the robot's cell … is an obstacle"); and before that the map waited out the plan.
+  await page.waitForFunction(() => /^stopped vin's decision after 1 s; a new episode starts on the map loaded meanwhile$/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
+  const s = await waitFor(page, (s) => s.width === 30 && s.policy === 'vin' && s.steps >= 3, 20000);
+  const took = Date.now() - t;
+  console.log(`the 30² map drove ${took} ms after it was loaded`);
+  assert.ok(took < 8000, `the map waited out VIN's plan: ${took} ms`);
   assert.equal(s.status === 'moving' || s.status === 'arrived', true, s.message);
   assert.equal(await page.isHidden('#error'), true);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a policy chosen in a slow VIN plan\'s first second stops it once it has run a second, and the episode goes on', async () => {
+  const { page, errors } = await open(env);
+  await inVinsFirstSecond(page);
+  const before = await state(page);
+  const t = Date.now();
+  await page.selectOption('#policy', 'cnn');
+  await page.waitForFunction(() => /^stopped vin's decision after 1 s; the robot goes on from where it stood$/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
+  const s = await waitFor(page, (s) => s.policy === 'cnn' && s.steps >= before.steps + 3, 20000);
+  const took = Date.now() - t;
+  console.log(`the CNN drove ${took} ms after it was chosen`);
+  assert.ok(took < 8000, `the policy waited out VIN's plan: ${took} ms`);
+  assert.deepEqual(s.goal, before.goal);
+  assert.equal(s.width, 512);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('Reset pressed in a slow VIN plan\'s first second stops it once it has run a second, with a new episode where the robot stands', async () => {
+  const { page, errors } = await open(env);
+  await inVinsFirstSecond(page);
+  const before = await state(page);
+  await page.click('#reset');
+  await page.waitForFunction(() => /^stopped vin's decision after 1 s; a new episode starts where the robot stood$/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
+  // Not the old episode taken up again: its path is gone, the new one starts where it ended.
+  await waitFor(page, (s) => s.policy === 'vin' && s.steps < before.steps, 20000);
+  const way = await path(page);
+  assert.deepEqual(way.slice(0, 2), [before.agent.x, before.agent.y]);
   assert.deepEqual(errors, []);
   await page.close();
 });
