@@ -1,12 +1,12 @@
 // The demo page: wires the controls to the decision worker and draws what it sends back.
 import { WorldView, drawChannels, drawRose } from './render.js';
 import { attachInput } from './input.js';
-import { say, showStats, Plot, pace } from './ui.js';
+import { say, showStats, Plot, pace, typedWhole } from './ui.js';
 import { compareTask, showComparison, stopComparison } from './compare.js';
 import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from './share.js';
 import { DecisionWorker, INTERRUPTED } from './decisions.js';
 import { EditHistory } from './history.js';
-import { Tasks } from './tasks.js';
+import { Tasks, MAX_SEED } from './tasks.js';
 import { unsupported } from './support.js';
 import { readWeights } from './weights.js';
 
@@ -485,8 +485,13 @@ async function main() {
     }
     setPlaying(true);
   };
+  // The size and seed as typed, refused with the field's range (the size field's min and max).
   $('generate').onclick = async () => {
-    const n = Number($('gen-size').value), seed = Number($('gen-seed').value);
+    const [size, seedField] = [$('gen-size'), $('gen-seed')];
+    const [lo, hi] = [Number(size.min), Number(size.max)];
+    const n = typedWhole(size, lo, hi), seed = typedWhole(seedField, 0, MAX_SEED);
+    if (n == null) return showError(`The size "${size.value}" is not a whole number from ${lo} to ${hi} (the map is unchanged)`);
+    if (seed == null) return showError(`The seed "${seedField.value}" is not a whole number from 0 to ${MAX_SEED} (the map is unchanged)`);
     if (await load({ kind: 'generate', map: $('gen-kind').value, width: n, height: n, seed })) setPlaying(true);
   };
   // (Clear, Export and Copy link wait for the first map: before it there is nothing to take.)

@@ -1,6 +1,6 @@
 // The robot's task from the page's task controls: a MovingAI scenario file's tasks (Scenario,
 // bucket, Next), Random goal, and the tour that sets a new task each time an episode ends.
-import { say } from './ui.js';
+import { say, typedWhole } from './ui.js';
 import { INTERRUPTED } from './decisions.js';
 import { ScenarioSet } from './scen.js';
 import { Tour, episodeEnd } from './tour.js';
@@ -9,7 +9,7 @@ const $ = (id) => document.getElementById(id);
 /** How long the tour shows an ended episode before it sets the next task. */
 const TOUR_PAUSE_MS = 700;
 /** The largest seed the navigator takes (`Navigator.randomGoal`). */
-const MAX_SEED = 4294967295;
+export const MAX_SEED = 4294967295;
 
 export class Tasks {
   /**
@@ -91,8 +91,8 @@ export class Tasks {
   /** The seed field: the next random goal's seed, a whole number as the navigator takes it. */
   seedTyped() {
     const field = $('goal-seed');
-    const v = Number(field.value);
-    if (field.value.trim() !== '' && Number.isInteger(v) && v >= 0 && v <= MAX_SEED) {
+    const v = typedWhole(field, 0, MAX_SEED);
+    if (v != null) {
       this.tour.seed = v;
       return;
     }

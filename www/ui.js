@@ -1,5 +1,11 @@
 // Small UI helpers: status line, stats, the ms-per-decision plot.
 
+/** The whole number typed in the input `field` if it is one from `lo` to `hi`, else null. */
+export function typedWhole(field, lo, hi) {
+  const v = Number(field.value);
+  return field.value.trim() !== '' && Number.isInteger(v) && v >= lo && v <= hi ? v : null;
+}
+
 export function say(el, text, kind = 'info') {
   if (el.textContent !== text) el.textContent = text;
   if (el.dataset.kind !== kind) el.dataset.kind = kind;

@@ -57,6 +57,38 @@ test('a bad upload shows the line and reason and keeps the current map', async (
   await page.close();
 });
 
+test('a generated map\'s size and seed are refused as typed, with the field\'s range, and the map kept', async () => {
+  const { page, errors } = await open(env);
+  const mapId = () => page.evaluate(() => window.goselo.snap.map);
+  const before = await mapId();
+  const tries = [
+    ['0', '1', /^The size "0" is not a whole number from 8 to 512 \(the map is unchanged\)$/],
+    ['1.5', '1', /^The size "1\.5" is not a whole number from 8 to 512/],
+    ['', '1', /^The size "" is not a whole number from 8 to 512/],
+    ['600', '1', /^The size "600" is not a whole number from 8 to 512/],
+    // (A blank seed was seed 0.)
+    ['16', '', /^The seed "" is not a whole number from 0 to 4294967295 \(the map is unchanged\)$/],
+    ['16', '-1', /^The seed "-1" is not a whole number from 0 to 4294967295/],
+  ];
+  for (const [size, seed, want] of tries) {
+    await page.fill('#gen-size', size);
+    await page.fill('#gen-seed', seed);
+    await page.click('#generate');
+    await page.waitForSelector('#error:not([hidden])', { timeout: 5000 });
+    assert.match(await page.textContent('#error'), want);
+    await page.click('#error'); // dismissed
+  }
+  await page.waitForTimeout(300);
+  assert.equal(await mapId(), before, 'no map was loaded');
+  await page.fill('#gen-size', '8');
+  await page.fill('#gen-seed', '2');
+  await page.click('#generate');
+  await waitFor(page, (s) => s.width === 8 && s.height === 8);
+  assert.equal(await page.isHidden('#error'), true);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('a scenario exported as a link opens the same map, robot and goal', async () => {
   const { page } = await open(env);
   await uploadText(page, 'open.map', openMap(30));
