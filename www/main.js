@@ -101,7 +101,7 @@ async function dropSlowDecision({ resume = false } = {}) {
     // (the policy change that dropped the decision would be undone).
     worker.amendWaiting('load', (args) => ({ ...args, ...settings() }));
     const text = toMovingAi(s.width, s.height, cells);
-    if (!(await load({ kind: 'movingai', text }, { robot: s.agent, goal: s.goal }))) return false;
+    if (!(await load({ kind: 'movingai', text }, { robot: s.agent, goal: s.goal }, { rebuild: true }))) return false;
     let outcome = mapComing ? 'a new episode starts on the map loaded meanwhile' : 'a new episode starts where the robot stood';
     if (resume && !mapComing) {
       try {
@@ -170,13 +170,15 @@ let loads = 0, picks = 0;
 let mapIds = 0;
 
 /** Loads a map (`extra`: robot and goal). A new map forgets the scenario file unless
- * `keepScenarios` (the same map, cleared or rebuilt). */
-async function load(src, extra = {}, { keepScenarios = rebuilding } = {}) {
-  if (!rebuilding) loads++; // (a dropped decision's rebuild, inside a load or not, is no new map)
+ * `keepScenarios` (the same map, cleared or rebuilt). `rebuild`: the load of a fresh worker
+ * after a dropped decision (`dropSlowDecision`), the same map again. (Not "while
+ * `rebuilding`": a map the user loads during a rebuild is a new map.) */
+async function load(src, extra = {}, { rebuild = false, keepScenarios = rebuild } = {}) {
+  if (!rebuild) loads++; // (a dropped decision's rebuild, inside a load or not, is no new map)
   try {
-    if (!rebuilding) await dropSlowDecision();
+    if (!rebuild) await dropSlowDecision();
     // A rebuild after a dropped decision is the same map: the edits aimed at it still apply.
-    await call('load', { source: src, ...settings(), ...extra, map: rebuilding ? snap.map : ++mapIds });
+    await call('load', { source: src, ...settings(), ...extra, map: rebuild ? snap.map : ++mapIds });
     if (!keepScenarios) tasks.show(null);
     source = src;
     prev = null;
@@ -185,7 +187,7 @@ async function load(src, extra = {}, { keepScenarios = rebuilding } = {}) {
     view.resetVisits();
     view.resize();
     await refreshOptimal();
-    if (!rebuilding) { edits.clear(); showHistory(); }
+    if (!rebuild) { edits.clear(); showHistory(); }
     if (stoppedAtGoal) setPlaying(true);
     $('error').hidden = true;
     statusLine();

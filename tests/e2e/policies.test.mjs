@@ -145,6 +145,30 @@ test('Reset pressed in a slow VIN plan\'s first second stops it once it has run 
   await page.close();
 });
 
+test('a map loaded while the page rebuilds its worker after a slow VIN plan is a new map: a map id of its own, and no scenario file of the old map', async () => {
+  const { page, errors } = await open(env);
+  await uploadText(page, 'open512.map', openMap(512));
+  await waitFor(page, (s) => s.width === 512 && s.steps >= 3);
+  await page.setInputFiles('#upload', { name: 'open512.map.scen', mimeType: 'text/plain', buffer: Buffer.from('version 1\n0\topen512.map\t512\t512\t1\t1\t400\t400\t565.7\n') });
+  await page.waitForSelector('#scen-row:not([hidden])');
+  await page.selectOption('#policy', 'vin');
+  await page.waitForFunction(() => /vin is deciding: \d+ s so far/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
+  const old = await page.evaluate(() => window.goselo.snap.map);
+  // Reset drops the plan, and the page rebuilds its worker (a fresh worker, the 512² map
+  // loaded again): the map uploaded now comes while it does.
+  await page.click('#reset');
+  await uploadText(page, 'open30.map', openMap(30));
+  const s = await waitFor(page, (s) => s.width === 30 && s.steps >= 1, 20000);
+  assert.equal(s.policy, 'vin');
+  const now = await page.evaluate(() => window.goselo.snap.map);
+  // (It took the 512² map's id, so that edits aimed at that map were made on it: "cell (155,
+  // 175) is outside the 30x30 map"; and it kept that map's scenarios.)
+  assert.notEqual(now, old, 'the 30² map has an id of its own');
+  assert.equal(await page.isHidden('#scen-row'), true, 'the 512² map\'s scenarios are gone');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('a MovingAI map picked from the list while a slow VIN plan runs comes with its scenario file', { skip: !existsSync(new URL('../../www/maps/arena.map.scen', import.meta.url)) && 'no sample maps in www/maps' }, async () => {
   const { page, errors } = await open(env);
   await uploadText(page, 'open512.map', openMap(512));
