@@ -128,9 +128,23 @@ struct RawRecord {
 /// Reads one `T` off the front of `rest`.
 fn take<T: DeserializeOwned>(rest: &mut &[u8]) -> Result<T, String> {
     let config = bincode::config::standard().with_limit::<MAX_RECORD_BYTES>();
-    let (v, used) = bincode::serde::decode_from_slice(rest, config).map_err(|e| e.to_string())?;
+    let (v, used) = bincode::serde::decode_from_slice(rest, config).map_err(|e| in_words(&e))?;
     *rest = &rest[used..];
     Ok(v)
+}
+
+/// A bincode error in words (bincode's `Display` is its `Debug`).
+fn in_words(e: &bincode::error::DecodeError) -> String {
+    use bincode::error::DecodeError as E;
+    match e {
+        E::UnexpectedEnd { .. } => "the file ends early".into(),
+        E::LimitExceeded => format!("a length past {} MiB", MAX_RECORD_BYTES >> 20),
+        E::Utf8 { .. } => "a name that is not UTF-8".into(),
+        E::InvalidBooleanValue(_) | E::UnexpectedVariant { .. } => {
+            "bytes that no record of these layers holds".into()
+        }
+        other => format!("{other:?}"),
+    }
 }
 
 /// Reads `bytes` as the record of `layers` (bincode writes a struct as its fields one after
@@ -138,7 +152,8 @@ fn take<T: DeserializeOwned>(rest: &mut &[u8]) -> Result<T, String> {
 fn read_raw(layers: &[Layer], bytes: &[u8]) -> Result<RawRecord, String> {
     let not_a_record = |e: String| format!("not a burn binary record of this network ({e})");
     let mut rest = bytes;
-    let metadata = take::<BurnMetadata>(&mut rest).map_err(not_a_record)?;
+    let metadata =
+        take::<BurnMetadata>(&mut rest).map_err(|e| not_a_record(format!("metadata: {e}")))?;
     let mut raw = Vec::new();
     for layer in layers {
         let at = |e: String| not_a_record(format!("{}: {e}", layer.name));
@@ -282,9 +297,19 @@ mod tests {
     fn bytes_that_are_not_a_record_are_an_error() {
         let config = GoseloNetConfig::new();
         read(&config, SHIPPED_WEIGHTS).unwrap();
-        for bytes in [&b"not weights"[..], &[], &SHIPPED_WEIGHTS[..1000]] {
+        // In words, where it stops (bincode's own errors are Rust debug text:
+        // `UnexpectedEnd { additional: 462 }`).
+        for (bytes, says) in [
+            (&b"not weights"[..], "(metadata: the file ends early)"),
+            (&[], "(metadata: the file ends early)"),
+            (&SHIPPED_WEIGHTS[..1000], "(conv1: the file ends early)"),
+        ] {
             let e = read(&config, bytes).expect_err("refused");
-            assert!(e.starts_with("cannot read the weights: "), "{e}");
+            assert!(
+                e.starts_with("cannot read the weights: not a burn binary record of this network "),
+                "{e}"
+            );
+            assert!(e.ends_with(says), "{e}");
         }
     }
 
