@@ -99,12 +99,14 @@ pub fn detour(optimal: f64, straight: f64) -> f64 {
     }
 }
 
-/// A deterministic far-apart pair: the start is the free cell nearest the top-left corner, the
-/// goal the cell connected to it nearest the bottom-right corner.
+/// A deterministic far-apart pair: the start is the free cell nearest the top-left corner that
+/// has a legal move (moves go both ways, so a cell without one is cut off alone), the goal the
+/// cell connected to it nearest the bottom-right corner. None when no free cell has a move.
 pub fn far_pair(grid: &Grid, rule: CornerRule) -> Option<(Cell, Cell)> {
     let corner = |c: Cell, x: u32, y: u32| c.octile(Cell::new(x, y));
     let start = grid
         .free_cells()
+        .filter(|&c| grid.moves(c, rule).next().is_some())
         .min_by(|a, b| corner(*a, 0, 0).total_cmp(&corner(*b, 0, 0)))?;
     let reach = planner::flood(grid, start, rule);
     let (w, h) = (grid.width() - 1, grid.height() - 1);
@@ -127,6 +129,38 @@ mod tests {
             g.set_blocked(Cell::new(10, y), true);
         }
         g
+    }
+
+    #[test]
+    fn a_far_pair_starts_at_the_corner_cell_that_can_move_and_ends_far_in_its_region() {
+        let g = halves();
+        assert_eq!(
+            far_pair(&g, CornerRule::NoCut),
+            Some((Cell::new(0, 0), Cell::new(9, 9))),
+            "the left half: its corner cells"
+        );
+        // The top-left cell walled off alone (a one-cell pocket, as game maps have): the pair
+        // is the next nearest cell's, not none ("no two connected free cells").
+        let mut g = Grid::new(6, 4).unwrap();
+        for c in [(1, 0), (0, 1), (1, 1)] {
+            g.set_blocked(Cell::new(c.0, c.1), true);
+        }
+        assert_eq!(
+            far_pair(&g, CornerRule::NoCut),
+            Some((Cell::new(2, 0), Cell::new(5, 3)))
+        );
+        // Every free cell alone (a chequerboard, no corner cutting): none.
+        let mut g = Grid::new(4, 4).unwrap();
+        for y in 0..4 {
+            for x in 0..4 {
+                g.set_blocked(Cell::new(x, y), (x + y) % 2 == 1);
+            }
+        }
+        assert_eq!(far_pair(&g, CornerRule::NoCut), None);
+        assert!(
+            far_pair(&g, CornerRule::Cut).is_some(),
+            "diagonals join them"
+        );
     }
 
     #[test]

@@ -29,6 +29,9 @@ fn movingai_text_loads_and_bad_text_names_the_line() {
             .unwrap(),
     );
     assert!(m.contains("no two connected free cells"), "{m}");
+    // A map whose top-left free cell is a pocket of its own loads (it was refused as above).
+    let pocket = "type octile\nheight 4\nwidth 6\nmap\n.@....\n@@....\n......\n......\n";
+    assert!(WasmNavigator::from_movingai(js(pocket)).is_ok());
 }
 
 #[wasm_bindgen_test]
