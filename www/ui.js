@@ -1,4 +1,4 @@
-// Small UI helpers: status line, stats, the ms-per-decision plot.
+// Small UI helpers: typed numbers, status line, stats, the ms-per-decision plot.
 
 /** The whole number typed in the input `field` if it is one from `lo` to `hi`, else null. */
 export function typedWhole(field, lo, hi) {
