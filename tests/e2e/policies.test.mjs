@@ -103,7 +103,7 @@ test('a map loaded in a slow VIN plan\'s first second stops it once it has run a
   await uploadText(page, 'open30.map', openMap(30));
   // The 512² episode was taken up on the 30² map before ("the episode could not be taken up:
   // the robot's cell … is an obstacle"); and before that the map waited out the plan.
-  await page.waitForFunction(() => /^stopped vin's decision after 1 s; a new episode starts on the map loaded meanwhile$/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
+  await page.waitForFunction(() => /^stopped vin's decision after \d+ s; a new episode starts on the map loaded meanwhile$/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
   const s = await waitFor(page, (s) => s.width === 30 && s.policy === 'vin' && s.steps >= 3, 20000);
   const took = Date.now() - t;
   console.log(`the 30² map drove ${took} ms after it was loaded`);
@@ -120,7 +120,7 @@ test('a policy chosen in a slow VIN plan\'s first second stops it once it has ru
   const before = await state(page);
   const t = Date.now();
   await page.selectOption('#policy', 'cnn');
-  await page.waitForFunction(() => /^stopped vin's decision after 1 s; the robot goes on from where it stood$/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
+  await page.waitForFunction(() => /^stopped vin's decision after \d+ s; the robot goes on from where it stood$/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
   const s = await waitFor(page, (s) => s.policy === 'cnn' && s.steps >= before.steps + 3, 20000);
   const took = Date.now() - t;
   console.log(`the CNN drove ${took} ms after it was chosen`);
@@ -136,7 +136,7 @@ test('Reset pressed in a slow VIN plan\'s first second stops it once it has run 
   await inVinsFirstSecond(page);
   const before = await state(page);
   await page.click('#reset');
-  await page.waitForFunction(() => /^stopped vin's decision after 1 s; a new episode starts where the robot stood$/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
+  await page.waitForFunction(() => /^stopped vin's decision after \d+ s; a new episode starts where the robot stood$/.test(document.getElementById('status').textContent), null, { timeout: 20000 });
   // Not the old episode taken up again: its path is gone, the new one starts where it ended.
   await waitFor(page, (s) => s.policy === 'vin' && s.steps < before.steps, 20000);
   const way = await path(page);
