@@ -489,12 +489,11 @@ async function main() {
   };
   // The size and seed as typed, refused with the field's range (the size field's min and max).
   $('generate').onclick = async () => {
-    const [size, seedField] = [$('gen-size'), $('gen-seed')];
-    const [lo, hi] = [Number(size.min), Number(size.max)];
-    const n = typedWhole(size, lo, hi), seed = typedWhole(seedField, 0, MAX_SEED);
-    if (n == null) return showError(`The size "${size.value}" is not a whole number from ${lo} to ${hi} (the map is unchanged)`);
-    if (seed == null) return showError(`The seed "${seedField.value}" is not a whole number from 0 to ${MAX_SEED} (the map is unchanged)`);
-    if (await load({ kind: 'generate', map: $('gen-kind').value, width: n, height: n, seed })) setPlaying(true);
+    const size = $('gen-size');
+    const n = typedWhole(size, 'size', Number(size.min), Number(size.max)), seed = typedWhole($('gen-seed'), 'seed', 0, MAX_SEED);
+    const error = n.error ?? seed.error;
+    if (error) return showError(`${error} (the map is unchanged)`);
+    if (await load({ kind: 'generate', map: $('gen-kind').value, width: n.value, height: n.value, seed: seed.value })) setPlaying(true);
   };
   // (Clear, Export and Copy link wait for the first map: before it there is nothing to take.)
   $('clear').onclick = () => {

@@ -91,12 +91,12 @@ export class Tasks {
   /** The seed field: the next random goal's seed, a whole number as the navigator takes it. */
   seedTyped() {
     const field = $('goal-seed');
-    const v = typedWhole(field, 0, MAX_SEED);
-    if (v != null) {
-      this.tour.seed = v;
+    const { value, error } = typedWhole(field, 'seed', 0, MAX_SEED);
+    if (error == null) {
+      this.tour.seed = value;
       return;
     }
-    this.page.showError(`The seed "${field.value}" is not a whole number from 0 to ${MAX_SEED} (the next goal's seed stays ${this.tour.seed})`);
+    this.page.showError(`${error} (the next goal's seed stays ${this.tour.seed})`);
     field.value = String(this.tour.seed);
   }
 

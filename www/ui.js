@@ -1,9 +1,11 @@
 // Small UI helpers: typed numbers, status line, stats, the ms-per-decision plot.
 
-/** The whole number typed in the input `field` if it is one from `lo` to `hi`, else null. */
-export function typedWhole(field, lo, hi) {
+/** The whole number typed in the input `field` (the page's `name` for it) if it is one from
+ * `lo` to `hi`: `{ value }`, else `{ error }`, the refusal in words. */
+export function typedWhole(field, name, lo, hi) {
   const v = Number(field.value);
-  return field.value.trim() !== '' && Number.isInteger(v) && v >= lo && v <= hi ? v : null;
+  if (field.value.trim() !== '' && Number.isInteger(v) && v >= lo && v <= hi) return { value: v };
+  return { error: `The ${name} "${field.value}" is not a whole number from ${lo} to ${hi}` };
 }
 
 export function say(el, text, kind = 'info') {
