@@ -52,6 +52,9 @@ export function parseScenario(text) {
   try { o = JSON.parse(text); } catch (e) { throw new Error(`not JSON: ${e.message}`); }
   if (o?.format !== FORMAT) throw new Error(`not a GOSELO scenario (format must be '${FORMAT}')`);
   const whole = (v, name) => { if (!Number.isInteger(v) || v < 0) throw new Error(`${name} must be a whole number`); return v; };
+  for (const k of ['width', 'height', 'cells', 'robot', 'goal']) {
+    if (o[k] === undefined) throw new Error(`the scenario has no ${k}`);
+  }
   for (const k of ['width', 'height']) {
     if (!Number.isInteger(o[k]) || o[k] < 1 || o[k] > MAX_SIDE) throw new Error(`${k} must be a whole number from 1 to ${MAX_SIDE}, got ${JSON.stringify(o[k])}`);
   }

@@ -119,6 +119,9 @@ test('a scenario JSON that names no policy of the page, too big a map or a robot
     [{ policy: 'telepathy' }, /policy must be one of cnn, vin, expert, greedy, got "telepathy"/],
     [{ corner: 'sideways' }, /corner must be one of nocut, cut, got "sideways"/],
     [{ width: 40000, height: 40000, cells: '0' }, /width must be a whole number from 1 to 2048, got 40000/],
+    // A field left out is named (before: "width must be a whole number from 1 to 2048, got undefined").
+    [{ width: undefined }, /the scenario has no width \(/],
+    [{ goal: undefined }, /the scenario has no goal \(/],
     // Read, then refused by the map: the policy and corner the file named are taken back.
     [{ policy: 'vin', corner: 'cut', cells: '0,1,b', robot: { x: 0, y: 0 } }, /cell \(0, 0\) is an obstacle/],
   ];
