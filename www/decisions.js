@@ -47,7 +47,9 @@ export class DecisionWorker {
   }
 
   spawn() {
-    const w = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    const early = globalThis.goseloEarlyWorker;
+    globalThis.goseloEarlyWorker = undefined;
+    const w = early ?? new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
     // A fresh worker sends its first path whole.
     const path = new GrowingPath();
     w.onmessage = ({ data }) => {
@@ -62,6 +64,7 @@ export class DecisionWorker {
     };
     // A module worker whose imports fail to load gets an error event with no message.
     w.onerror = (e) => this.onError(e.message ?? NOT_LOADED);
+    if (early?.failed) queueMicrotask(() => w.onerror(early.failed));
     this.worker = w;
   }
 

@@ -141,9 +141,8 @@ function refreshExpertPath() {
 
 /** The episode's optimal length (from where it started: the robot may have stepped since). */
 async function refreshOptimal() {
-  optimal = await call('optimal');
-  budget = await call('budget', { times: 2 });
-  expertPath = await call('expertPath');
+  // Posted at once: the worker answers them in turn, without a round trip between.
+  [optimal, budget, expertPath] = await Promise.all([call('optimal'), call('budget', { times: 2 }), call('expertPath')]);
 }
 
 /** Calls `move(cell)` with the last free cell of `cs` on the map, if any (a refusal, a map

@@ -145,6 +145,23 @@ test('a scenario file may name the policies and corner rules the page offers, no
   assert.deepEqual(CORNERS, options('corner'));
 });
 
+test('every module main.js imports is preloaded by index.html, and nothing else', () => {
+  const html = readFileSync(new URL('../../index.html', import.meta.url), 'utf8');
+  const preloaded = [...html.matchAll(/<link rel="modulepreload" href="www\/([^"]+)">/g)].map((m) => m[1]);
+  // The static imports from main.js on (the worker's are fetched by the worker).
+  const seen = new Set();
+  const visit = (name) => {
+    if (seen.has(name)) return;
+    seen.add(name);
+    const text = readFileSync(new URL(`../../www/${name}`, import.meta.url), 'utf8');
+    for (const m of text.matchAll(/^import .* from '\.\/([^']+)';$/gm)) visit(m[1]);
+  };
+  visit('main.js');
+  assert.ok(seen.size > 5, `main.js's imports were read: ${[...seen]}`);
+  assert.deepEqual([...preloaded].sort(), [...seen].sort());
+  assert.equal(new Set(preloaded).size, preloaded.length, 'each once');
+});
+
 test('the path is put together from its parts; a path handed out stays as it was', () => {
   const p = new GrowingPath();
   const first = p.take(0, Uint32Array.of(0, 0, 1, 1));

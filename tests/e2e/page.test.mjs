@@ -26,6 +26,7 @@ test('the page loads with no console error; first interactive and bytes measured
   const s = await state(page);
   assert.equal(s.policy, 'cnn', 'the CNN drives by default');
   assert.ok(s.steps > 0, 'the robot drives');
+  assert.equal(page.workers().length, 1, 'one decision worker: the one index.html started early');
   await page.close();
 });
 
