@@ -278,6 +278,16 @@ pub fn movingai_outcomes(
                 .filter_map(|e| e.ok().map(|e| e.path()))
                 .filter(|p| p.extension().is_some_and(|x| x == "map"))
                 .collect()
+        } else if !maps.exists() {
+            return Err(format!(
+                "cannot read {}: no such file or folder",
+                maps.display()
+            ));
+        } else if !matches!(maps.extension(), Some(x) if x == "map") {
+            return Err(format!(
+                "{} is not a .map file (--maps takes a MovingAI .map file or a folder of them)",
+                maps.display()
+            ));
         } else {
             vec![maps.to_path_buf()]
         };
@@ -360,6 +370,17 @@ mod tests {
         .unwrap();
         let o = movingai_outcomes(&map, None, 0, &settings, &*make).unwrap();
         assert_eq!(o.len(), 1);
+        // A path that is not there, or a file that is no .map, is named as such (before: "cannot
+        // read <path>.map.scen", a file the user never named).
+        let gone = dir.join("gone");
+        let e = movingai_outcomes(&gone, None, 0, &settings, &*make).unwrap_err();
+        assert_eq!(
+            e,
+            format!("cannot read {}: no such file or folder", gone.display())
+        );
+        let e =
+            movingai_outcomes(&dir.join("open.map.scen"), None, 0, &settings, &*make).unwrap_err();
+        assert!(e.ends_with("open.map.scen is not a .map file (--maps takes a MovingAI .map file or a folder of them)"), "{e}");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

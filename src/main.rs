@@ -125,7 +125,7 @@ mod cli {
             #[arg(long, default_value = "nocut")]
             corner: goselo::CornerRule,
             /// Step budget, in multiples of the optimal number of moves (0.1 to 100).
-            #[arg(long, default_value_t = 2.0, value_parser = budget_times)]
+            #[arg(long, default_value_t = 2.0, value_parser = budget_times, allow_negative_numbers = true)]
             budget: f64,
             /// Unknown terrain: the robot starts knowing nothing and sees with its laser
             /// (±50°, 100 cells); every policy plans on what it has seen.

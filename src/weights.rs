@@ -143,6 +143,9 @@ fn in_words(e: &bincode::error::DecodeError) -> String {
         E::InvalidBooleanValue(_) | E::UnexpectedVariant { .. } => {
             "bytes that no record of these layers holds".into()
         }
+        // (serde's own words, as "invalid value: integer `32`, expected variant index 0 <= i < 15")
+        E::OtherString(why) => format!("bytes that no record of these layers holds: {why}"),
+        E::Other(why) => format!("bytes that no record of these layers holds: {why}"),
         other => format!("{other:?}"),
     }
 }
@@ -311,6 +314,18 @@ mod tests {
             );
             assert!(e.ends_with(says), "{e}");
         }
+        // The shipped metadata, then text (spaces): serde's refusal, in words (before:
+        // `OtherString("invalid value: integer `32`, …")`, as a README read as weights gave).
+        let mut rest = SHIPPED_WEIGHTS;
+        take::<BurnMetadata>(&mut rest).unwrap();
+        let mut text = SHIPPED_WEIGHTS[..SHIPPED_WEIGHTS.len() - rest.len()].to_vec();
+        text.extend([b' '; 600]);
+        let e = read(&config, &text).expect_err("refused");
+        assert!(
+            e.contains("(conv1: bytes that no record of these layers holds: invalid value"),
+            "{e}"
+        );
+        assert!(!e.contains("OtherString"), "{e}");
     }
 
     #[test]

@@ -300,6 +300,8 @@ fn arguments_out_of_range_are_refused_before_anything_runs() {
         (&["results", "--count", "0"], zero),
         (&["eval", "--size", "8", "--budget", "0"], budget),
         (&["eval", "--size", "8", "--budget", "nan"], budget),
+        // (A negative number is a value here, refused by its range, not "unexpected argument".)
+        (&["eval", "--size", "8", "--budget", "-1"], budget),
         (&["bench", "--sizes", "3"], "3 is not in 8..=2048"),
         (
             &["eval", "--maps", "x.map", "--size", "8"],
