@@ -221,6 +221,27 @@ mod cli {
         }
     }
 
+    /// Refuses an output path that cannot be written before the work that fills it (a
+    /// training runs for most of an hour): its folder is made if missing, and a file is
+    /// created there and removed. (Before, `train --out README.md/x.bin` trained, then failed.)
+    fn check_writable(out: &std::path::Path) {
+        let cannot = |why: String| -> ! { fail(format!("cannot write {}: {why}", out.display())) };
+        let dir = match out.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => std::path::Path::new("."),
+        };
+        if dir.exists() && !dir.is_dir() {
+            cannot(format!("{} is not a folder", dir.display()));
+        }
+        std::fs::create_dir_all(dir).unwrap_or_else(|e| cannot(e.to_string()));
+        if out.is_dir() {
+            cannot("it is a folder".into());
+        }
+        let probe = dir.join(format!(".goselo-probe-{}", std::process::id()));
+        std::fs::File::create(&probe).unwrap_or_else(|e| cannot(e.to_string()));
+        let _ = std::fs::remove_file(&probe);
+    }
+
     fn write_weights(out: &std::path::Path, bytes: &[u8], card: &serde_json::Value) {
         if let Some(dir) = out.parent() {
             let _ = std::fs::create_dir_all(dir);
@@ -271,6 +292,7 @@ mod cli {
                 out,
             } => {
                 let out = out.unwrap_or_else(|| goselo::model::weights_path(input));
+                check_writable(&out);
                 let cfg = goselo::train::TrainConfig {
                     seed,
                     input,
@@ -317,6 +339,7 @@ mod cli {
                 validation_episodes,
                 out,
             } => {
+                check_writable(&out);
                 let cfg = goselo::vintrain::VinTrainConfig {
                     seed,
                     steps,
@@ -467,6 +490,7 @@ mod cli {
                 out,
                 jobs,
             } => {
+                check_writable(&out);
                 let maps = maps.or_else(goselo::results::default_maps);
                 let cfg = goselo::results::ResultsConfig {
                     count,

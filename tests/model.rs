@@ -285,7 +285,8 @@ fn eval_refuses_a_weights_file_that_does_not_fit() {
 /// Arguments out of range are refused, with the reason, before anything runs: `train --epochs
 /// 0` would have collected its data for minutes and written untrained weights over the shipped
 /// ones, `eval --count 0` or `--budget 0` printed a table of nothing, `bench --sizes 3`
-/// panicked, and `eval --maps … --size N` ran the generated worlds without a word.
+/// panicked, `eval --maps … --size N` ran the generated worlds without a word, and `train` with
+/// an `--out` it could not write trained for most of an hour first.
 #[test]
 fn arguments_out_of_range_are_refused_before_anything_runs() {
     let zero = "0 is not in 1..";
@@ -303,6 +304,19 @@ fn arguments_out_of_range_are_refused_before_anything_runs() {
         // (A negative number is a value here, refused by its range, not "unexpected argument".)
         (&["eval", "--size", "8", "--budget", "-1"], budget),
         (&["bench", "--sizes", "3"], "3 is not in 8..=2048"),
+        // An output that cannot be written, before the work (before: after the whole training).
+        (
+            &["train", "--out", "Cargo.toml/x.bin"],
+            "cannot write Cargo.toml/x.bin: Cargo.toml is not a folder",
+        ),
+        (
+            &["train-vin", "--out", "src"],
+            "cannot write src: it is a folder",
+        ),
+        (
+            &["results", "--out", "Cargo.toml/r.md"],
+            "cannot write Cargo.toml/r.md: Cargo.toml is not a folder",
+        ),
         (
             &["eval", "--maps", "x.map", "--size", "8"],
             "'--maps <MAPS>' cannot be used with '--size <SIZE>'",
