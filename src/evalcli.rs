@@ -134,6 +134,17 @@ pub fn policy_maker_with(
     options: CnnOptions,
     network: Option<crate::model::GoseloNetConfig>,
 ) -> Result<PolicyMaker, String> {
+    // (Before, the expert and greedy ran without a word of the weights they were given.)
+    let planner = matches!(kind, PolicyKind::Expert | PolicyKind::Greedy);
+    if planner && weights.is_some() {
+        return Err(format!("the {} policy has no weights to load", kind.name()));
+    }
+    if (planner || kind == PolicyKind::Vin) && input.is_some() {
+        return Err(format!(
+            "the {} policy has no CNN input to choose (--input is for cnn, novisits and reactive)",
+            kind.name()
+        ));
+    }
     Ok(match kind {
         PolicyKind::Expert => Box::new(|| Box::new(ExpertPolicy::new())),
         PolicyKind::Greedy => Box::new(|| Box::new(GreedyPolicy)),
@@ -382,6 +393,26 @@ mod tests {
             movingai_outcomes(&dir.join("open.map.scen"), None, 0, &settings, &*make).unwrap_err();
         assert!(e.ends_with("open.map.scen is not a .map file (--maps takes a MovingAI .map file or a folder of them)"), "{e}");
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn weights_or_an_input_for_a_policy_without_them_are_refused() {
+        let bin = Some(crate::model::SHIPPED_WEIGHTS);
+        let err = |r: Result<PolicyMaker, String>| r.err().expect("refused");
+        assert_eq!(
+            err(policy_maker(PolicyKind::Expert, bin, None)),
+            "the expert policy has no weights to load"
+        );
+        assert_eq!(
+            err(policy_maker(PolicyKind::Greedy, bin, None)),
+            "the greedy policy has no weights to load"
+        );
+        assert!(
+            err(policy_maker(PolicyKind::Vin, None, Some(InputKind::Goselo)))
+                .starts_with("the vin policy has no CNN input to choose")
+        );
+        assert!(policy_maker(PolicyKind::Cnn, bin, Some(InputKind::Goselo)).is_ok());
+        assert!(policy_maker(PolicyKind::Expert, None, None).is_ok());
     }
 
     #[test]

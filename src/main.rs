@@ -115,8 +115,10 @@ mod cli {
             /// Scenarios per map, spread evenly across the buckets (0 = all).
             #[arg(long, default_value_t = 200)]
             per_map: usize,
-            /// Generated VIN-style worlds of this side instead of MovingAI files.
-            #[arg(long, conflicts_with_all = ["maps", "scen"])]
+            /// Generated VIN-style worlds of this side instead of MovingAI files (8 or more: a
+            /// world needs room for its tasks).
+            #[arg(long, conflicts_with_all = ["maps", "scen"],
+                  value_parser = clap::value_parser!(u32).range(8..=goselo::grid::MAX_SIDE as i64))]
             size: Option<u32>,
             #[arg(long, default_value_t = 100, value_parser = at_least_one())]
             count: usize,
@@ -194,7 +196,7 @@ mod cli {
             #[arg(long, default_value_t = goselo::encoder::DEFAULT_SIZE)]
             encoding_size: usize,
             /// Encodings timed per map.
-            #[arg(long, default_value_t = 200)]
+            #[arg(long, default_value_t = 200, value_parser = at_least_one())]
             reps: usize,
             /// Also time `pathfinding::dijkstra_all` for the replan.
             #[arg(long)]
@@ -491,6 +493,12 @@ mod cli {
                 jobs,
             } => {
                 check_writable(&out);
+                if let Some(m) = maps.as_ref().filter(|m| !m.is_dir()) {
+                    fail(format!(
+                        "--maps {} is not a folder of MovingAI maps",
+                        m.display()
+                    ));
+                }
                 let maps = maps.or_else(goselo::results::default_maps);
                 let cfg = goselo::results::ResultsConfig {
                     count,

@@ -304,6 +304,30 @@ fn arguments_out_of_range_are_refused_before_anything_runs() {
         // (A negative number is a value here, refused by its range, not "unexpected argument".)
         (&["eval", "--size", "8", "--budget", "-1"], budget),
         (&["bench", "--sizes", "3"], "3 is not in 8..=2048"),
+        (&["bench", "--reps", "0"], zero),
+        (&["eval", "--size", "3"], "3 is not in 8..=2048"),
+        (
+            &[
+                "results",
+                "--maps",
+                "Cargo.toml",
+                "--out",
+                "/tmp/goselo-results-refused.md",
+            ],
+            "--maps Cargo.toml is not a folder of MovingAI maps",
+        ),
+        (
+            &[
+                "eval",
+                "--policy",
+                "expert",
+                "--weights",
+                "weights/goselo.bin",
+                "--size",
+                "8",
+            ],
+            "the expert policy has no weights to load",
+        ),
         // An output that cannot be written, before the work (before: after the whole training).
         (
             &["train", "--out", "Cargo.toml/x.bin"],
