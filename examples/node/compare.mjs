@@ -1,10 +1,12 @@
 // Runs every policy of the npm package on one MovingAI map's far-apart task and prints the
 // comparison (reached, path length, ratio to optimal, ms per decision) as JSON lines.
-// Usage: node compare.mjs path/to/map.map [budget]
+// Usage: node compare.mjs path/to/map.map [budget] (in this folder after `npm install`, as
+// drive.mjs)
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { initSync, Navigator } from 'goselo';
 
+process.on('uncaughtException', (e) => { console.error(`compare.mjs: ${e.message}`); process.exit(2); });
 const require = createRequire(import.meta.url);
 initSync({ module: readFileSync(require.resolve('goselo/goselo_bg.wasm')) });
 

@@ -1,11 +1,15 @@
 // Drives a robot to the goal on a MovingAI map with the GOSELO CNN, from the npm package.
 // Usage: node drive.mjs [--weights FILE.bin] path/to/map.map [policy] [path/to/file.scen [n]]
 // (with a MovingAI scenario file, its n-th scenario, 1 by default, is the task; --weights: the
-// CNN's weights from `goselo train`, with the card FILE.json beside them when there is one)
+// CNN's weights from `goselo train`, with the card FILE.json beside them when there is one).
+// In this folder, after `bash scripts/build-wasm.sh` and `npm install` (package.json takes the
+// package from ../../pkg): node drive.mjs ../../www/maps/arena.map
 import { readFileSync, existsSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { initSync, Navigator } from 'goselo';
 
+// A file that cannot be read, a bad map or a policy the package does not have: its reason.
+process.on('uncaughtException', (e) => { console.error(`drive.mjs: ${e.message}`); process.exit(2); });
 const require = createRequire(import.meta.url);
 initSync({ module: readFileSync(require.resolve('goselo/goselo_bg.wasm')) });
 

@@ -59,6 +59,17 @@ const WEB_POLICIES: [PolicyKind; 4] = [
     PolicyKind::Greedy,
 ];
 
+/// The policy named `name`. A name no policy has is refused with the web build's policies
+/// (not `goselo eval`'s, which the baselines' names are told of by [`make_policy`]).
+fn web_policy(name: &str) -> Result<PolicyKind, JsError> {
+    name.parse().map_err(|_| {
+        JsError::new(&format!(
+            "unknown policy '{name}' (expected {})",
+            crate::names::or_list(WEB_POLICIES.map(PolicyKind::name))
+        ))
+    })
+}
+
 /// The page drives with the GOSELO CNN by default.
 fn default_policy() -> PolicyKind {
     PolicyKind::Cnn
@@ -251,7 +262,7 @@ impl WasmNavigator {
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
     ) -> Result<(), JsError> {
-        let kind: PolicyKind = js_string("name", &name)?.parse().map_err(js_err)?;
+        let kind = web_policy(&js_string("name", &name)?)?;
         self.nav
             .set_policy(make_policy(kind, self.weights.as_ref())?)
             .map_err(js_err)?;
@@ -473,7 +484,7 @@ impl WasmNavigator {
         } else {
             policies
                 .iter()
-                .map(|p| p.parse().map_err(js_err))
+                .map(|p| web_policy(p))
                 .collect::<Result<_, _>>()?
         };
         let made = kinds

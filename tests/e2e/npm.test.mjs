@@ -54,3 +54,28 @@ test('npm pack, install into a fresh folder, drive to the goal on a MovingAI map
   assert.ok(Math.abs(runs[2].pathRatio - 1) < 1e-9);
   assert.ok(runs[0].medianMsPerDecision > 0);
 });
+
+test('the node examples run where they are, after npm install in examples/node; a bad map is refused in words', () => {
+  const here = join(root, 'examples/node');
+  // package.json takes the package from ../../pkg (a link, nothing fetched).
+  execFileSync('npm', ['install', '--no-audit', '--no-fund', '--offline'], { cwd: here });
+  const dir = mkdtempSync(join(tmpdir(), 'goselo-example-'));
+  const map = join(dir, 'open.map');
+  writeFileSync(map, `type octile\nheight 20\nwidth 20\nmap\n${'....................\n'.repeat(20)}`);
+  const res = JSON.parse(execFileSync('node', ['drive.mjs', map, 'expert'], { cwd: here }).toString());
+  assert.equal(res.status, 'arrived');
+  writeFileSync(join(dir, 'bad.map'), 'type octile\nheight 2\nwidth 2\nmap\n.x\n..\n');
+  // Before, a stack trace; and the usage said nothing of where the package comes from.
+  for (const [args, says] of [
+    [[join(dir, 'bad.map')], /^drive\.mjs: line 5: unknown terrain character 'x' at column 2\n$/],
+    [[join(dir, 'gone.map')], /^drive\.mjs: ENOENT: no such file or directory/],
+    [[map, 'astar'], /^drive\.mjs: unknown policy 'astar' \(expected cnn, vin, expert or greedy\)\n$/],
+  ]) {
+    const r = spawnSync('node', ['drive.mjs', ...args], { cwd: here });
+    assert.equal(r.status, 2, String(args));
+    assert.match(r.stderr.toString(), says);
+  }
+  const bad = spawnSync('node', ['compare.mjs', map, '0'], { cwd: here });
+  assert.equal(bad.status, 2);
+  assert.match(bad.stderr.toString(), /^compare\.mjs: budget must be a number between 0\.1 and 100/);
+});

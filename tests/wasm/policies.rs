@@ -66,7 +66,12 @@ fn compare_runs_the_web_policies_on_this_task_and_checks_its_arguments() {
     let ratio = js_sys::Reflect::get(&run, &JsValue::from_str("pathRatio")).unwrap();
     assert!(ratio.is_null(), "{ratio:?}");
     let bad = |p: &[&str], budget: f64| message(n.compare(js_list(p), budget).unwrap_err());
-    assert!(bad(&["astar"], 2.0).contains("astar"));
+    // The web build's policies, not `goselo eval`'s (before: "expected cnn, vin, reactive,
+    // novisits, expert or greedy", two of which are then refused here).
+    assert_eq!(
+        bad(&["astar"], 2.0),
+        "unknown policy 'astar' (expected cnn, vin, expert or greedy)"
+    );
     assert!(bad(&["reactive"], 2.0).contains("goselo eval"));
     assert!(bad(&["expert"], f64::NAN).contains("budget"));
     assert!(bad(&["expert"], 0.0).contains("budget"));
@@ -108,6 +113,11 @@ fn vin_is_a_web_policy_and_the_other_baselines_say_where_they_run() {
     // The shipped VIN in wasm on fixed 16² worlds (validation measured 92 % natively).
     let wins = wins_on_fixed_worlds(8, || Box::new(goselo::vin::VinPolicy::shipped().unwrap()));
     assert!(wins >= 6, "VIN reached the goal in {wins}/10 worlds");
+    let m = message(n.set_policy(js("astar")).err().unwrap());
+    assert_eq!(
+        m,
+        "unknown policy 'astar' (expected cnn, vin, expert or greedy)"
+    );
     let m = message(n.set_policy(js("reactive")).err().unwrap());
     assert!(m.contains("goselo eval"), "{m}");
     assert_eq!(
