@@ -9,12 +9,14 @@ use crate::model::{shipped_config, Cpu, GoseloNet, GoseloNetConfig};
 /// `FILE.bin`): `None` when there is no such file, an error when it cannot be read. Cards
 /// written before the shape named its input channels get them from the card's input kind.
 pub fn network_of_card(card: &std::path::Path) -> Option<Result<GoseloNetConfig, String>> {
+    trained_on(card).map(|r| r.map(|(net, _)| net))
+}
+
+/// The network shape and the input written on a training card ([`network_of_card`], with the
+/// input the weights were trained on).
+pub fn trained_on(card: &std::path::Path) -> Option<Result<(GoseloNetConfig, InputKind), String>> {
     let text = std::fs::read_to_string(card).ok()?;
-    Some(
-        card_network(&text)
-            .map(|(net, _)| net)
-            .map_err(|e| format!("{}: {e}", card.display())),
-    )
+    Some(card_network(&text).map_err(|e| format!("{}: {e}", card.display())))
 }
 
 /// The network shape and the input a training card's text names (the input is GOSELO's on

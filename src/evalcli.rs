@@ -97,6 +97,41 @@ pub fn policy_maker(
     policy_maker_with(kind, weights, input, CnnOptions::default(), None)
 }
 
+/// The input the CNN of `kind` is shown with weights of a file (`file`, for the error) whose
+/// card says they were trained on `trained` (`None`: no card), where `asked` is `--input`.
+/// The card's input unless `--input` or the policy's own input (the baselines') says
+/// another, which is refused: such weights would drive on inputs they never saw. (Before,
+/// `--weights` on `goselo-sqrt` weights without `--input goselo-sqrt` ran them on the GOSELO map.)
+pub fn cnn_input(
+    kind: PolicyKind,
+    asked: Option<InputKind>,
+    trained: Option<InputKind>,
+    file: &str,
+) -> Result<Option<InputKind>, String> {
+    let Some(t) = trained else {
+        return Ok(asked);
+    };
+    let own = match kind {
+        PolicyKind::NoVisits => Some(InputKind::NoVisits),
+        PolicyKind::Reactive => Some(InputKind::Reactive),
+        _ => None,
+    };
+    match (asked, own) {
+        (Some(a), _) if a != t => Err(format!(
+            "{file} was trained on the '{}' input (its card says so), not '{}'",
+            t.name(),
+            a.name()
+        )),
+        (None, Some(o)) if o != t => Err(format!(
+            "the {} policy sees the '{}' input, and {file} was trained on the '{}' input (its card says so)",
+            kind.name(),
+            o.name(),
+            t.name()
+        )),
+        _ => Ok(Some(t)),
+    }
+}
+
 /// How the CNN policies decide (both on by default; off gives the paper's rollout).
 #[derive(Clone, Copy, Debug)]
 pub struct CnnOptions {
@@ -393,6 +428,35 @@ mod tests {
             movingai_outcomes(&dir.join("open.map.scen"), None, 0, &settings, &*make).unwrap_err();
         assert!(e.ends_with("open.map.scen is not a .map file (--maps takes a MovingAI .map file or a folder of them)"), "{e}");
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn the_input_of_weights_is_their_cards_and_another_is_refused() {
+        use InputKind::*;
+        let f = "w.bin";
+        // No card: as asked (or the policy's own, later).
+        assert_eq!(cnn_input(PolicyKind::Cnn, None, None, f), Ok(None));
+        assert_eq!(
+            cnn_input(PolicyKind::Cnn, Some(GoseloSqrt), None, f),
+            Ok(Some(GoseloSqrt))
+        );
+        // A card: its input, also without --input.
+        assert_eq!(
+            cnn_input(PolicyKind::Cnn, None, Some(GoseloSqrt), f),
+            Ok(Some(GoseloSqrt))
+        );
+        assert_eq!(
+            cnn_input(PolicyKind::NoVisits, None, Some(NoVisits), f),
+            Ok(Some(NoVisits))
+        );
+        assert_eq!(
+            cnn_input(PolicyKind::Cnn, Some(NoVisits), Some(Goselo), f).unwrap_err(),
+            "w.bin was trained on the 'goselo' input (its card says so), not 'novisits'"
+        );
+        assert_eq!(
+            cnn_input(PolicyKind::Reactive, None, Some(Goselo), f).unwrap_err(),
+            "the reactive policy sees the 'reactive' input, and w.bin was trained on the 'goselo' input (its card says so)"
+        );
     }
 
     #[test]

@@ -391,11 +391,31 @@ mod cli {
                     mirror: !no_mirror,
                     escape: !no_escape,
                 };
-                let network = weights
+                // The card beside CNN weights: their shape and the input they were trained on
+                // (VIN's card is of another network, its shape fixed).
+                let cnn = matches!(
+                    policy,
+                    goselo::PolicyKind::Cnn
+                        | goselo::PolicyKind::NoVisits
+                        | goselo::PolicyKind::Reactive
+                );
+                let card = weights
                     .as_ref()
-                    .and_then(|p| goselo::card::network_of_card(&p.with_extension("json")))
+                    .filter(|_| cnn)
+                    .and_then(|p| goselo::card::trained_on(&p.with_extension("json")))
                     .transpose()
                     .unwrap_or_else(|e| fail(e));
+                let input = match (&weights, &card) {
+                    (Some(p), Some((_, trained))) => goselo::evalcli::cnn_input(
+                        policy,
+                        input,
+                        Some(*trained),
+                        &p.display().to_string(),
+                    )
+                    .unwrap_or_else(|e| fail(e)),
+                    _ => input,
+                };
+                let network = card.map(|(net, _)| net);
                 let weights = weights.map(|p| {
                     std::fs::read(&p)
                         .unwrap_or_else(|e| fail(format!("cannot read {}: {e}", p.display())))

@@ -328,6 +328,10 @@ fn arguments_out_of_range_are_refused_before_anything_runs() {
             ],
             "the expert policy has no weights to load",
         ),
+        (
+            &["eval", "--weights", "weights/goselo.bin", "--input", "novisits", "--size", "8"],
+            "weights/goselo.bin was trained on the 'goselo' input (its card says so), not 'novisits'",
+        ),
         // An output that cannot be written, before the work (before: after the whole training).
         (
             &["train", "--out", "Cargo.toml/x.bin"],
@@ -355,5 +359,27 @@ fn arguments_out_of_range_are_refused_before_anything_runs() {
         assert!(err.contains(says), "{args:?}: {err}");
         assert!(!err.contains("panicked"), "{args:?}: {err}");
         assert!(out.stdout.is_empty(), "{args:?}: nothing ran");
+    }
+}
+
+/// Each shipped weights file runs through `eval --weights` with its policy: VIN's too, whose
+/// card is not a CNN's (before: "weights/vin.json: missing field `input`").
+#[test]
+fn every_shipped_weights_file_runs_through_eval_weights() {
+    for (policy, file) in [
+        ("cnn", "weights/goselo.bin"),
+        ("vin", "weights/vin.bin"),
+        ("novisits", "weights/novisits.bin"),
+        ("reactive", "weights/reactive.bin"),
+    ] {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_goselo"))
+            .args(["eval", "--policy", policy, "--weights", file])
+            .args(["--size", "8", "--count", "2", "--corner", "cut", "--json"])
+            .output()
+            .expect("goselo runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{policy}: {err}");
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+        assert_eq!(v["episodes"], 2, "{policy}");
     }
 }
