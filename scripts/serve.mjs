@@ -29,12 +29,28 @@ export function serve(port = 8080, host = '127.0.0.1') {
       res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
     }
   });
-  return new Promise((ok) => server.listen(port, host, () => ok(server)));
+  return new Promise((ok, fail) => {
+    server.once('error', fail);
+    server.listen(port, host, () => ok(server));
+  });
+}
+
+/** Why `text` is no port to serve on (a whole number from 0, any free port, to 65535), or null. */
+export function badPort(text) {
+  return /^\d{1,5}$/.test(text) && Number(text) <= 65535 ? null : `the port must be a whole number from 0 to 65535, not '${text}'`;
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
-  const port = Number(process.argv[2] ?? 8080);
-  const server = await serve(port);
-  const { port: p } = server.address();
-  console.log(`GOSELO demo: http://127.0.0.1:${p}/`);
+  const arg = process.argv[2] ?? '8080';
+  const why = badPort(arg);
+  if (why) { console.error(`serve.mjs: ${why}`); process.exit(2); }
+  try {
+    const server = await serve(Number(arg));
+    console.log(`GOSELO demo: http://127.0.0.1:${server.address().port}/`);
+  } catch (e) {
+    console.error(e.code === 'EADDRINUSE'
+      ? `serve.mjs: port ${arg} is in use (another demo?); PORT=<another> bash scripts/demo.sh serves on another`
+      : `serve.mjs: cannot serve on port ${arg}: ${e.message}`);
+    process.exit(2);
+  }
 }
