@@ -1,0 +1,202 @@
+//! The `goselo` command line: its subcommands and their arguments, each checked as it is
+//! parsed (clap), so that a bad one is refused before anything runs.
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(
+    name = "goselo",
+    version,
+    about = "GOSELO robot navigation: benchmarks, training, evaluation"
+)]
+pub struct Args {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// A count that must be at least 1 (no episodes, epochs or steps would make figures of
+/// nothing, or weights trained on nothing written over the shipped ones).
+fn at_least_one() -> clap::builder::RangedU64ValueParser<usize> {
+    clap::builder::RangedU64ValueParser::new().range(1..)
+}
+
+/// A step budget in times the optimal number of moves, as the wasm binding takes it.
+fn budget_times(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(b) if (0.1..=100.0).contains(&b) => Ok(b),
+        _ => Err(format!(
+            "the budget must be a number from 0.1 to 100, not '{s}'"
+        )),
+    }
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Train the GOSELO CNN from nothing and write the weights and their card.
+    Train {
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().seed)]
+        seed: u64,
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().expert_episodes, value_parser = clap::value_parser!(u64).range(1..))]
+        expert_episodes: u64,
+        /// DAgger rounds after the expert round.
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().dagger_rounds)]
+        dagger_rounds: u32,
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().dagger_episodes, value_parser = clap::value_parser!(u64).range(1..))]
+        dagger_episodes: u64,
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().epochs_per_round, value_parser = clap::value_parser!(u32).range(1..))]
+        epochs: u32,
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().validation_episodes, value_parser = at_least_one())]
+        validation_episodes: usize,
+        /// Let the last round's learning rate fall linearly towards zero.
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().anneal)]
+        anneal: bool,
+        /// DAgger rounds roll out the policy as eval and the page drive it (mirror
+        /// averaging and loop escape), not the paper's rollout (tried, not shipped).
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().full_rollout)]
+        full_rollout: bool,
+        /// The network's input: goselo, a baseline's (novisits, reactive), goselo-local
+        /// (GOSELO plus a local view), goselo-sqrt (the obstacle means' square roots) or
+        /// goselo-near (the crops of a goal at most 64 cells away on the way to the real
+        /// one); the last three tried, not shipped.
+        #[arg(long, default_value = "goselo")]
+        input: goselo::encoder::InputKind,
+        /// The training maps: small (the shipped weights' and the baselines': standard with
+        /// VIN-style worlds of 12²–28² four times as often), standard (the weights' before
+        /// it), large (standard plus caves and MovingAI-sized maps), offices (small plus
+        /// office grids of small rooms with one-cell doors; tried) or detours (small's maps,
+        /// every other task the one of 8 with the longest way round against the straight
+        /// line; tried).
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().mix)]
+        mix: goselo::dataset::MixKind,
+        /// Channels of the three convolutions (default: the shipped network's).
+        #[arg(long, value_delimiter = ',', value_parser = at_least_one())]
+        channels: Option<Vec<usize>>,
+        /// Width of the hidden layer (default: the shipped network's).
+        #[arg(long, value_parser = at_least_one())]
+        hidden: Option<usize>,
+        /// Where to write the weights (the card goes beside them, `.json`); default
+        /// `weights/<input>.bin`.
+        #[arg(long)]
+        out: Option<std::path::PathBuf>,
+    },
+    /// Train the VIN baseline from nothing and write `weights/vin.bin` and its card.
+    TrainVin {
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        #[arg(long, default_value_t = 5000, value_parser = at_least_one())]
+        steps: usize,
+        #[arg(long, default_value_t = 3e-3)]
+        learning_rate: f64,
+        #[arg(long, default_value_t = 100, value_parser = at_least_one())]
+        validation_episodes: usize,
+        #[arg(long, default_value = "weights/vin.bin")]
+        out: std::path::PathBuf,
+    },
+    /// Run a policy on MovingAI scenarios or generated worlds and print the figures.
+    Eval {
+        #[arg(long, default_value = "cnn")]
+        policy: goselo::PolicyKind,
+        /// A MovingAI `.map` file or a folder of them.
+        #[arg(long)]
+        maps: Option<std::path::PathBuf>,
+        /// A `.scen` file whose lines name maps in the `--maps` folder (default: every
+        /// `<map>.scen` beside the maps).
+        #[arg(long)]
+        scen: Option<std::path::PathBuf>,
+        /// Scenarios per map, spread evenly across the buckets (0 = all).
+        #[arg(long, default_value_t = 200)]
+        per_map: usize,
+        /// Generated VIN-style worlds of this side instead of MovingAI files (8 or more: a
+        /// world needs room for its tasks).
+        #[arg(long, conflicts_with_all = ["maps", "scen"],
+              value_parser = clap::value_parser!(u32).range(8..=goselo::grid::MAX_SIDE as i64))]
+        size: Option<u32>,
+        #[arg(long, default_value_t = 100, value_parser = at_least_one())]
+        count: usize,
+        #[arg(long, default_value_t = 1000)]
+        seed: u64,
+        #[arg(long, default_value = "nocut")]
+        corner: goselo::CornerRule,
+        /// Step budget, in multiples of the optimal number of moves (0.1 to 100).
+        #[arg(long, default_value_t = 2.0, value_parser = budget_times, allow_negative_numbers = true)]
+        budget: f64,
+        /// Unknown terrain: the robot starts knowing nothing and sees with its laser
+        /// (±50°, 100 cells); every policy plans on what it has seen.
+        #[arg(long)]
+        unknown: bool,
+        /// Weights to load instead of the shipped ones (the network's shape is read from
+        /// the card beside them, `FILE.json`, when there is one).
+        #[arg(long)]
+        weights: Option<std::path::PathBuf>,
+        /// The input the CNN weights were trained on (default: the policy's own).
+        #[arg(long)]
+        input: Option<goselo::encoder::InputKind>,
+        /// The CNN without mirror averaging (one forward pass per decision, as in the paper).
+        #[arg(long)]
+        no_mirror: bool,
+        /// The CNN without loop escape (the paper's rollout).
+        #[arg(long)]
+        no_escape: bool,
+        /// Also give the figures by optimal path length (bands 0–32, 32–64, … 1024+ cells;
+        /// JSON key `by_length`).
+        #[arg(long)]
+        by_length: bool,
+        /// Also give the figures by detour, the optimal length over the straight-line
+        /// distance (bands 1–1.05, 1.05–1.25, 1.25–1.5, 1.5–2, 2–4, 4+; JSON key `by_detour`).
+        #[arg(long)]
+        by_detour: bool,
+        /// Episodes run at once, one thread each (0 = one per core). The outcomes are the
+        /// same for any value; the decision times are not when the threads share cores.
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Every policy (GOSELO, VIN, reactive CNN, GOSELO without visits, expert) on the same
+    /// scenarios, known and unknown terrain; writes a Markdown table.
+    Results {
+        #[arg(long, default_value_t = goselo::results::ResultsConfig::default().count, value_parser = at_least_one())]
+        count: usize,
+        #[arg(long, default_value_t = goselo::results::ResultsConfig::default().per_map)]
+        per_map: usize,
+        #[arg(long, default_value_t = goselo::results::ResultsConfig::default().vin_per_map)]
+        vin_per_map: usize,
+        #[arg(long, default_value_t = goselo::results::ResultsConfig::default().unknown_per_map)]
+        unknown_per_map: usize,
+        #[arg(long, default_value_t = goselo::results::ResultsConfig::default().vin_unknown_count, value_parser = at_least_one())]
+        vin_unknown_count: usize,
+        /// Seed of the generated worlds (not used in training or tuning).
+        #[arg(long, default_value_t = goselo::results::ResultsConfig::default().seed)]
+        seed: u64,
+        /// MovingAI maps folder (default ../shared/data/movingai).
+        #[arg(long)]
+        maps: Option<std::path::PathBuf>,
+        #[arg(long, default_value = "docs/results.md")]
+        out: std::path::PathBuf,
+        /// Episodes run at once, as for `eval` (the table's decision times share the cores).
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+    },
+    /// Median time of one encoding and one expert replan on generated maps.
+    Bench {
+        /// Map sides (8 or more: a VIN-style world needs room for its tasks).
+        #[arg(long, value_delimiter = ',', default_value = "32,128,512,1024",
+              value_parser = clap::value_parser!(u32).range(8..=goselo::grid::MAX_SIDE as i64))]
+        sizes: Vec<u32>,
+        /// Encoding side.
+        #[arg(long, default_value_t = goselo::encoder::DEFAULT_SIZE)]
+        encoding_size: usize,
+        /// Encodings timed per map.
+        #[arg(long, default_value_t = 200, value_parser = at_least_one())]
+        reps: usize,
+        /// Also time `pathfinding::dijkstra_all` for the replan.
+        #[arg(long)]
+        with_crate: bool,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Time one decision instead: GOSELO, VIN and expert replanning.
+        #[arg(long)]
+        decisions: bool,
+    },
+}
