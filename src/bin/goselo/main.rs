@@ -51,6 +51,23 @@ mod cli {
         let _ = std::fs::remove_file(&probe);
     }
 
+    /// The card written beside trained weights: the command as run, the training and network
+    /// configurations, the file's size and the training's measured report.
+    fn training_card(
+        cfg: &impl serde::Serialize,
+        net_cfg: &impl serde::Serialize,
+        bytes: usize,
+        report: &impl serde::Serialize,
+    ) -> serde_json::Value {
+        serde_json::json!({
+            "command": std::env::args().collect::<Vec<_>>().join(" "),
+            "config": cfg,
+            "network": net_cfg,
+            "bytes": bytes,
+            "report": report,
+        })
+    }
+
     fn write_weights(out: &std::path::Path, bytes: &[u8], card: &serde_json::Value) {
         if let Some(dir) = out.parent() {
             let _ = std::fs::create_dir_all(dir);
@@ -126,13 +143,7 @@ mod cli {
                 }
                 let (net, report) = goselo::train::train(&cfg, &net_cfg, false);
                 let bytes = net.to_bytes();
-                let card = serde_json::json!({
-                    "command": std::env::args().collect::<Vec<_>>().join(" "),
-                    "config": cfg,
-                    "network": net_cfg,
-                    "bytes": bytes.len(),
-                    "report": report,
-                });
+                let card = training_card(&cfg, &net_cfg, bytes.len(), &report);
                 write_weights(&out, &bytes, &card);
                 println!(
                     "wrote {} ({} bytes) and its card in {:.0} s",
@@ -159,13 +170,7 @@ mod cli {
                 let net_cfg = goselo::vin::VinConfig::new();
                 let (net, report) = goselo::vintrain::train(&cfg, &net_cfg, false);
                 let bytes = net.to_bytes();
-                let card = serde_json::json!({
-                    "command": std::env::args().collect::<Vec<_>>().join(" "),
-                    "config": cfg,
-                    "network": net_cfg,
-                    "bytes": bytes.len(),
-                    "report": report,
-                });
+                let card = training_card(&cfg, &net_cfg, bytes.len(), &report);
                 write_weights(&out, &bytes, &card);
                 println!(
                     "wrote {} ({} bytes) in {:.0} s",
