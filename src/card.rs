@@ -42,7 +42,8 @@ pub fn card_network(text: &str) -> Result<(GoseloNetConfig, InputKind), String> 
         #[serde(default)]
         input: InputKind,
     }
-    let card: Card = serde_json::from_str(text).map_err(|e| e.to_string())?;
+    let card: Card =
+        serde_json::from_str(crate::formats::without_bom(text)).map_err(|e| e.to_string())?;
     let (net, input) = (card.network, card.config.input);
     let config = GoseloNetConfig::new()
         .with_in_channels(net.in_channels.unwrap_or(input.channels()))
@@ -215,6 +216,13 @@ mod tests {
         .unwrap();
         let net = network_of_card(&card).unwrap().unwrap();
         assert_eq!((net.in_channels, net.channels), (6, [8, 16, 32]));
+        // A card saved by an editor that puts a byte order mark first reads the same.
+        std::fs::write(
+            &card,
+            "\u{feff}{\"network\": {\"input\": 32, \"channels\": [8, 16, 32], \"hidden\": 128}}",
+        )
+        .unwrap();
+        assert_eq!(network_of_card(&card).unwrap().unwrap().hidden, 128);
         std::fs::write(
             &card,
             r#"{"config": {"input": "goselo-local"},

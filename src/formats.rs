@@ -6,9 +6,10 @@
 
 use crate::grid::{Cell, Grid, GridError, MAX_SIDE};
 
-/// A file could not be read: where and why.
+/// A file could not be read: where and why. It shows as `line N: reason`, or as the reason
+/// alone where the problem is the whole input (an image's size), which has no line.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("line {line}: {reason}")]
+#[error("{}{reason}", if *line == 0 { String::new() } else { format!("line {line}: ") })]
 pub struct FormatError {
     /// 1-based line number (0 when the problem is the whole input, e.g. image size).
     pub line: usize,
@@ -22,6 +23,12 @@ impl FormatError {
             reason: reason.into(),
         }
     }
+}
+
+/// The text without the byte order mark that some editors (Windows Notepad) put before the
+/// first line; a browser's `File.text()` drops it, `std::fs::read_to_string` keeps it.
+pub fn without_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
 }
 
 fn grid_error(line: usize, e: GridError) -> FormatError {
@@ -48,7 +55,7 @@ pub fn movingai_passable(ch: char) -> Option<bool> {
 /// assert!(goselo::formats::parse_movingai_map("type octile\nheight x\n").is_err());
 /// ```
 pub fn parse_movingai_map(text: &str) -> Result<Grid, FormatError> {
-    let mut lines = text
+    let mut lines = without_bom(text)
         .lines()
         .enumerate()
         .map(|(i, l)| (i + 1, l.trim_end_matches('\r')));
@@ -211,7 +218,7 @@ impl Scenario {
 /// ```
 pub fn parse_movingai_scen(text: &str) -> Result<Vec<Scenario>, FormatError> {
     let mut out = Vec::new();
-    let mut lines = text
+    let mut lines = without_bom(text)
         .lines()
         .enumerate()
         .map(|(i, l)| (i + 1, l.trim_end_matches('\r')));
@@ -377,8 +384,25 @@ mod tests {
     }
 
     #[test]
+    fn a_byte_order_mark_before_the_first_line_is_skipped() {
+        // As Notepad saves UTF-8; it was "unexpected header line starting with '\u{feff}type'".
+        let map = "\u{feff}type octile\nheight 1\nwidth 2\nmap\n.@\n";
+        assert_eq!(parse_movingai_map(map).unwrap().width(), 2);
+        let scen = "\u{feff}version 1\n0\tm.map\t2\t1\t0\t0\t0\t0\t0\n";
+        assert_eq!(parse_movingai_scen(scen).unwrap().len(), 1);
+        // Only at the start: one inside a row is still an unknown character.
+        assert!(parse_movingai_map("type octile\nheight 1\nwidth 2\nmap\n.\u{feff}\n").is_err());
+    }
+
+    #[test]
     fn rgba_size_is_checked() {
-        assert!(grid_from_rgba(2, 2, &[0; 15]).is_err());
+        // A whole-input problem has no line to name: the reason alone (it read "line 0: …").
+        let short = grid_from_rgba(2, 2, &[0; 15]).unwrap_err();
+        assert_eq!(short.to_string(), "a 2x2 RGBA image has 16 bytes, got 15");
+        let wide = grid_from_rgba(3000, 2, &[]).unwrap_err().to_string();
+        assert_eq!(wide, "a map may be at most 2048x2048 cells, got 3000x2");
+        let bad_row = parse_movingai_map("type octile\nheight 1\nwidth 2\nmap\n.\n").unwrap_err();
+        assert!(bad_row.to_string().starts_with("line 5: "), "{bad_row}");
         assert!(grid_from_rgba(0, 2, &[]).is_err());
         // Transparent dark pixels are free.
         let g = grid_from_rgba(1, 1, &[0, 0, 0, 0]).unwrap();
