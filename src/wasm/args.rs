@@ -46,6 +46,73 @@ pub(super) fn js_strings(name: &str, v: &JsValue) -> Result<Vec<String>, JsError
         .collect()
 }
 
+/// What a JS value is, for an error: `null`, `undefined` or its `typeof`.
+fn kind_of(v: &JsValue) -> String {
+    if v.is_null() {
+        "null".into()
+    } else {
+        v.js_typeof().as_string().unwrap_or_default()
+    }
+}
+
+/// Whole numbers in `0..=max` from a plain JS array, each checked, or, when `v` is none,
+/// the error that names what it should have been (`typed`). wasm-bindgen's own slice
+/// arguments threw a bare `TypeError` ("Cannot read properties of null (reading 'length')")
+/// for `null`, and wrapped 300 or -1 silently into a byte.
+fn js_array_numbers(name: &str, v: &JsValue, typed: &str, max: u32) -> Result<Vec<u32>, JsError> {
+    if !js_sys::Array::is_array(v) {
+        return Err(JsError::new(&format!(
+            "{name} must be a {typed} or an array of numbers, got {}",
+            kind_of(v)
+        )));
+    }
+    js_sys::Array::from(v)
+        .iter()
+        .enumerate()
+        .map(|(i, x)| match x.as_f64() {
+            Some(n) => whole(&format!("{name}[{i}]"), n, 0.0, max as f64),
+            None => Err(JsError::new(&format!(
+                "{name}[{i}] must be a number, got {}",
+                kind_of(&x)
+            ))),
+        })
+        .collect()
+}
+
+/// Bytes from a `Uint8Array` (copied as they are) or an array of whole numbers 0 to 255.
+pub(super) fn js_bytes(name: &str, v: &JsValue) -> Result<Vec<u8>, JsError> {
+    if let Some(t) = v.dyn_ref::<js_sys::Uint8Array>() {
+        return Ok(t.to_vec());
+    }
+    let n = js_array_numbers(name, v, "Uint8Array", u8::MAX as u32)?;
+    Ok(n.into_iter().map(|b| b as u8).collect())
+}
+
+/// Optional bytes: `undefined` and `null` are `None`, else as [`js_bytes`].
+pub(super) fn optional_js_bytes(name: &str, v: &JsValue) -> Result<Option<Vec<u8>>, JsError> {
+    if v.is_undefined() || v.is_null() {
+        Ok(None)
+    } else {
+        js_bytes(name, v).map(Some)
+    }
+}
+
+/// Map coordinates (each 0 to `MAX_SIDE - 1`) from a `Uint32Array` or an array of numbers.
+pub(super) fn js_coordinates(name: &str, v: &JsValue) -> Result<Vec<u32>, JsError> {
+    let max = MAX_SIDE - 1;
+    let Some(t) = v.dyn_ref::<js_sys::Uint32Array>() else {
+        return js_array_numbers(name, v, "Uint32Array", max);
+    };
+    let n = t.to_vec();
+    match n.iter().position(|&c| c > max) {
+        Some(i) => Err(JsError::new(&format!(
+            "{name}[{i}] must be a whole number between 0 and {max}, got {}",
+            n[i]
+        ))),
+        None => Ok(n),
+    }
+}
+
 /// A whole number in `lo..=hi` from a JS number.
 pub(super) fn whole(name: &str, v: f64, lo: f64, hi: f64) -> Result<u32, JsError> {
     if !v.is_finite() || v.fract() != 0.0 || v < lo || v > hi {

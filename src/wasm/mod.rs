@@ -16,8 +16,8 @@ use wasm_bindgen::prelude::*;
 
 mod args;
 use args::{
-    cell, check_budget, js_err, js_string, js_strings, named_cell, optional_js_string, page_clock,
-    to_js, whole,
+    cell, check_budget, js_bytes, js_coordinates, js_err, js_string, js_strings, named_cell,
+    optional_js_bytes, optional_js_string, page_clock, to_js, whole,
 };
 
 /// The types of the JS values the entry points return, in `pkg/goselo.d.ts`.
@@ -177,11 +177,16 @@ impl WasmNavigator {
 
     /// A navigator on RGBA pixels (dark opaque pixels are obstacles).
     #[wasm_bindgen(js_name = fromRgba)]
-    pub fn from_rgba(width: f64, height: f64, rgba: &[u8]) -> Result<WasmNavigator, JsError> {
+    pub fn from_rgba(
+        width: f64,
+        height: f64,
+        #[wasm_bindgen(unchecked_param_type = "Uint8Array | number[]")] rgba: JsValue,
+    ) -> Result<WasmNavigator, JsError> {
         let m = MAX_SIDE as f64;
         let w = whole("width", width, 1.0, m)?;
         let h = whole("height", height, 1.0, m)?;
-        Self::on_grid(formats::grid_from_rgba(w, h, rgba).map_err(js_err)?)
+        let rgba = js_bytes("rgba", &rgba)?;
+        Self::on_grid(formats::grid_from_rgba(w, h, &rgba).map_err(js_err)?)
     }
 
     /// A navigator on a generated map (`vin`, `rooms`, `maze`, `noise`, `caves` or `offices`).
@@ -279,11 +284,12 @@ impl WasmNavigator {
     #[wasm_bindgen(js_name = setWeights)]
     pub fn set_weights(
         &mut self,
-        bytes: &[u8],
+        #[wasm_bindgen(unchecked_param_type = "Uint8Array | number[]")] bytes: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "string | null")] card: JsValue,
     ) -> Result<u32, JsError> {
+        let bytes = js_bytes("bytes", &bytes)?;
         let card = optional_js_string("card", &card)?;
-        let net = crate::card::user_network(bytes, card.as_deref(), PAGE_ENCODING_SIZE)
+        let net = crate::card::user_network(&bytes, card.as_deref(), PAGE_ENCODING_SIZE)
             .map_err(js_err)?;
         let parameters = burn::module::Module::num_params(&net);
         if self.policy == PolicyKind::Cnn {
@@ -365,7 +371,14 @@ impl WasmNavigator {
     /// where the robot stands), as `path()` gave it; in unknown terrain `known` is what it had
     /// seen, as `known()` gave it (omit it to keep what this navigator has seen). Visits,
     /// steps, path length and heading follow from the path. On an error nothing changes.
-    pub fn resume(&mut self, path: &[u32], known: Option<Vec<u8>>) -> Result<(), JsError> {
+    pub fn resume(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Uint32Array | number[]")] path: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Uint8Array | number[] | null")]
+        known: JsValue,
+    ) -> Result<(), JsError> {
+        let path = js_coordinates("path", &path)?;
+        let known = optional_js_bytes("known", &known)?;
         if path.len() % 2 != 0 {
             return Err(JsError::new(&format!(
                 "the path has {} numbers; it needs x, y pairs",

@@ -66,7 +66,9 @@ test('any arguments from plain JS give a result or an Error that says why, and t
         done++;
       } catch (e) {
         const what = `${isStatic ? 'Navigator.' : ''}${name}(${show(args)}) threw ${e?.constructor?.name}: ${e}`;
-        assert.ok(e instanceof Error && !(e instanceof WebAssembly.RuntimeError), what);
+        // The binding's own Error, never a RuntimeError (a panic) nor a TypeError of the glue
+        // (a null where bytes were due threw "Cannot read properties of null").
+        assert.ok(e instanceof Error && e.constructor === Error, what);
         assert.ok(e.message.length > 0, what);
         refused++;
       }

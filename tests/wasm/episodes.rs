@@ -26,7 +26,7 @@ fn an_episode_is_resumed_from_its_path_and_what_was_seen() {
     }
     let mut b = WasmNavigator::from_movingai(js(SMALL_MAP)).unwrap();
     b.set_unknown_terrain(true);
-    b.resume(&a.path(), Some(a.known())).unwrap();
+    b.resume(u32s(&a.path()), bytes(&a.known())).unwrap();
     assert_eq!(b.path(), a.path());
     assert_eq!(b.known(), a.known());
     assert_eq!(state(&b)["steps"], 3);
@@ -42,8 +42,63 @@ fn an_episode_is_resumed_from_its_path_and_what_was_seen() {
         (vec![9, 0], None, "outside the 6x4 map"),
         (vec![0, 0], Some(vec![0; 5]), "has 5 cells, the map 24"),
     ] {
-        let m = message(b.resume(&path, known).err().unwrap());
+        let known = known.map_or(JsValue::NULL, |k: Vec<u8>| bytes(&k));
+        let m = message(b.resume(u32s(&path), known).err().unwrap());
         assert!(m.contains(why), "{m}");
+    }
+    assert_eq!(b.path(), a.path());
+    // A path or memory that is no array of whole numbers is named, not a bare `TypeError`
+    // or a number wrapped into range: plain arrays are read, and each value is checked.
+    let plain: js_sys::Array = a.path().iter().map(|&c| JsValue::from(c)).collect();
+    b.resume(plain.into(), JsValue::UNDEFINED).unwrap();
+    assert_eq!(b.path(), a.path());
+    let bad_memory: js_sys::Array = (0..24)
+        .map(|i| JsValue::from(if i == 23 { 300 } else { 1 }))
+        .collect();
+    for (path, known, why) in [
+        (
+            JsValue::NULL,
+            JsValue::NULL,
+            "path must be a Uint32Array or an array of numbers, got null",
+        ),
+        (
+            JsValue::UNDEFINED,
+            JsValue::NULL,
+            "path must be a Uint32Array or an array of numbers, got undefined",
+        ),
+        (
+            js("0,0"),
+            JsValue::NULL,
+            "path must be a Uint32Array or an array of numbers, got string",
+        ),
+        (
+            js_sys::Array::of2(&0.into(), &(-1).into()).into(),
+            JsValue::NULL,
+            "path[1] must be a whole number between 0 and 2047, got -1",
+        ),
+        (
+            js_sys::Array::of2(&0.into(), &js("a")).into(),
+            JsValue::NULL,
+            "path[1] must be a number, got string",
+        ),
+        (
+            u32s(&[0, 5000]),
+            JsValue::NULL,
+            "path[1] must be a whole number between 0 and 2047, got 5000",
+        ),
+        (
+            u32s(&a.path()),
+            JsValue::from(5),
+            "known must be a Uint8Array or an array of numbers, got number",
+        ),
+        (
+            u32s(&a.path()),
+            bad_memory.into(),
+            "known[23] must be a whole number between 0 and 255, got 300",
+        ),
+    ] {
+        let m = message(b.resume(path, known).err().unwrap());
+        assert_eq!(m, why);
     }
     assert_eq!(b.path(), a.path());
 }

@@ -24,6 +24,16 @@ fn js(s: &str) -> JsValue {
     JsValue::from_str(s)
 }
 
+/// Bytes as a JS `Uint8Array`, as the entry points take them.
+fn bytes(b: &[u8]) -> JsValue {
+    js_sys::Uint8Array::from(b).into()
+}
+
+/// Numbers as a JS `Uint32Array`.
+fn u32s(n: &[u32]) -> JsValue {
+    js_sys::Uint32Array::from(n).into()
+}
+
 /// A JS array of strings.
 fn js_list(items: &[&str]) -> JsValue {
     items

@@ -41,7 +41,7 @@ fn rgba_bytes_load_and_bad_sizes_are_errors() {
         let i = (y * 8 + 4) * 4;
         px[i..i + 3].copy_from_slice(&[0, 0, 0]);
     }
-    let n = WasmNavigator::from_rgba(8.0, 8.0, &px).unwrap();
+    let n = WasmNavigator::from_rgba(8.0, 8.0, bytes(&px)).unwrap();
     assert_eq!(n.cells().iter().filter(|&&c| c == 1).count(), 4);
     for (w, h, len) in [
         (8.0, 8.0, 10),
@@ -49,10 +49,45 @@ fn rgba_bytes_load_and_bad_sizes_are_errors() {
         (f64::NAN, 8.0, 256),
         (1e9, 1.0, 4),
     ] {
-        assert!(WasmNavigator::from_rgba(w, h, &px[..len.min(px.len())]).is_err());
+        assert!(WasmNavigator::from_rgba(w, h, bytes(&px[..len.min(px.len())])).is_err());
     }
-    let huge = WasmNavigator::from_rgba(5000.0, 5000.0, &[]).err().unwrap();
+    let huge = WasmNavigator::from_rgba(5000.0, 5000.0, bytes(&[]))
+        .err()
+        .unwrap();
     assert!(message(huge).contains("width"));
+    // The pixels as a plain array are read the same; no array, or a value that is no byte,
+    // is named (it was a bare `TypeError`, and 300 wrapped silently to 44).
+    let plain: js_sys::Array = px.iter().map(|&b| JsValue::from(b)).collect();
+    let again = WasmNavigator::from_rgba(8.0, 8.0, plain.into()).unwrap();
+    assert_eq!(again.cells(), n.cells());
+    let m = message(
+        WasmNavigator::from_rgba(1.0, 1.0, JsValue::NULL)
+            .err()
+            .unwrap(),
+    );
+    assert_eq!(
+        m,
+        "rgba must be a Uint8Array or an array of numbers, got null"
+    );
+    let wide: js_sys::Array = [0, 0, 300, 255].iter().map(|&b| JsValue::from(b)).collect();
+    let m = message(
+        WasmNavigator::from_rgba(1.0, 1.0, wide.into())
+            .err()
+            .unwrap(),
+    );
+    assert_eq!(
+        m,
+        "rgba[2] must be a whole number between 0 and 255, got 300"
+    );
+    let m = message(
+        WasmNavigator::from_rgba(2.0, 2.0, bytes(&[0; 15]))
+            .err()
+            .unwrap(),
+    );
+    assert_eq!(
+        m, "a 2x2 RGBA image has 16 bytes, got 15",
+        "no line 0 for a whole image"
+    );
 }
 
 #[wasm_bindgen_test]

@@ -159,7 +159,7 @@ fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
     let mut n = WasmNavigator::from_builtin(js("vin16")).unwrap();
     n.step().unwrap();
     for bad in [&b"not weights"[..], &[], &SHIPPED_WEIGHTS[..1000]] {
-        let m = message(n.set_weights(bad, JsValue::NULL).err().unwrap());
+        let m = message(n.set_weights(bytes(bad), JsValue::NULL).err().unwrap());
         assert!(m.starts_with("cannot read the weights: "), "{m}");
     }
     assert_eq!(state(&n)["customWeights"], false);
@@ -169,7 +169,7 @@ fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
     for i in 0..300 {
         let mut m = SHIPPED_WEIGHTS.to_vec();
         m[i] ^= 0xff;
-        refused += n.set_weights(&m, JsValue::NULL).is_err() as u32;
+        refused += n.set_weights(bytes(&m), JsValue::NULL).is_err() as u32;
     }
     assert!(refused > 100, "{refused} of 300 refused");
     n.use_shipped_weights().unwrap();
@@ -177,8 +177,8 @@ fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
 
     // A network of another shape: refused without its card, driving with it.
     let narrow = GoseloNetConfig::new().with_hidden(64);
-    let bytes = narrow.init::<Cpu>(&Default::default()).to_bytes();
-    let m = message(n.set_weights(&bytes, JsValue::NULL).err().unwrap());
+    let record = narrow.init::<Cpu>(&Default::default()).to_bytes();
+    let m = message(n.set_weights(bytes(&record), JsValue::NULL).err().unwrap());
     assert!(
         m.contains("fc1.weight is [768, 64], in this network [768, 192]"),
         "{m}"
@@ -186,7 +186,7 @@ fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
     let card =
         r#"{"network": {"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 64}}"#;
     let parameters = narrow.parameters().unwrap() as u32;
-    assert_eq!(n.set_weights(&bytes, js(card)).unwrap(), parameters);
+    assert_eq!(n.set_weights(bytes(&record), js(card)).unwrap(), parameters);
     let s = state(&n);
     assert_eq!(
         (&s["customWeights"], &s["steps"]),
@@ -197,7 +197,8 @@ fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
     let runs = json(&n.compare(js_list(&["cnn"]), 2.0).unwrap());
     assert_eq!(runs[0]["policy"], "cnn");
     // The shipped weights given back as a file drive as the shipped ones do.
-    n.set_weights(SHIPPED_WEIGHTS, JsValue::NULL).unwrap();
+    n.set_weights(bytes(SHIPPED_WEIGHTS), JsValue::NULL)
+        .unwrap();
     n.use_shipped_weights().unwrap();
     assert_eq!(state(&n)["customWeights"], false);
 }
@@ -226,10 +227,18 @@ fn a_value_that_is_not_a_string_where_one_is_due_is_named() {
     let m = message(n.set_corner_rule(JsValue::UNDEFINED).unwrap_err());
     assert_eq!(m, "name must be a string, got undefined");
     let m = message(
-        n.set_weights(goselo::model::SHIPPED_WEIGHTS, num.clone())
+        n.set_weights(bytes(goselo::model::SHIPPED_WEIGHTS), num.clone())
             .unwrap_err(),
     );
     assert_eq!(m, "card must be a string, got number");
+    let m = message(
+        n.set_weights(JsValue::UNDEFINED, JsValue::NULL)
+            .unwrap_err(),
+    );
+    assert_eq!(
+        m,
+        "bytes must be a Uint8Array or an array of numbers, got undefined"
+    );
     let m = message(n.compare(js("cnn"), 2.0).unwrap_err());
     assert_eq!(m, "policies must be an array of strings, got string");
     let mixed: js_sys::Array = [js("expert"), num].into_iter().collect();
@@ -238,6 +247,6 @@ fn a_value_that_is_not_a_string_where_one_is_due_is_named() {
     assert_eq!(state(&n), before, "nothing changed");
     // An absent card is the shipped shape, as before.
     assert!(n
-        .set_weights(goselo::model::SHIPPED_WEIGHTS, JsValue::UNDEFINED)
+        .set_weights(bytes(goselo::model::SHIPPED_WEIGHTS), JsValue::UNDEFINED)
         .is_ok());
 }
