@@ -60,7 +60,8 @@ fn kind_of(v: &JsValue) -> String {
 /// arguments threw a bare `TypeError` ("Cannot read properties of null (reading 'length')")
 /// for `null`, and wrapped 300 or -1 silently into a byte.
 fn js_array_numbers(name: &str, v: &JsValue, typed: &str, max: u32) -> Result<Vec<u32>, JsError> {
-    if !js_sys::Array::is_array(v) {
+    // Any other typed array is read value by value, as a plain array.
+    if !js_sys::Array::is_array(v) && !js_sys::ArrayBuffer::is_view(v) {
         return Err(JsError::new(&format!(
             "{name} must be a {typed} or an array of numbers, got {}",
             kind_of(v)
@@ -79,9 +80,13 @@ fn js_array_numbers(name: &str, v: &JsValue, typed: &str, max: u32) -> Result<Ve
         .collect()
 }
 
-/// Bytes from a `Uint8Array` (copied as they are) or an array of whole numbers 0 to 255.
+/// Bytes from a `Uint8Array` or `Uint8ClampedArray` (a canvas's `ImageData.data`), copied
+/// as they are, or an array of whole numbers 0 to 255.
 pub(super) fn js_bytes(name: &str, v: &JsValue) -> Result<Vec<u8>, JsError> {
     if let Some(t) = v.dyn_ref::<js_sys::Uint8Array>() {
+        return Ok(t.to_vec());
+    }
+    if let Some(t) = v.dyn_ref::<js_sys::Uint8ClampedArray>() {
         return Ok(t.to_vec());
     }
     let n = js_array_numbers(name, v, "Uint8Array", u8::MAX as u32)?;

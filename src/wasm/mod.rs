@@ -175,12 +175,14 @@ impl WasmNavigator {
         Self::on_grid(formats::parse_movingai_map(&map).map_err(js_err)?)
     }
 
-    /// A navigator on RGBA pixels (dark opaque pixels are obstacles).
+    /// A navigator on RGBA pixels (dark opaque pixels are obstacles), such as a canvas's
+    /// `ImageData.data`.
     #[wasm_bindgen(js_name = fromRgba)]
     pub fn from_rgba(
         width: f64,
         height: f64,
-        #[wasm_bindgen(unchecked_param_type = "Uint8Array | number[]")] rgba: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Uint8Array | Uint8ClampedArray | number[]")]
+        rgba: JsValue,
     ) -> Result<WasmNavigator, JsError> {
         let m = MAX_SIDE as f64;
         let w = whole("width", width, 1.0, m)?;

@@ -29,6 +29,7 @@ export async function drive(mapText: string, scenText: string): Promise<number> 
   const runs: Comparison[] = nav.compare([], 2);
   const ratio: number | null = runs[0]?.pathRatio ?? null;
   const path: Uint32Array = nav.path();
+  const fromCanvas: Navigator = Navigator.fromRgba(2, 1, new ImageData(2, 1).data);
   const enc: Float32Array = encodeState(4, 3, new Uint8Array(12), new Uint32Array(12), 0, 0, 3, 2, 8);
   nav.free();
   // @ts-expect-error: a status the navigator never reports
@@ -41,5 +42,6 @@ export async function drive(mapText: string, scenText: string): Promise<number> 
   nav.setWeights('weights/goselo.bin');
   // @ts-expect-error: parseScenarios is static
   nav.parseScenarios(scenText);
+  fromCanvas.free();
   return path.length + enc.length + (ratio ?? 0) + goal.x + parameters + (custom ? 1 : 0);
 }

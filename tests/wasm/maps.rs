@@ -60,6 +60,14 @@ fn rgba_bytes_load_and_bad_sizes_are_errors() {
     let plain: js_sys::Array = px.iter().map(|&b| JsValue::from(b)).collect();
     let again = WasmNavigator::from_rgba(8.0, 8.0, plain.into()).unwrap();
     assert_eq!(again.cells(), n.cells());
+    // A canvas's ImageData.data (a Uint8ClampedArray), as the glue took it before, and
+    // another typed array, value by value.
+    let clamped: JsValue = js_sys::Uint8ClampedArray::from(&px[..]).into();
+    let from_canvas = WasmNavigator::from_rgba(8.0, 8.0, clamped).unwrap();
+    assert_eq!(from_canvas.cells(), n.cells());
+    let wide: Vec<u16> = px.iter().map(|&b| b as u16).collect();
+    let from_u16 = WasmNavigator::from_rgba(8.0, 8.0, js_sys::Uint16Array::from(&wide[..]).into());
+    assert_eq!(from_u16.unwrap().cells(), n.cells());
     let m = message(
         WasmNavigator::from_rgba(1.0, 1.0, JsValue::NULL)
             .err()
