@@ -355,8 +355,9 @@ impl Navigator {
     }
 
     /// Which version of the true map this is: the known map's version in known terrain (the
-    /// two are one), the true map's in unknown terrain. Switching the terrain bumps both.
-    fn truth_key(&self) -> (bool, u64) {
+    /// two are one), the true map's in unknown terrain. Switching the terrain bumps both. What
+    /// is computed on the true map may be kept while this stays the same.
+    pub fn truth_key(&self) -> (bool, u64) {
         match self.unknown {
             Some(_) => (true, self.truth_version),
             None => (false, self.map_version),

@@ -12,6 +12,8 @@ use crate::planner::CostField;
 use crate::policy::{ExpertPolicy, GreedyPolicy, Policy, PolicyKind};
 use crate::scenarios::far_pair;
 use serde::Serialize;
+use std::cell::RefCell;
+use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
 mod args;
@@ -85,7 +87,14 @@ pub struct WasmNavigator {
     policy: PolicyKind,
     /// The network of the `cnn` policy when not the shipped one ([`WasmNavigator::set_weights`]).
     weights: Option<GoseloNet<Cpu>>,
+    /// The true map's cost-to-go field to the goal, kept while the true map, the goal and the
+    /// rule stay the same: `optimalLength`, `budgetSteps` and `expertPath`, which the page asks
+    /// for together, each ran a Dijkstra of its own (1.4–1.9 s each on a 2048² map in node).
+    goal_field: RefCell<Option<(FieldKey, Rc<CostField>)>>,
 }
+
+/// What a goal field was computed for: the true map's version, the goal and the rule.
+type FieldKey = ((bool, u64), Cell, CornerRule);
 
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
@@ -125,15 +134,30 @@ impl WasmNavigator {
             nav,
             policy,
             weights: None,
+            goal_field: RefCell::new(None),
         })
+    }
+
+    /// The cost-to-go field of the true map to the goal under the current rule, computed
+    /// once for each version of the true map, goal and rule.
+    fn goal_field(&self) -> Rc<CostField> {
+        let key = (self.nav.truth_key(), self.nav.goal(), self.nav.rule());
+        let mut kept = self.goal_field.borrow_mut();
+        match &*kept {
+            Some((k, f)) if *k == key => f.clone(),
+            _ => {
+                let f = Rc::new(CostField::new(self.nav.truth(), key.1, key.2));
+                *kept = Some((key, f.clone()));
+                f
+            }
+        }
     }
 
     /// Where this episode started, and the cost-to-go field of the true map to the goal
     /// under the current rule.
-    fn episode_start_field(&self) -> (Cell, CostField) {
+    fn episode_start_field(&self) -> (Cell, Rc<CostField>) {
         let start = self.nav.path().first().copied().unwrap_or(self.nav.agent());
-        let f = CostField::new(self.nav.truth(), self.nav.goal(), self.nav.rule());
-        (start, f)
+        (start, self.goal_field())
     }
 
     fn on_grid(grid: Grid) -> Result<WasmNavigator, JsError> {
@@ -472,9 +496,8 @@ impl WasmNavigator {
     /// empty when there is none.
     #[wasm_bindgen(js_name = expertPath)]
     pub fn expert_path(&self) -> Vec<u32> {
-        let truth = self.nav.truth();
-        let f = CostField::new(truth, self.nav.goal(), self.nav.rule());
-        f.path(truth, self.nav.agent())
+        self.goal_field()
+            .path(self.nav.truth(), self.nav.agent())
             .unwrap_or_default()
             .iter()
             .flat_map(|c| [c.x, c.y])

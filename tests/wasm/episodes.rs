@@ -166,6 +166,68 @@ fn the_step_budget_is_the_comparisons_from_the_episodes_start() {
     assert_eq!(walled.budget_steps(2.0).unwrap(), None);
 }
 
+/// The optimal length, the budget and the expert's path come from one goal field, kept while
+/// the true map, the goal and the rule stay the same: after each change they are what a fresh
+/// navigator on that map and task gives.
+#[wasm_bindgen_test]
+fn the_optimal_length_budget_and_expert_path_follow_each_change_of_map_goal_rule_and_terrain() {
+    type Figures = (Option<f64>, Option<f64>, Vec<u32>);
+    let figures = |n: &WasmNavigator| -> Figures {
+        (
+            n.optimal_length(),
+            n.budget_steps(2.0).unwrap(),
+            n.expert_path(),
+        )
+    };
+    let fresh = |n: &WasmNavigator, rule: &str| -> Figures {
+        let s = state(n);
+        let at = |k: &str, c: &str| s[k][c].as_f64().unwrap();
+        let mut f = WasmNavigator::from_movingai(js(&n.to_movingai())).unwrap();
+        f.set_corner_rule(js(rule)).unwrap();
+        f.set_task(
+            at("agent", "x"),
+            at("agent", "y"),
+            at("goal", "x"),
+            at("goal", "y"),
+        )
+        .unwrap();
+        figures(&f)
+    };
+    let mut n = WasmNavigator::from_movingai(js(&format!(
+        "type octile\nheight 20\nwidth 20\nmap\n{}",
+        "....................\n".repeat(20)
+    )))
+    .unwrap();
+    n.set_task(2.0, 10.0, 17.0, 10.0).unwrap();
+    let mut seen = vec![figures(&n)];
+    assert_eq!(seen[0], fresh(&n, "nocut"));
+    // `moves`: the change moves the figures (another way, if not another length), so a field
+    // kept too long would show.
+    let mut check = |n: &WasmNavigator, rule: &str, what: &str, moves: bool| {
+        let now = figures(n);
+        assert_eq!(now, fresh(n, rule), "after {what}");
+        let before = seen.last().unwrap();
+        assert_eq!(moves, now != *before, "whether {what} moved the figures");
+        seen.push(now);
+    };
+    n.paint(9.0, 10.0, 3.0, true).unwrap();
+    check(&n, "nocut", "a wall painted across the way", true);
+    n.set_goal(17.0, 3.0).unwrap();
+    check(&n, "nocut", "another goal", true);
+    n.set_corner_rule(js("cut")).unwrap();
+    check(&n, "cut", "another corner rule", true);
+    // The same true map, seen through the laser: the same figures.
+    n.set_unknown_terrain(true);
+    check(&n, "cut", "unknown terrain", false);
+    n.step().unwrap();
+    n.set_task(2.0, 10.0, 17.0, 3.0).unwrap();
+    n.paint(14.0, 6.0, 2.0, true).unwrap();
+    check(&n, "cut", "a wall painted in unknown terrain", true);
+    n.set_unknown_terrain(false);
+    n.paint(9.0, 10.0, 3.0, false).unwrap();
+    check(&n, "cut", "the first wall erased in known terrain", true);
+}
+
 #[wasm_bindgen_test]
 fn state_exposes_path_visits_encoding_and_expert_path() {
     let mut n = WasmNavigator::from_builtin(js("vin16")).unwrap();
