@@ -141,6 +141,9 @@ function refreshExpertPath() {
 
 /** The episode's optimal length (from where it started: the robot may have stepped since). */
 async function refreshOptimal() {
+  // Unknown until the worker answers (a Dijkstra over the map, about a second at 2048²), not
+  // the last map's or goal's figures.
+  [optimal, budget, expertPath] = [0, null, null];
   // Posted at once: the worker answers them in turn, without a round trip between.
   [optimal, budget, expertPath] = await Promise.all([call('optimal'), call('budget', { times: 2 }), call('expertPath')]);
 }
@@ -185,6 +188,7 @@ async function load(src, extra = {}, { rebuild = false, keepScenarios = rebuild 
     accept(snap);
     view.resetVisits();
     view.resize();
+    statusLine(); // the new map's, not the last one's "goal reached" while the figures come
     await refreshOptimal();
     if (!rebuild) { edits.clear(); showHistory(); }
     if (stoppedAtGoal) setPlaying(true);

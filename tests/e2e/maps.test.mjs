@@ -42,6 +42,38 @@ test('a map uploaded after the robot reached the goal drives at once; one upload
   await page.close();
 });
 
+test('while a big map\'s optimal length is computed the page shows none, not the last map\'s, nor its "goal reached"', async () => {
+  const { page, errors } = await open(env);
+  await setSpeed(page, 60);
+  const first = await waitFor(page, (s) => s.status === 'arrived');
+  // Every frame from here: the map, the optimal length and the status line as shown.
+  await page.evaluate(() => {
+    window.__frames = [];
+    const row = (name) => [...document.querySelectorAll('#stats dt')].find((d) => d.textContent === name)?.nextElementSibling.textContent;
+    const frame = () => {
+      window.__frames.push({ map: row('map'), optimal: row('optimal'), status: document.getElementById('status').textContent });
+      if (window.__frames.length < 3000) requestAnimationFrame(frame);
+    };
+    requestAnimationFrame(frame);
+  });
+  await page.waitForFunction(() => window.__frames.length > 0);
+  const before = await page.evaluate(() => window.__frames.at(-1));
+  assert.equal(before.status, 'goal reached', `${first.width}² map`);
+  // 1024²: the page waits a few hundred ms for the optimal length, the budget and the path.
+  await uploadText(page, 'open1024.map', openMap(1024));
+  await page.waitForFunction((old) => ((f) => f.map === '1024×1024' && !['–', old].includes(f.optimal))(window.__frames.at(-1)), before.optimal, { timeout: 30000 });
+  const frames = await page.evaluate(() => window.__frames.filter((f) => f.map === '1024×1024'));
+  const final = frames.at(-1).optimal;
+  assert.match(final, /^\d+\.\d$/);
+  assert.notEqual(final, before.optimal);
+  for (const f of frames) {
+    assert.ok(f.optimal === '–' || f.optimal === final, `the last map's optimal length shown: ${JSON.stringify(f)}`);
+    assert.notEqual(f.status, 'goal reached', `the last map's status shown: ${JSON.stringify(f)}`);
+  }
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('a bad upload shows the line and reason and keeps the current map', async () => {
   const { page } = await open(env);
   const before = await state(page);
