@@ -11,6 +11,9 @@ cargo fmt --check
 cargo clippy --all-targets -- -D warnings
 cargo clippy --target wasm32-unknown-unknown --tests -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
+# The wasm build's docs too: the binding (goselo::wasm) exists only there, and a link to a
+# native-only item breaks only there.
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --target wasm32-unknown-unknown
 
 echo "== native tests (cargo test --release)"
 cargo test --release

@@ -52,7 +52,7 @@ pub fn run_episode(
     run_episode_timed(ep, rule, policy, budget, encoding_size, &mut now)
 }
 
-/// [`run_episode`] with the decisions timed by `now` (milliseconds from any origin): the
+/// `run_episode` (native only) with the decisions timed by `now` (milliseconds from any origin): the
 /// system clock natively, `performance.now()` in WebAssembly, where `std::time` has none.
 pub fn run_episode_timed(
     ep: Episode,
