@@ -17,9 +17,10 @@ use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
 mod args;
+mod measure;
 use args::{
-    cell, check_budget, js_bytes, js_coordinates, js_err, js_string, js_strings, named_cell,
-    optional_js_bytes, optional_js_string, page_clock, to_js, whole,
+    cell, js_bytes, js_coordinates, js_err, js_string, named_cell, optional_js_bytes,
+    optional_js_string, to_js, whole,
 };
 
 /// The types of the JS values the entry points return, in `pkg/goselo.d.ts`.
@@ -90,11 +91,8 @@ pub struct WasmNavigator {
     /// The true map's cost-to-go field to the goal, kept while the true map, the goal and the
     /// rule stay the same: `optimalLength`, `budgetSteps` and `expertPath`, which the page asks
     /// for together, each ran a Dijkstra of its own (1.4–1.9 s each on a 2048² map in node).
-    goal_field: RefCell<Option<(FieldKey, Rc<CostField>)>>,
+    goal_field: RefCell<Option<(measure::FieldKey, Rc<CostField>)>>,
 }
-
-/// What a goal field was computed for: the true map's version, the goal and the rule.
-type FieldKey = ((bool, u64), Cell, CornerRule);
 
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
@@ -136,28 +134,6 @@ impl WasmNavigator {
             weights: None,
             goal_field: RefCell::new(None),
         })
-    }
-
-    /// The cost-to-go field of the true map to the goal under the current rule, computed
-    /// once for each version of the true map, goal and rule.
-    fn goal_field(&self) -> Rc<CostField> {
-        let key = (self.nav.truth_key(), self.nav.goal(), self.nav.rule());
-        let mut kept = self.goal_field.borrow_mut();
-        match &*kept {
-            Some((k, f)) if *k == key => f.clone(),
-            _ => {
-                let f = Rc::new(CostField::new(self.nav.truth(), key.1, key.2));
-                *kept = Some((key, f.clone()));
-                f
-            }
-        }
-    }
-
-    /// Where this episode started, and the cost-to-go field of the true map to the goal
-    /// under the current rule.
-    fn episode_start_field(&self) -> (Cell, Rc<CostField>) {
-        let start = self.nav.path().first().copied().unwrap_or(self.nav.agent());
-        (start, self.goal_field())
     }
 
     fn on_grid(grid: Grid) -> Result<WasmNavigator, JsError> {
@@ -490,83 +466,6 @@ impl WasmNavigator {
     /// The GOSELO encoding of the current state, `6 x S x S` values, channel-planar.
     pub fn encoding(&self) -> Vec<f32> {
         self.nav.encode_now().data
-    }
-
-    /// The optimal path on the true map from the robot to the goal under the current rule, `[x0, y0, ...]`,
-    /// empty when there is none.
-    #[wasm_bindgen(js_name = expertPath)]
-    pub fn expert_path(&self) -> Vec<u32> {
-        self.goal_field()
-            .path(self.nav.truth(), self.nav.agent())
-            .unwrap_or_default()
-            .iter()
-            .flat_map(|c| [c.x, c.y])
-            .collect()
-    }
-
-    /// Runs each named policy (`cnn`, `vin`, `expert`, `greedy`; an empty list: all four) on
-    /// this task, one fresh robot each: from where the robot stands to the goal on the true
-    /// map, with the current corner rule and terrain, at most `budget` times the optimal
-    /// number of moves (2 as VIN scores). This navigator does not move. Decisions are timed
-    /// with `performance.now()`.
-    #[wasm_bindgen(unchecked_return_type = "Comparison[]")]
-    pub fn compare(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "string[]")] policies: JsValue,
-        budget: f64,
-    ) -> Result<JsValue, JsError> {
-        let policies = js_strings("policies", &policies)?;
-        check_budget(budget)?;
-        let kinds: Vec<PolicyKind> = if policies.is_empty() {
-            WEB_POLICIES.to_vec()
-        } else {
-            policies
-                .iter()
-                .map(|p| web_policy(p))
-                .collect::<Result<_, _>>()?
-        };
-        let made = kinds
-            .into_iter()
-            .map(|k| make_policy(k, self.weights.as_ref()))
-            .collect::<Result<Vec<_>, _>>()?;
-        let ep = crate::eval::Episode {
-            grid: self.nav.truth(),
-            start: self.nav.agent(),
-            goal: self.nav.goal(),
-            unknown: self.nav.unknown_terrain(),
-        };
-        let mut now = page_clock();
-        let runs = crate::eval::compare(
-            ep,
-            self.nav.rule(),
-            budget,
-            PAGE_ENCODING_SIZE,
-            made,
-            &mut now,
-        )
-        .ok_or_else(|| JsError::new("the goal cannot be reached from where the robot stands"))?;
-        to_js(&runs)
-    }
-
-    /// The optimal path length on the true map from where this episode started to the goal,
-    /// under the current rule (what "ratio to optimal" divides by); `undefined` when the goal
-    /// cannot be reached from there.
-    #[wasm_bindgen(js_name = optimalLength)]
-    pub fn optimal_length(&self) -> Option<f64> {
-        let (start, f) = self.episode_start_field();
-        f.reachable(start).then(|| f.distance(start))
-    }
-
-    /// The most moves this episode may take by the benchmarks' rule: `budget` times the
-    /// optimal number of moves from where it started to the goal, on the true map under the
-    /// current rule (2 as VIN and `goselo eval` score); `undefined` when the goal cannot be
-    /// reached from there.
-    #[wasm_bindgen(js_name = budgetSteps)]
-    pub fn budget_steps(&self, budget: f64) -> Result<Option<f64>, JsError> {
-        check_budget(budget)?;
-        let (start, f) = self.episode_start_field();
-        Ok(f.path(self.nav.truth(), start)
-            .map(|p| crate::eval::budget_steps(p.len() - 1, budget) as f64))
     }
 
     /// The map as MovingAI `.map` text.

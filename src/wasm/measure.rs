@@ -1,0 +1,119 @@
+//! What a run on the page is measured against: the expert's path, the optimal length and the
+//! step budget from the episode's start (all three from one cost-to-go field to the goal,
+//! kept while the true map, goal and rule stay), and the comparison of every policy on the
+//! task.
+
+use super::args::{check_budget, js_strings, page_clock, to_js};
+use super::{make_policy, web_policy, WasmNavigator, PAGE_ENCODING_SIZE, WEB_POLICIES};
+use crate::grid::{Cell, CornerRule};
+use crate::planner::CostField;
+use crate::policy::PolicyKind;
+use std::rc::Rc;
+use wasm_bindgen::prelude::*;
+
+/// What a goal field was computed for: the true map's version, the goal and the rule.
+pub(super) type FieldKey = ((bool, u64), Cell, CornerRule);
+
+impl WasmNavigator {
+    /// The cost-to-go field of the true map to the goal under the current rule, computed
+    /// once for each version of the true map, goal and rule.
+    fn goal_field(&self) -> Rc<CostField> {
+        let key = (self.nav.truth_key(), self.nav.goal(), self.nav.rule());
+        let mut kept = self.goal_field.borrow_mut();
+        match &*kept {
+            Some((k, f)) if *k == key => f.clone(),
+            _ => {
+                let f = Rc::new(CostField::new(self.nav.truth(), key.1, key.2));
+                *kept = Some((key, f.clone()));
+                f
+            }
+        }
+    }
+
+    /// Where this episode started, and the cost-to-go field of the true map to the goal
+    /// under the current rule.
+    fn episode_start_field(&self) -> (Cell, Rc<CostField>) {
+        let start = self.nav.path().first().copied().unwrap_or(self.nav.agent());
+        (start, self.goal_field())
+    }
+}
+
+#[wasm_bindgen(js_class = Navigator)]
+impl WasmNavigator {
+    /// The optimal path on the true map from the robot to the goal under the current rule, `[x0, y0, ...]`,
+    /// empty when there is none.
+    #[wasm_bindgen(js_name = expertPath)]
+    pub fn expert_path(&self) -> Vec<u32> {
+        self.goal_field()
+            .path(self.nav.truth(), self.nav.agent())
+            .unwrap_or_default()
+            .iter()
+            .flat_map(|c| [c.x, c.y])
+            .collect()
+    }
+
+    /// Runs each named policy (`cnn`, `vin`, `expert`, `greedy`; an empty list: all four) on
+    /// this task, one fresh robot each: from where the robot stands to the goal on the true
+    /// map, with the current corner rule and terrain, at most `budget` times the optimal
+    /// number of moves (2 as VIN scores). This navigator does not move. Decisions are timed
+    /// with `performance.now()`.
+    #[wasm_bindgen(unchecked_return_type = "Comparison[]")]
+    pub fn compare(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string[]")] policies: JsValue,
+        budget: f64,
+    ) -> Result<JsValue, JsError> {
+        let policies = js_strings("policies", &policies)?;
+        check_budget(budget)?;
+        let kinds: Vec<PolicyKind> = if policies.is_empty() {
+            WEB_POLICIES.to_vec()
+        } else {
+            policies
+                .iter()
+                .map(|p| web_policy(p))
+                .collect::<Result<_, _>>()?
+        };
+        let made = kinds
+            .into_iter()
+            .map(|k| make_policy(k, self.weights.as_ref()))
+            .collect::<Result<Vec<_>, _>>()?;
+        let ep = crate::eval::Episode {
+            grid: self.nav.truth(),
+            start: self.nav.agent(),
+            goal: self.nav.goal(),
+            unknown: self.nav.unknown_terrain(),
+        };
+        let mut now = page_clock();
+        let runs = crate::eval::compare(
+            ep,
+            self.nav.rule(),
+            budget,
+            PAGE_ENCODING_SIZE,
+            made,
+            &mut now,
+        )
+        .ok_or_else(|| JsError::new("the goal cannot be reached from where the robot stands"))?;
+        to_js(&runs)
+    }
+
+    /// The optimal path length on the true map from where this episode started to the goal,
+    /// under the current rule (what "ratio to optimal" divides by); `undefined` when the goal
+    /// cannot be reached from there.
+    #[wasm_bindgen(js_name = optimalLength)]
+    pub fn optimal_length(&self) -> Option<f64> {
+        let (start, f) = self.episode_start_field();
+        f.reachable(start).then(|| f.distance(start))
+    }
+
+    /// The most moves this episode may take by the benchmarks' rule: `budget` times the
+    /// optimal number of moves from where it started to the goal, on the true map under the
+    /// current rule (2 as VIN and `goselo eval` score); `undefined` when the goal cannot be
+    /// reached from there.
+    #[wasm_bindgen(js_name = budgetSteps)]
+    pub fn budget_steps(&self, budget: f64) -> Result<Option<f64>, JsError> {
+        check_budget(budget)?;
+        let (start, f) = self.episode_start_field();
+        Ok(f.path(self.nav.truth(), start)
+            .map(|p| crate::eval::budget_steps(p.len() - 1, budget) as f64))
+    }
+}
