@@ -55,12 +55,11 @@ fn kind_of(v: &JsValue) -> String {
     }
 }
 
-/// Whole numbers in `0..=max` from a plain JS array, each checked, or, when `v` is none,
-/// the error that names what it should have been (`typed`). wasm-bindgen's own slice
+/// Whole numbers in `0..=max` from a JS array or typed array, each value checked; anything
+/// else is an error that names what was due (`typed`, or an array). wasm-bindgen's own slice
 /// arguments threw a bare `TypeError` ("Cannot read properties of null (reading 'length')")
 /// for `null`, and wrapped 300 or -1 silently into a byte.
 fn js_array_numbers(name: &str, v: &JsValue, typed: &str, max: u32) -> Result<Vec<u32>, JsError> {
-    // Any other typed array is read value by value, as a plain array.
     if !js_sys::Array::is_array(v) && !js_sys::ArrayBuffer::is_view(v) {
         return Err(JsError::new(&format!(
             "{name} must be a {typed} or an array of numbers, got {}",

@@ -90,7 +90,8 @@ pub struct WasmNavigator {
     weights: Option<GoseloNet<Cpu>>,
     /// The true map's cost-to-go field to the goal, kept while the true map, the goal and the
     /// rule stay the same: `optimalLength`, `budgetSteps` and `expertPath`, which the page asks
-    /// for together, each ran a Dijkstra of its own (1.4–1.9 s each on a 2048² map in node).
+    /// for together, each ran a Dijkstra of its own (the three 3.0–3.6 s on a 2048² open map in node,
+    /// 1.0–1.4 s with the field shared: README, "Benchmarks").
     goal_field: RefCell<Option<(measure::FieldKey, Rc<CostField>)>>,
 }
 
