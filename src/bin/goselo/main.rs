@@ -51,24 +51,24 @@ mod cli {
         let _ = std::fs::remove_file(&probe);
     }
 
-    /// The card written beside trained weights: the command as run, the training and network
-    /// configurations, the file's size and the training's measured report.
-    fn training_card(
+    /// Writes trained weights to `out` and their card beside them (`out` with `.json`: the
+    /// command as run, the training and network configurations, the file's size and the
+    /// training's measured report), then says so with the training's `seconds`.
+    fn save_trained(
+        out: &std::path::Path,
+        bytes: &[u8],
         cfg: &impl serde::Serialize,
         net_cfg: &impl serde::Serialize,
-        bytes: usize,
         report: &impl serde::Serialize,
-    ) -> serde_json::Value {
-        serde_json::json!({
+        seconds: f64,
+    ) {
+        let card = serde_json::json!({
             "command": std::env::args().collect::<Vec<_>>().join(" "),
             "config": cfg,
             "network": net_cfg,
-            "bytes": bytes,
+            "bytes": bytes.len(),
             "report": report,
-        })
-    }
-
-    fn write_weights(out: &std::path::Path, bytes: &[u8], card: &serde_json::Value) {
+        });
         if let Some(dir) = out.parent() {
             let _ = std::fs::create_dir_all(dir);
         }
@@ -77,9 +77,15 @@ mod cli {
         let card_path = out.with_extension("json");
         std::fs::write(
             &card_path,
-            serde_json::to_string_pretty(card).expect("serialisable"),
+            serde_json::to_string_pretty(&card).expect("serialisable"),
         )
         .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", card_path.display())));
+        println!(
+            "wrote {} ({} bytes) and its card {} in {seconds:.0} s",
+            out.display(),
+            bytes.len(),
+            card_path.display()
+        );
     }
 
     /// Decisions one at a time (eval, results, bench): matrixmultiply's own threads, which
@@ -142,14 +148,13 @@ mod cli {
                     net_cfg.hidden = h;
                 }
                 let (net, report) = goselo::train::train(&cfg, &net_cfg, false);
-                let bytes = net.to_bytes();
-                let card = training_card(&cfg, &net_cfg, bytes.len(), &report);
-                write_weights(&out, &bytes, &card);
-                println!(
-                    "wrote {} ({} bytes) and its card in {:.0} s",
-                    out.display(),
-                    bytes.len(),
-                    report.seconds
+                save_trained(
+                    &out,
+                    &net.to_bytes(),
+                    &cfg,
+                    &net_cfg,
+                    &report,
+                    report.seconds,
                 );
             }
             Command::TrainVin {
@@ -169,14 +174,13 @@ mod cli {
                 };
                 let net_cfg = goselo::vin::VinConfig::new();
                 let (net, report) = goselo::vintrain::train(&cfg, &net_cfg, false);
-                let bytes = net.to_bytes();
-                let card = training_card(&cfg, &net_cfg, bytes.len(), &report);
-                write_weights(&out, &bytes, &card);
-                println!(
-                    "wrote {} ({} bytes) in {:.0} s",
-                    out.display(),
-                    bytes.len(),
-                    report.seconds
+                save_trained(
+                    &out,
+                    &net.to_bytes(),
+                    &cfg,
+                    &net_cfg,
+                    &report,
+                    report.seconds,
                 );
             }
             Command::Eval {
