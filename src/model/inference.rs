@@ -1,0 +1,161 @@
+//! The network's pass as the policy runs it ([`Inference`]): the logits of
+//! [`GoseloNet::forward`] within float rounding, in fewer and cheaper steps than burn's modules
+//! take for a batch of one or two.
+
+use super::GoseloNet;
+use burn::nn::Linear;
+use burn::tensor::backend::Backend;
+use burn::tensor::{Tensor, TensorData};
+
+/// A [`GoseloNet`] prepared for the policy's passes (batches of one or two): the logits of
+/// [`GoseloNet::forward`] within float rounding, in fewer and cheaper steps.
+///
+/// * Each convolution is im2col on the host and one burn matrix product (ndarray backend) of
+///   its weights, reshaped once to `[O, 9C]`, by the columns of the whole batch; bias, ReLU
+///   and layout on the host. In wasm under node burn's direct stride-2 convolution made one
+///   mirrored decision's network pass 1.4-2.2 ms, the im2col of burn's strided views
+///   1.0-1.6 ms (README, "Decision time"); the host im2col skips their copies.
+/// * The two fully connected layers are matrix-vector products on the host, with their
+///   weights copied out once. For a batch of two, burn's matrix product (matrixmultiply's
+///   8x8 tiles) computed four times the sums it kept; one mirrored decision took 14 % less
+///   time in node without it (an A/B run as `scripts/bench-ab.mjs` makes them).
+pub struct Inference<B: Backend> {
+    convs: Vec<(Tensor<B, 2>, Vec<f32>)>,
+    dense: [Dense; 2],
+    device: B::Device,
+}
+
+/// A fully connected layer on the host: `y = x W + b`, `W` row-major `[in, out]`.
+struct Dense {
+    weight: Vec<f32>,
+    bias: Vec<f32>,
+}
+
+impl Dense {
+    fn of<B: Backend>(layer: &Linear<B>) -> Dense {
+        let weight = layer.weight.val();
+        let out = weight.dims()[1];
+        Dense {
+            weight: host_floats(weight),
+            bias: match &layer.bias {
+                Some(b) => host_floats(b.val()),
+                None => vec![0.0; out],
+            },
+        }
+    }
+
+    /// `y = x W + b` for each of the `x.len() / in` rows of `x`, ReLU applied when `relu`.
+    fn apply(&self, x: &[f32], relu: bool) -> Vec<f32> {
+        let out = self.bias.len();
+        let inputs = self.weight.len() / out.max(1);
+        let mut y = Vec::with_capacity(x.len() / inputs.max(1) * out);
+        for x in x.chunks_exact(inputs.max(1)) {
+            let start = y.len();
+            y.extend_from_slice(&self.bias);
+            let row = &mut y[start..];
+            for (xi, w) in x.iter().zip(self.weight.chunks_exact(out.max(1))) {
+                row.iter_mut().zip(w).for_each(|(yo, wo)| *yo += xi * wo);
+            }
+        }
+        if relu {
+            y.iter_mut().for_each(|v| *v = v.max(0.0));
+        }
+        y
+    }
+}
+
+impl<B: Backend> Inference<B> {
+    /// `net`'s weights, laid out for the passes.
+    pub fn new(net: &GoseloNet<B>, device: &B::Device) -> Self {
+        let convs = [&net.conv1, &net.conv2, &net.conv3]
+            .into_iter()
+            .map(|conv| {
+                let weight = conv.weight.val();
+                let [out, c, kh, kw] = weight.dims();
+                let bias = match &conv.bias {
+                    Some(b) => host_floats(b.val()),
+                    None => vec![0.0; out],
+                };
+                (weight.reshape([out, c * kh * kw]), bias)
+            })
+            .collect();
+        Inference {
+            convs,
+            dense: [Dense::of(&net.fc1), Dense::of(&net.fc2)],
+            device: device.clone(),
+        }
+    }
+
+    /// The logits `[N * 8]` of the inputs `x`, `[N, C, S, S]` row-major.
+    pub fn logits(&self, x: &[f32], dims: [usize; 4]) -> Vec<f32> {
+        let (mut a, mut dims) = (None, dims);
+        for (weight, bias) in &self.convs {
+            let input = a.as_deref().unwrap_or(x);
+            let (y, d) = conv_as_matmul(weight, bias, input, dims, &self.device);
+            (a, dims) = (Some(y), d);
+        }
+        let hidden = self.dense[0].apply(&a.unwrap_or_default(), true);
+        self.dense[1].apply(&hidden, false)
+    }
+}
+
+/// A tensor's numbers as `f32` on the host (the ndarray backend's own buffer when it can).
+pub(super) fn host_floats<B: Backend, const D: usize>(t: Tensor<B, D>) -> Vec<f32> {
+    let n = t.shape().num_elements();
+    // `convert` makes the data f32, so `into_vec` cannot fail; zeros keep it total.
+    t.into_data()
+        .convert::<f32>()
+        .into_vec()
+        .unwrap_or_else(|_| vec![0.0; n])
+}
+
+/// One of the network's convolutions (3x3, stride 2, padding 1, as [`GoseloNetConfig::init`]
+/// makes them; `weight` reshaped to `[O, 9C]`) and its ReLU, on `x` (`[N, C, H, W]`
+/// row-major, on the host): im2col on the host into a `[9C, N·H'W']` matrix (zero where the
+/// padding is), the weights times it (one matrix product for the whole batch), then on the
+/// host the bias, the ReLU and the `[N, O, H', W']` order. The same sums as
+/// `conv.forward(x)` in another order. Returns the output and its dimensions.
+fn conv_as_matmul<B: Backend>(
+    weight: &Tensor<B, 2>,
+    bias: &[f32],
+    x: &[f32],
+    [n, c, h, w]: [usize; 4],
+    device: &B::Device,
+) -> (Vec<f32>, [usize; 4]) {
+    const K: usize = 3;
+    let (ho, wo) = (h.div_ceil(2), w.div_ceil(2));
+    let (rows, hw) = (c * K * K, ho * wo);
+    let mut columns = vec![0.0f32; rows * n * hw];
+    for (r, row) in columns.chunks_exact_mut(n * hw).enumerate() {
+        // Row r of the columns: channel r / 9, kernel offset (r % 9) / 3, r % 3 (the order of
+        // the weights' [C, 3, 3]).
+        let (ci, kh, kw) = (r / (K * K), (r % (K * K)) / K, r % K);
+        // Output columns whose input column 2·ox + kw - 1 lies inside (the rest is padding).
+        let lo = usize::from(kw == 0);
+        let hi = wo.min((w + 1 - kw).div_ceil(2));
+        for (b, dst) in row.chunks_exact_mut(hw).enumerate() {
+            let src = &x[(b * c + ci) * h * w..][..h * w];
+            for (oy, dst) in dst.chunks_exact_mut(wo).enumerate() {
+                // Input row 2·oy + kh - 1; the padding row reads 0.
+                let Some(y) = (2 * oy + kh).checked_sub(1).filter(|&y| y < h) else {
+                    continue;
+                };
+                let src = src[y * w..][2 * lo + kw - 1..].iter().step_by(2);
+                dst[lo..hi].iter_mut().zip(src).for_each(|(d, s)| *d = *s);
+            }
+        }
+    }
+    let columns: Tensor<B, 2> = Tensor::from_data(TensorData::new(columns, [rows, n * hw]), device);
+    let out = weight.dims()[0];
+    let y = host_floats(weight.clone().matmul(columns));
+    let mut result = vec![0.0f32; n * out * hw];
+    for (o, (y, bias)) in y.chunks_exact(n * hw).zip(bias).enumerate() {
+        for (b, y) in y.chunks_exact(hw).enumerate() {
+            let dst = &mut result[(b * out + o) * hw..][..hw];
+            dst.iter_mut()
+                .zip(y)
+                .for_each(|(d, v)| *d = (v + bias).max(0.0));
+        }
+    }
+    (result, [n, out, ho, wo])
+}
