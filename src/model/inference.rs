@@ -1,6 +1,4 @@
-//! The network's pass as the policy runs it ([`Inference`]): the logits of
-//! [`GoseloNet::forward`] within float rounding, in fewer and cheaper steps than burn's modules
-//! take for a batch of one or two.
+//! The network's pass as the policy runs it ([`Inference`]).
 
 use super::GoseloNet;
 use burn::nn::Linear;
@@ -94,7 +92,7 @@ impl<B: Backend> Inference<B> {
             let (y, d) = conv_as_matmul(weight, bias, input, dims, &self.device);
             (a, dims) = (Some(y), d);
         }
-        let hidden = self.dense[0].apply(&a.unwrap_or_default(), true);
+        let hidden = self.dense[0].apply(a.as_deref().unwrap_or(x), true);
         self.dense[1].apply(&hidden, false)
     }
 }
@@ -109,8 +107,8 @@ pub(super) fn host_floats<B: Backend, const D: usize>(t: Tensor<B, D>) -> Vec<f3
         .unwrap_or_else(|_| vec![0.0; n])
 }
 
-/// One of the network's convolutions (3x3, stride 2, padding 1, as [`GoseloNetConfig::init`]
-/// makes them; `weight` reshaped to `[O, 9C]`) and its ReLU, on `x` (`[N, C, H, W]`
+/// One of the network's convolutions (3x3, stride 2, padding 1, as
+/// [`GoseloNetConfig::init`](super::GoseloNetConfig::init) makes them; `weight` reshaped to `[O, 9C]`) and its ReLU, on `x` (`[N, C, H, W]`
 /// row-major, on the host): im2col on the host into a `[9C, N·H'W']` matrix (zero where the
 /// padding is), the weights times it (one matrix product for the whole batch), then on the
 /// host the bias, the ReLU and the `[N, O, H', W']` order. The same sums as
