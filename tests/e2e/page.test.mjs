@@ -210,9 +210,13 @@ test('a painted stroke is undone and redone (buttons and Ctrl+Z), and a new map 
 
 test('a fast stroke leaves no gap: the cells between two pointer events are painted too', async () => {
   const { page, errors } = await open(env);
+  // One step a second, so that the robot is still in its corner when the test pauses it (at
+  // 15 steps a second a slow moment between the load and the pause let it leave the corner).
+  await setSpeed(page, 1);
   await uploadText(page, 'open40.map', openMap(40));
-  const s0 = await waitFor(page, (s) => s.width === 40);
+  await waitFor(page, (s) => s.width === 40);
   await page.evaluate(() => window.goselo.setPlaying(false));
+  const s0 = await state(page);
   await page.evaluate(() => { document.getElementById('brush').value = '0'; });
   // A diagonal from (8, 30) to (31, 12) in three mouse moves, eight cells or more apart; the
   // robot and the goal stand in far corners.
