@@ -213,14 +213,18 @@ test('a MovingAI .scen file sets its tasks on the map; one for another map or on
   await page.dispatchEvent('#scen-bucket', 'change');
   await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 2);
   assert.equal(await page.inputValue('#scen-n'), '2');
+  // One step a second until the tour is on: task 1 must not end before it starts, or the tour
+  // (rightly) skips it and tallies one episode.
+  await setSpeed(page, 1);
   await page.fill('#scen-bucket', '0');
   await page.dispatchEvent('#scen-bucket', 'change');
   await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 17);
   // The tour goes through the file's tasks in turn: 1 is reached, then 2, and 3 (its start is
   // the border wall) ends the tour with the reason.
   await page.click('#error');
-  await setSpeed(page, 60);
   await page.check('#tour');
+  assert.notEqual((await state(page)).status, 'arrived', 'task 1 still under way when the tour starts');
+  await setSpeed(page, 60);
   await waitFor(page, (s) => s.goal.x === 17 && s.goal.y === 2);
   await page.waitForSelector('#error:not([hidden])', { timeout: 20000 });
   assert.match(await page.textContent('#error'), /Scenario 3: the start: cell \(0, 0\) is an obstacle/);
