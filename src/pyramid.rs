@@ -172,9 +172,10 @@ impl Pyramid {
         if level == 0 {
             return l.sums.box_integral(x0, y0, x0 + side, y0 + side);
         }
-        let b = l.block as f64;
-        let (ax, ay) = ((x0 - l.origin[0]) / b, (y0 - l.origin[1]) / b);
-        let r = l.sums.box_integral(ax, ay, ax + side / b, ay + side / b);
+        // Times 1 / block, a power of two: exactly the quotient.
+        let k = 1.0 / l.block as f64;
+        let (ax, ay) = ((x0 - l.origin[0]) * k, (y0 - l.origin[1]) * k);
+        let r = l.sums.box_integral(ax, ay, ax + side * k, ay + side * k);
         [r[0] / 4.0, r[1] / 4.0]
     }
 }

@@ -1,8 +1,11 @@
-//! A two-level summed-area table over two maps at once: exact box sums of small integer
-//! values in O(1) reads, with O(T² + W + H + WH/T²) work to change one cell (T the tile side).
+//! A summed-area table over two maps at once: exact box sums of small integer values in O(1)
+//! reads. Small maps keep it flat; larger ones in two levels, with O(T² + W + H + WH/T²) work
+//! to change one cell (T the tile side).
 //!
 //! A plain summed-area table answers a box sum in four reads but costs O(W·H) to update after
-//! one cell changes, and the visit map changes every step. Splitting the prefix sum
+//! one cell changes, and the visit map changes every step. Up to [`FLAT_MAX`] prefix sums that
+//! is cheap, and one read per prefix sum made the wasm encoding 24-43 % faster on 32² and 128²
+//! maps (README, "Decision time"); larger tables are tiled. Splitting the prefix sum
 //! `I(x, y) = Σ_{x'<x, y'<y} v(x', y')` at tile boundaries gives four parts, all stored in the
 //! block of the tile holding `(x, y)`:
 //!
@@ -20,6 +23,10 @@
 /// Default tile side.
 pub const TILE: usize = 32;
 
+/// [`BoxSum::new`] keeps a table flat when it has at most this many prefix sums
+/// (`(W + 1)(H + 1)`, about 180² cells): one change then costs at most that many additions.
+pub const FLAT_MAX: usize = 1 << 15;
+
 /// Number of maps kept together.
 pub const LANES: usize = 2;
 
@@ -33,26 +40,95 @@ fn unpack(p: u64) -> [f64; LANES] {
     [(p & 0xffff_ffff) as f64, (p >> 32) as f64]
 }
 
+/// A coordinate clamped to `[0, n]`, as the cell it lies in (at most `n - 1`) and the fraction
+/// of that cell before it.
+#[inline]
+fn split(v: f64, n: usize) -> (usize, f64) {
+    let v = v.clamp(0.0, n as f64);
+    let i = (v as usize).min(n - 1);
+    (i, v - i as f64)
+}
+
 #[derive(Clone, Debug)]
 pub struct BoxSum {
     width: usize,
     height: usize,
+    values: Vec<[u32; LANES]>,
+    layout: Layout,
+    /// The packed prefix sums, laid out as `layout` says.
+    table: Vec<u64>,
+}
+
+/// How a [`BoxSum`]'s table holds the prefix sums.
+#[derive(Clone, Copy, Debug)]
+enum Layout {
+    /// `I(x, y)` itself at `y (W + 1) + x`.
+    Flat,
+    /// Per tile: `[corner, rows[0..T], cols[0..T], local[0..T*T]]`.
+    Tiled(Tiles),
+}
+
+/// The tiling of a [`Layout::Tiled`] table.
+#[derive(Clone, Copy, Debug)]
+struct Tiles {
     shift: u32,
     /// Tiles across and down, plus one padding tile each way.
-    tiles_x: usize,
-    tiles_y: usize,
-    values: Vec<[u32; LANES]>,
-    /// Per tile: `[corner, rows[0..T], cols[0..T], local[0..T*T]]`.
-    blocks: Vec<u64>,
+    across: usize,
+    down: usize,
+}
+
+impl Tiles {
+    #[inline]
+    fn side(self) -> usize {
+        1 << self.shift
+    }
+
+    #[inline]
+    fn block_len(self) -> usize {
+        let t = self.side();
+        1 + 2 * t + t * t
+    }
+
+    /// Where the block of tile `(tx, ty)` starts.
+    #[inline]
+    fn block(self, tx: usize, ty: usize) -> usize {
+        (ty * self.across + tx) * self.block_len()
+    }
 }
 
 impl BoxSum {
-    /// A table over `width` x `height` cells (row-major values), tile side [`TILE`].
+    /// A table over `width` x `height` cells (row-major values): flat up to [`FLAT_MAX`] prefix
+    /// sums, else in tiles of side [`TILE`].
     pub fn new(width: usize, height: usize, values: Vec<[u32; LANES]>) -> BoxSum {
-        Self::with_tile(width, height, values, TILE)
+        if (width + 1) * (height + 1) <= FLAT_MAX {
+            Self::flat(width, height, values)
+        } else {
+            Self::with_tile(width, height, values, TILE)
+        }
     }
 
-    /// As [`BoxSum::new`] with another tile side (a power of two).
+    /// A flat table, whatever its size.
+    pub fn flat(width: usize, height: usize, values: Vec<[u32; LANES]>) -> BoxSum {
+        assert_eq!(values.len(), width * height, "one value per cell");
+        let mut s = BoxSum {
+            width,
+            height,
+            values,
+            layout: Layout::Flat,
+            table: vec![0; (width + 1) * (height + 1)],
+        };
+        let stride = width + 1;
+        for y in 0..height {
+            let mut acc = 0u64;
+            for x in 0..width {
+                acc = acc.wrapping_add(s.packed(x, y));
+                s.table[(y + 1) * stride + x + 1] = s.table[y * stride + x + 1].wrapping_add(acc);
+            }
+        }
+        s
+    }
+
+    /// A tiled table, tile side `tile` (a power of two), whatever its size.
     pub fn with_tile(
         width: usize,
         height: usize,
@@ -61,33 +137,20 @@ impl BoxSum {
     ) -> BoxSum {
         assert!(tile.is_power_of_two(), "tile side must be a power of two");
         assert_eq!(values.len(), width * height, "one value per cell");
-        let tiles_x = width.div_ceil(tile) + 1;
-        let tiles_y = height.div_ceil(tile) + 1;
+        let tiles = Tiles {
+            shift: tile.trailing_zeros(),
+            across: width.div_ceil(tile) + 1,
+            down: height.div_ceil(tile) + 1,
+        };
         let mut s = BoxSum {
             width,
             height,
-            shift: tile.trailing_zeros(),
-            tiles_x,
-            tiles_y,
             values,
-            blocks: vec![0; tiles_x * tiles_y * Self::block_len(tile)],
+            layout: Layout::Tiled(tiles),
+            table: vec![0; tiles.across * tiles.down * tiles.block_len()],
         };
-        s.rebuild();
+        s.rebuild(tiles);
         s
-    }
-
-    const fn block_len(t: usize) -> usize {
-        1 + 2 * t + t * t
-    }
-
-    #[inline]
-    fn tile(&self) -> usize {
-        1 << self.shift
-    }
-
-    #[inline]
-    fn block(&self, tx: usize, ty: usize) -> usize {
-        (ty * self.tiles_x + tx) * Self::block_len(self.tile())
     }
 
     #[inline]
@@ -99,17 +162,17 @@ impl BoxSum {
         }
     }
 
-    /// Recomputes every table from the values, O(W·H).
-    fn rebuild(&mut self) {
-        let t = self.tile();
-        let (tx_n, ty_n) = (self.tiles_x, self.tiles_y);
+    /// Recomputes the tiled table from the values, O(W·H).
+    fn rebuild(&mut self, tiles: Tiles) {
+        let t = tiles.side();
+        let (tx_n, ty_n) = (tiles.across, tiles.down);
         let mut tile_sum = vec![0u64; tx_n * ty_n];
         let mut row_part = vec![0u64; tx_n * ty_n * t]; // Σ rows < r of the tile
         let mut col_part = vec![0u64; tx_n * ty_n * t]; // Σ cols < r of the tile
         for ty in 0..ty_n {
             for tx in 0..tx_n {
                 let ti = ty * tx_n + tx;
-                let local = self.block(tx, ty) + 1 + 2 * t;
+                let local = tiles.block(tx, ty) + 1 + 2 * t;
                 // prev[lx] = Σ_{lx' < lx} v(lx', ly - 1): the row above, as a prefix.
                 let mut prev = vec![0u64; t];
                 let mut col_tot = vec![0u64; t];
@@ -117,11 +180,11 @@ impl BoxSum {
                 for ly in 0..t {
                     for (lx, &p) in prev.iter().enumerate() {
                         let up = if ly > 0 {
-                            self.blocks[local + (ly - 1) * t + lx]
+                            self.table[local + (ly - 1) * t + lx]
                         } else {
                             0
                         };
-                        self.blocks[local + ly * t + lx] = up.wrapping_add(p);
+                        self.table[local + ly * t + lx] = up.wrapping_add(p);
                     }
                     row_part[ti * t + ly] = total;
                     let mut acc = 0u64;
@@ -153,8 +216,8 @@ impl BoxSum {
         }
         for ty in 0..ty_n {
             for tx in 0..tx_n {
-                let b = self.block(tx, ty);
-                self.blocks[b] = corner[ty * tx_n + tx];
+                let b = tiles.block(tx, ty);
+                self.table[b] = corner[ty * tx_n + tx];
             }
         }
         // Row bands: running sums of the tiles' row parts along each band.
@@ -162,8 +225,8 @@ impl BoxSum {
             for r in 0..t {
                 let mut acc = 0u64;
                 for tx in 0..tx_n {
-                    let b = self.block(tx, ty);
-                    self.blocks[b + 1 + r] = acc;
+                    let b = tiles.block(tx, ty);
+                    self.table[b + 1 + r] = acc;
                     acc = acc.wrapping_add(row_part[(ty * tx_n + tx) * t + r]);
                 }
             }
@@ -173,8 +236,8 @@ impl BoxSum {
             for r in 0..t {
                 let mut acc = 0u64;
                 for ty in 0..ty_n {
-                    let b = self.block(tx, ty);
-                    self.blocks[b + 1 + t + r] = acc;
+                    let b = tiles.block(tx, ty);
+                    self.table[b + 1 + t + r] = acc;
                     acc = acc.wrapping_add(col_part[(ty * tx_n + tx) * t + r]);
                 }
             }
@@ -198,7 +261,8 @@ impl BoxSum {
         }
     }
 
-    /// Sets one cell's value in `lane`, updating the tables in O(T² + W + H + WH/T²).
+    /// Sets one cell's value in `lane`, updating the table in O(W·H) when flat, else in
+    /// O(T² + W + H + WH/T²).
     pub fn set(&mut self, x: usize, y: usize, lane: usize, v: u32) {
         if x >= self.width || y >= self.height {
             return;
@@ -211,34 +275,44 @@ impl BoxSum {
             return;
         }
         let d = new.wrapping_sub(old);
-        let t = self.tile();
-        let (tx, lx) = (x >> self.shift, x & (t - 1));
-        let (ty, ly) = (y >> self.shift, y & (t - 1));
-        let (tx_n, ty_n) = (self.tiles_x, self.tiles_y);
-        let local = self.block(tx, ty) + 1 + 2 * t;
+        let tiles = match self.layout {
+            Layout::Tiled(tiles) => tiles,
+            Layout::Flat => {
+                let stride = self.width + 1;
+                for row in self.table.chunks_exact_mut(stride).skip(y + 1) {
+                    row[x + 1..].iter_mut().for_each(|e| *e = e.wrapping_add(d));
+                }
+                return;
+            }
+        };
+        let t = tiles.side();
+        let (tx, lx) = (x >> tiles.shift, x & (t - 1));
+        let (ty, ly) = (y >> tiles.shift, y & (t - 1));
+        let (tx_n, ty_n) = (tiles.across, tiles.down);
+        let local = tiles.block(tx, ty) + 1 + 2 * t;
         for ry in ly + 1..t {
-            for e in &mut self.blocks[local + ry * t + lx + 1..local + ry * t + t] {
+            for e in &mut self.table[local + ry * t + lx + 1..local + ry * t + t] {
                 *e = e.wrapping_add(d);
             }
         }
         // Row parts of the tiles right of this one in the band, for rows below y.
         for i in tx + 1..tx_n {
-            let b = self.block(i, ty);
-            for e in &mut self.blocks[b + 1 + ly + 1..b + 1 + t] {
+            let b = tiles.block(i, ty);
+            for e in &mut self.table[b + 1 + ly + 1..b + 1 + t] {
                 *e = e.wrapping_add(d);
             }
         }
         // Column parts of the tiles below this one in the band, for columns right of x.
         for j in ty + 1..ty_n {
-            let b = self.block(tx, j);
-            for e in &mut self.blocks[b + 1 + t + lx + 1..b + 1 + 2 * t] {
+            let b = tiles.block(tx, j);
+            for e in &mut self.table[b + 1 + t + lx + 1..b + 1 + 2 * t] {
                 *e = e.wrapping_add(d);
             }
         }
         for j in ty + 1..ty_n {
             for i in tx + 1..tx_n {
-                let b = self.block(i, j);
-                self.blocks[b] = self.blocks[b].wrapping_add(d);
+                let b = tiles.block(i, j);
+                self.table[b] = self.table[b].wrapping_add(d);
             }
         }
     }
@@ -247,10 +321,14 @@ impl BoxSum {
     /// `y <= height`.
     #[inline]
     fn prefix_packed(&self, x: usize, y: usize) -> u64 {
-        let t = self.tile();
-        let (tx, lx) = (x >> self.shift, x & (t - 1));
-        let (ty, ly) = (y >> self.shift, y & (t - 1));
-        let b = &self.blocks[self.block(tx, ty)..][..Self::block_len(t)];
+        let tiles = match self.layout {
+            Layout::Flat => return self.table[y * (self.width + 1) + x],
+            Layout::Tiled(tiles) => tiles,
+        };
+        let t = tiles.side();
+        let (tx, lx) = (x >> tiles.shift, x & (t - 1));
+        let (ty, ly) = (y >> tiles.shift, y & (t - 1));
+        let b = &self.table[tiles.block(tx, ty)..][..tiles.block_len()];
         b[0].wrapping_add(b[1 + ly])
             .wrapping_add(b[1 + t + lx])
             .wrapping_add(b[1 + 2 * t + ly * t + lx])
@@ -265,16 +343,26 @@ impl BoxSum {
     /// `y` (clamped to the map): bilinear in the cell containing `(x, y)`.
     #[inline]
     pub fn integral(&self, x: f64, y: f64) -> [f64; LANES] {
-        let x = x.clamp(0.0, self.width as f64);
-        let y = y.clamp(0.0, self.height as f64);
-        let xi = (x as usize).min(self.width - 1);
-        let yi = (y as usize).min(self.height - 1);
-        let fx = x - xi as f64;
-        let fy = y - yi as f64;
-        let p00 = self.prefix_packed(xi, yi);
+        self.integral_at(split(x, self.width), split(y, self.height))
+    }
+
+    /// [`BoxSum::integral`] at a point given as its cells and fractions ([`split`]).
+    #[inline]
+    fn integral_at(&self, (xi, fx): (usize, f64), (yi, fy): (usize, f64)) -> [f64; LANES] {
+        let (p00, p10, p01) = match self.layout {
+            Layout::Flat => {
+                let (stride, i) = (self.width + 1, yi * (self.width + 1) + xi);
+                (self.table[i], self.table[i + 1], self.table[i + stride])
+            }
+            Layout::Tiled(_) => (
+                self.prefix_packed(xi, yi),
+                self.prefix_packed(xi + 1, yi),
+                self.prefix_packed(xi, yi + 1),
+            ),
+        };
         // Differences of prefix sums are non-negative in each lane, so they unpack cleanly.
-        let dx = unpack(self.prefix_packed(xi + 1, yi).wrapping_sub(p00));
-        let dy = unpack(self.prefix_packed(xi, yi + 1).wrapping_sub(p00));
+        let dx = unpack(p10.wrapping_sub(p00));
+        let dy = unpack(p01.wrapping_sub(p00));
         let i00 = unpack(p00);
         let v = unpack(pack(self.values[yi * self.width + xi]));
         let fxy = fx * fy;
@@ -288,10 +376,12 @@ impl BoxSum {
     /// coordinates; the part outside the map counts as 0).
     #[inline]
     pub fn box_integral(&self, x0: f64, y0: f64, x1: f64, y1: f64) -> [f64; LANES] {
-        let a = self.integral(x1, y1);
-        let b = self.integral(x0, y1);
-        let c = self.integral(x1, y0);
-        let d = self.integral(x0, y0);
+        let (x0, x1) = (split(x0, self.width), split(x1, self.width));
+        let (y0, y1) = (split(y0, self.height), split(y1, self.height));
+        let a = self.integral_at(x1, y1);
+        let b = self.integral_at(x0, y1);
+        let c = self.integral_at(x1, y0);
+        let d = self.integral_at(x0, y0);
         [a[0] - b[0] - c[0] + d[0], a[1] - b[1] - c[1] + d[1]]
     }
 }
@@ -318,22 +408,27 @@ mod tests {
             let mut vals: Vec<[u32; 2]> = (0..w * h)
                 .map(|_| [r.random_range(0..2), r.random_range(0..9)])
                 .collect();
-            let mut s = BoxSum::with_tile(w, h, vals.clone(), t);
+            // Both layouts, changed alike.
+            let mut tables = [
+                BoxSum::with_tile(w, h, vals.clone(), t),
+                BoxSum::flat(w, h, vals.clone()),
+            ];
             for round in 0..80 {
                 if round > 0 {
                     let (x, y) = (r.random_range(0..w), r.random_range(0..h));
                     let lane = r.random_range(0..2);
                     let v = r.random_range(0..9);
                     vals[y * w + x][lane] = v;
-                    s.set(x, y, lane, v);
+                    tables.iter_mut().for_each(|s| s.set(x, y, lane, v));
                 }
                 for _ in 0..20 {
                     let (x, y) = (r.random_range(0..=w), r.random_range(0..=h));
-                    for lane in 0..2 {
+                    for (s, lane) in tables.iter().flat_map(|s| [(s, 0), (s, 1)]) {
                         assert_eq!(
                             s.prefix(x, y, lane),
                             brute_prefix(w, &vals, x, y, lane),
-                            "{w}x{h} t{t} at ({x},{y}) lane {lane}"
+                            "{w}x{h} t{t} {:?} at ({x},{y}) lane {lane}",
+                            s.layout
                         );
                     }
                 }
@@ -341,7 +436,9 @@ mod tests {
             let fresh = BoxSum::with_tile(w, h, vals.clone(), t);
             for y in 0..=h {
                 for x in 0..=w {
-                    assert_eq!(fresh.prefix_packed(x, y), s.prefix_packed(x, y));
+                    for s in &tables {
+                        assert_eq!(fresh.prefix_packed(x, y), s.prefix_packed(x, y));
+                    }
                 }
             }
         }
@@ -352,25 +449,42 @@ mod tests {
         // One cell of value 4 (lane 1) and 1 (lane 0) at (2, 1).
         let mut vals = vec![[0u32; 2]; 5 * 4];
         vals[5 + 2] = [1, 4];
-        let s = BoxSum::with_tile(5, 4, vals, 4);
-        // The box [2.5, 3.5] x [1.25, 1.75] covers half the cell's width, half its height.
-        let got = s.box_integral(2.5, 1.25, 3.5, 1.75);
-        assert!((got[1] - 4.0 * 0.25).abs() < 1e-12, "{got:?}");
-        assert!((got[0] - 0.25).abs() < 1e-12, "{got:?}");
-        // A box partly outside the map counts the outside as 0.
-        let got = s.box_integral(-3.0, -3.0, 10.0, 10.0);
-        assert!((got[1] - 4.0).abs() < 1e-12 && (got[0] - 1.0).abs() < 1e-12);
+        for s in [
+            BoxSum::with_tile(5, 4, vals.clone(), 4),
+            BoxSum::flat(5, 4, vals),
+        ] {
+            // The box [2.5, 3.5] x [1.25, 1.75] covers half the cell's width, half its height.
+            let got = s.box_integral(2.5, 1.25, 3.5, 1.75);
+            assert!((got[1] - 4.0 * 0.25).abs() < 1e-12, "{got:?}");
+            assert!((got[0] - 0.25).abs() < 1e-12, "{got:?}");
+            // A box partly outside the map counts the outside as 0.
+            let got = s.box_integral(-3.0, -3.0, 10.0, 10.0);
+            assert!((got[1] - 4.0).abs() < 1e-12 && (got[0] - 1.0).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn small_tables_are_flat_and_large_ones_tiled() {
+        let table = |w: usize, h: usize| BoxSum::new(w, h, vec![[0, 0]; w * h]).layout;
+        assert!(matches!(table(180, 180), Layout::Flat));
+        assert!(matches!(table(181, 181), Layout::Tiled(t) if t.side() == TILE));
+        assert!(matches!(table(1, 16382), Layout::Flat));
     }
 
     #[test]
     fn lanes_stay_separate_when_values_fall() {
-        let mut s = BoxSum::with_tile(6, 6, vec![[1, 8]; 36], 4);
-        for y in 0..6 {
-            for x in 0..6 {
-                s.set(x, y, 1, 0);
+        let vals = vec![[1, 8]; 36];
+        for mut s in [
+            BoxSum::with_tile(6, 6, vals.clone(), 4),
+            BoxSum::flat(6, 6, vals),
+        ] {
+            for y in 0..6 {
+                for x in 0..6 {
+                    s.set(x, y, 1, 0);
+                }
             }
+            assert_eq!(s.prefix(6, 6, 0), 36);
+            assert_eq!(s.prefix(6, 6, 1), 0);
         }
-        assert_eq!(s.prefix(6, 6, 0), 36);
-        assert_eq!(s.prefix(6, 6, 1), 0);
     }
 }

@@ -3,6 +3,7 @@
 //! rebuilds its worker).
 
 use super::{EditError, Navigator};
+use crate::encoder::Encoder;
 use crate::grid::{Cell, Dir};
 use crate::sensor::{SEEN_FREE, SEEN_OBSTACLE, UNSEEN};
 
@@ -67,8 +68,11 @@ impl Navigator {
         for &c in &path[..path.len() - 1] {
             let i = self.grid.index(c);
             self.visits[i] = self.visits[i].saturating_add(1);
-            self.encoder.set_visits(c, self.visits[i]);
         }
+        // Once for the whole map and path (one cell at a time, a flat table costs O(W·H)
+        // each).
+        let size = self.encoder.size();
+        self.encoder = Encoder::new(&self.grid, &self.visits, size).expect("size already valid");
         self.path = path.to_vec();
         // A repeated cell is a bump: a step, no move.
         let moves: Vec<Dir> = path
@@ -143,8 +147,8 @@ impl Navigator {
         for (i, &v) in known.iter().enumerate() {
             u.seen[i] = v != UNSEEN;
             let c = self.grid.cell(i);
+            // The encoder is made anew once the path is in (`resume`).
             if self.grid.set_blocked(c, v == SEEN_OBSTACLE) {
-                self.encoder.set_blocked(c, v == SEEN_OBSTACLE);
                 self.map_version += 1;
             }
         }
