@@ -108,10 +108,11 @@ pub(super) fn host_floats<B: Backend, const D: usize>(t: Tensor<B, D>) -> Vec<f3
 }
 
 /// One of the network's convolutions (3x3, stride 2, padding 1, as
-/// [`GoseloNetConfig::init`](super::GoseloNetConfig::init) makes them; `weight` reshaped to `[O, 9C]`) and its ReLU, on `x` (`[N, C, H, W]`
-/// row-major, on the host): im2col on the host into a `[9C, N·H'W']` matrix (zero where the
-/// padding is), the weights times it (one matrix product for the whole batch), then on the
-/// host the bias, the ReLU and the `[N, O, H', W']` order. The same sums as
+/// [`GoseloNetConfig::init`](super::GoseloNetConfig::init) makes them; `weight` reshaped to
+/// `[O, 9C]`) and its ReLU, on `x` (`[N, C, H, W]` row-major, on the host): im2col on the host
+/// into a `[9C, N·H'W']` matrix (zero where the padding is), the weights times it (one matrix
+/// product for the whole batch), then on the host the bias, the ReLU and the `[N, O, H', W']`
+/// order. The same sums as
 /// `conv.forward(x)` in another order. Returns the output and its dimensions.
 fn conv_as_matmul<B: Backend>(
     weight: &Tensor<B, 2>,
