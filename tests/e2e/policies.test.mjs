@@ -266,7 +266,11 @@ test('compare runs every policy from this episode\'s start, and an unreachable g
 
 test('the CNN drives with weights the user loads, on every map after; bad files are refused and the weights kept', async () => {
   const { page, errors } = await open(env);
-  await setSpeed(page, 30);
+  // Paused while the bad files are refused, then three steps a second: the robot must still be
+  // under way when the good weights come (at 30 steps a second a slow moment let it reach the
+  // goal of the 48² map first, in CI on 31eaff9).
+  await setSpeed(page, 3);
+  await page.evaluate(() => window.goselo.setPlaying(false));
   const weights = (name) => ({ name, mimeType: 'application/octet-stream', buffer: readFileSync(new URL(`../../weights/${name}`, import.meta.url)) });
   const refused = async (files, why) => {
     await page.evaluate(() => { document.getElementById('error').hidden = true; });
@@ -284,6 +288,7 @@ test('the CNN drives with weights the user loads, on every map after; bad files 
   // VIN's record is not a GOSELO network's.
   await refused([weights('vin.bin')], /^vin\.bin: cannot read the weights: /);
 
+  await page.evaluate(() => window.goselo.setPlaying(true));
   const before = await waitFor(page, (s) => s.steps >= 2 && s.status === 'moving');
   await page.setInputFiles('#weights-file', [weights('goselo.bin'), weights('goselo.json')]);
   await page.waitForFunction(() => document.getElementById('weights-name').textContent === 'goselo.bin + goselo.json (162,884 parameters)');
