@@ -43,20 +43,41 @@ impl Dense {
     }
 
     /// `y = x W + b` for each of the `x.len() / in` rows of `x`, ReLU applied when `relu`.
+    ///
+    /// Each output is the bias plus the products in the order of the inputs, as written; the
+    /// zero inputs (after a ReLU, about half of them) are skipped, since adding `0·w` leaves
+    /// a sum as it is, and four inputs go through the row at a time, so that it is loaded and
+    /// stored once for four products.
     fn apply(&self, x: &[f32], relu: bool) -> Vec<f32> {
-        let out = self.bias.len();
-        let inputs = self.weight.len() / out.max(1);
-        let mut y = Vec::with_capacity(x.len() / inputs.max(1) * out);
-        for x in x.chunks_exact(inputs.max(1)) {
+        let out = self.bias.len().max(1);
+        let inputs = (self.weight.len() / out).max(1);
+        let mut y = Vec::with_capacity(x.len() / inputs * out);
+        let mut terms: Vec<(&[f32], f32)> = Vec::with_capacity(inputs);
+        for x in x.chunks_exact(inputs) {
+            terms.clear();
+            terms.extend(
+                self.weight
+                    .chunks_exact(out)
+                    .zip(x)
+                    .filter(|(_, xi)| **xi != 0.0)
+                    .map(|(w, xi)| (w, *xi)),
+            );
             let start = y.len();
             y.extend_from_slice(&self.bias);
             let row = &mut y[start..];
-            for (xi, w) in x.iter().zip(self.weight.chunks_exact(out.max(1))) {
+            let mut fours = terms.chunks_exact(4);
+            for t in &mut fours {
+                let [(w0, x0), (w1, x1), (w2, x2), (w3, x3)] = [t[0], t[1], t[2], t[3]];
+                for ((((yo, a), b), c), d) in row.iter_mut().zip(w0).zip(w1).zip(w2).zip(w3) {
+                    *yo = *yo + x0 * a + x1 * b + x2 * c + x3 * d;
+                }
+            }
+            for &(w, xi) in fours.remainder() {
                 row.iter_mut().zip(w).for_each(|(yo, wo)| *yo += xi * wo);
             }
         }
         if relu {
-            y.iter_mut().for_each(|v| *v = v.max(0.0));
+            y.iter_mut().for_each(|v| *v = self::relu(*v));
         }
         y
     }
@@ -97,6 +118,18 @@ impl<B: Backend> Inference<B> {
     }
 }
 
+/// `max(v, 0)` as a compare and select, which LLVM vectorises in wasm (`f32::max` keeps
+/// IEEE `maxNum`'s rule for NaN, which wasm's `f32.max` lacks, and compiles to a longer
+/// sequence). A NaN gives 0 either way.
+#[inline]
+fn relu(v: f32) -> f32 {
+    if v > 0.0 {
+        v
+    } else {
+        0.0
+    }
+}
+
 /// A tensor's numbers as `f32` on the host (the ndarray backend's own buffer when it can).
 pub(super) fn host_floats<B: Backend, const D: usize>(t: Tensor<B, D>) -> Vec<f32> {
     let n = t.shape().num_elements();
@@ -124,23 +157,35 @@ fn conv_as_matmul<B: Backend>(
     const K: usize = 3;
     let (ho, wo) = (h.div_ceil(2), w.div_ceil(2));
     let (rows, hw) = (c * K * K, ho * wo);
+    // Each input row split into its even and odd columns (`[even | odd]`, `w.div_ceil(2)`
+    // and `w / 2` of them): output column ox reads input column 2·ox + kw - 1, the odd column
+    // ox - 1 for kw = 0, the even column ox for kw = 1 and the odd column ox for kw = 2, so each
+    // row of the columns is a few contiguous copies.
+    let (evens, odds) = (w.div_ceil(2), w / 2);
+    let mut split = Vec::with_capacity(x.len());
+    for row in x.chunks_exact(w) {
+        split.extend((0..evens).map(|i| row[2 * i]));
+        split.extend((0..odds).map(|i| row[2 * i + 1]));
+    }
     let mut columns = vec![0.0f32; rows * n * hw];
     for (r, row) in columns.chunks_exact_mut(n * hw).enumerate() {
         // Row r of the columns: channel r / 9, kernel offset (r % 9) / 3, r % 3 (the order of
         // the weights' [C, 3, 3]).
         let (ci, kh, kw) = (r / (K * K), (r % (K * K)) / K, r % K);
-        // Output columns whose input column 2·ox + kw - 1 lies inside (the rest is padding).
-        let lo = usize::from(kw == 0);
-        let hi = wo.min((w + 1 - kw).div_ceil(2));
         for (b, dst) in row.chunks_exact_mut(hw).enumerate() {
-            let src = &x[(b * c + ci) * h * w..][..h * w];
+            let src = &split[(b * c + ci) * h * w..][..h * w];
             for (oy, dst) in dst.chunks_exact_mut(wo).enumerate() {
                 // Input row 2·oy + kh - 1; the padding row reads 0.
                 let Some(y) = (2 * oy + kh).checked_sub(1).filter(|&y| y < h) else {
                     continue;
                 };
-                let src = src[y * w..][2 * lo + kw - 1..].iter().step_by(2);
-                dst[lo..hi].iter_mut().zip(src).for_each(|(d, s)| *d = *s);
+                let (even, odd) = src[y * w..][..w].split_at(evens);
+                // The rest of `dst` is padding (input column -1 or w).
+                match kw {
+                    0 => dst[1..].copy_from_slice(&odd[..wo - 1]),
+                    1 => dst.copy_from_slice(even),
+                    _ => dst[..odds].copy_from_slice(odd),
+                }
             }
         }
     }
@@ -151,10 +196,47 @@ fn conv_as_matmul<B: Backend>(
     for (o, (y, bias)) in y.chunks_exact(n * hw).zip(bias).enumerate() {
         for (b, y) in y.chunks_exact(hw).enumerate() {
             let dst = &mut result[(b * out + o) * hw..][..hw];
-            dst.iter_mut()
-                .zip(y)
-                .for_each(|(d, v)| *d = (v + bias).max(0.0));
+            dst.iter_mut().zip(y).for_each(|(d, v)| *d = relu(v + bias));
         }
     }
     (result, [n, out, ho, wo])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Dense;
+
+    #[test]
+    fn a_dense_layer_gives_the_sums_in_the_order_written() {
+        // Two rows of seven inputs, some zero (skipped) and a remainder of the fours; the
+        // result must be the bias plus each product in input order, to the bit.
+        let (inputs, out) = (7, 5);
+        let weight: Vec<f32> = (0..inputs * out)
+            .map(|i| ((i * 37) % 23) as f32 / 7.0 - 1.5)
+            .collect();
+        let bias: Vec<f32> = (0..out).map(|o| o as f32 * 0.25 - 0.5).collect();
+        let x = [
+            0.3, 0.0, -1.2, 2.5, 0.0, 0.7, 1.1, //
+            0.0, 0.0, 0.9, 0.0, -0.4, 0.0, 0.0,
+        ];
+        let dense = Dense {
+            weight: weight.clone(),
+            bias: bias.clone(),
+        };
+        for relu in [false, true] {
+            let got = dense.apply(&x, relu);
+            let mut want = Vec::new();
+            for row in x.chunks(inputs) {
+                for o in 0..out {
+                    let mut v = bias[o];
+                    for (i, xi) in row.iter().enumerate() {
+                        v += xi * weight[i * out + o];
+                    }
+                    want.push(if relu { v.max(0.0) } else { v });
+                }
+            }
+            let bits = |v: &[f32]| v.iter().map(|f| f.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&got), bits(&want), "relu {relu}");
+        }
+    }
 }
