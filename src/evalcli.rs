@@ -198,13 +198,11 @@ pub fn policy_maker_with(
             };
             let net =
                 GoseloNet::<crate::model::Cpu>::from_bytes(&cfg, &bytes, &Default::default())?;
-            Box::new(move || {
-                Box::new(
-                    CnnPolicy::with_input(net.clone(), Default::default(), input)
-                        .with_mirror_average(options.mirror)
-                        .with_loop_escape(options.escape),
-                )
-            })
+            // Made once: the policy's network pass copies the weights out of burn's tensors.
+            let policy = CnnPolicy::with_input(net, Default::default(), input)
+                .with_mirror_average(options.mirror)
+                .with_loop_escape(options.escape);
+            Box::new(move || Box::new(policy.clone()))
         }
         PolicyKind::Vin => {
             let bytes = weights.unwrap_or(crate::vin::SHIPPED_VIN_WEIGHTS);

@@ -199,7 +199,10 @@ pub fn input_tensor<B: Backend>(enc: &Encoding, device: &B::Device) -> Tensor<B,
     )
 }
 
-/// Drives the navigator with the network: class logits mapped to world directions.
+/// Drives the navigator with the network: class logits mapped to world directions. A clone
+/// shares the network's weights and keeps nothing of an episode, so that one made once serves
+/// every episode of a run.
+#[derive(Clone)]
 pub struct CnnPolicy<B: Backend = Cpu> {
     net: GoseloNet<B>,
     inference: Inference<B>,

@@ -175,9 +175,8 @@ pub fn validation_success(
     size: usize,
     input: InputKind,
 ) -> Summary {
-    let make = || -> Box<dyn crate::policy::Policy> {
-        Box::new(CnnPolicy::plain(net.clone(), Default::default(), input))
-    };
+    let policy = CnnPolicy::plain(net.clone(), Default::default(), input);
+    let make = || -> Box<dyn crate::policy::Policy> { Box::new(policy.clone()) };
     vin_worlds_success(
         n,
         count,
@@ -242,13 +241,12 @@ pub fn train(
     for round in 0..=cfg.dagger_rounds {
         if round > 0 {
             let net = model.valid();
-            let mut make = || -> Box<dyn crate::policy::Policy> {
-                Box::new(if cfg.full_rollout {
-                    CnnPolicy::with_input(net.clone(), Default::default(), cfg.input)
-                } else {
-                    CnnPolicy::plain(net.clone(), Default::default(), cfg.input)
-                })
+            let policy = if cfg.full_rollout {
+                CnnPolicy::with_input(net, Default::default(), cfg.input)
+            } else {
+                CnnPolicy::plain(net, Default::default(), cfg.input)
             };
+            let mut make = || -> Box<dyn crate::policy::Policy> { Box::new(policy.clone()) };
             let extra = collect(
                 &mix,
                 cfg.seed,

@@ -4,6 +4,7 @@ use super::GoseloNet;
 use burn::nn::Linear;
 use burn::tensor::backend::Backend;
 use burn::tensor::{Tensor, TensorData};
+use std::sync::Arc;
 
 /// A [`GoseloNet`] prepared for the policy's passes (batches of one or two): the logits of
 /// [`GoseloNet::forward`] within float rounding, in fewer and cheaper steps.
@@ -17,15 +18,18 @@ use burn::tensor::{Tensor, TensorData};
 ///   weights copied out once. For a batch of two, burn's matrix product (matrixmultiply's
 ///   8x8 tiles) computed four times the sums it kept; one mirrored decision took 14 % less
 ///   time in node without it (an A/B run as `scripts/bench-ab.mjs` makes them).
+#[derive(Clone)]
 pub struct Inference<B: Backend> {
     convs: Vec<(Tensor<B, 2>, Vec<f32>)>,
     dense: [Dense; 2],
     device: B::Device,
 }
 
-/// A fully connected layer on the host: `y = x W + b`, `W` row-major `[in, out]`.
+/// A fully connected layer on the host: `y = x W + b`, `W` row-major `[in, out]` (shared by
+/// the clones of a policy).
+#[derive(Clone)]
 struct Dense {
-    weight: Vec<f32>,
+    weight: Arc<[f32]>,
     bias: Vec<f32>,
 }
 
@@ -34,7 +38,7 @@ impl Dense {
         let weight = layer.weight.val();
         let out = weight.dims()[1];
         Dense {
-            weight: host_floats(weight),
+            weight: host_floats(weight).into(),
             bias: match &layer.bias {
                 Some(b) => host_floats(b.val()),
                 None => vec![0.0; out],
@@ -220,7 +224,7 @@ mod tests {
             0.0, 0.0, 0.9, 0.0, -0.4, 0.0, 0.0,
         ];
         let dense = Dense {
-            weight: weight.clone(),
+            weight: weight.clone().into(),
             bias: bias.clone(),
         };
         for relu in [false, true] {
