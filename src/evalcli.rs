@@ -198,7 +198,8 @@ pub fn policy_maker_with(
             };
             let net =
                 GoseloNet::<crate::model::Cpu>::from_bytes(&cfg, &bytes, &Default::default())?;
-            // Made once: the policy's network pass copies the weights out of burn's tensors.
+            // Made once and cloned per episode: making it copies the weights out of burn's
+            // tensors (`model::Inference::new`).
             let policy = CnnPolicy::with_input(net, Default::default(), input)
                 .with_mirror_average(options.mirror)
                 .with_loop_escape(options.escape);

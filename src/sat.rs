@@ -1,12 +1,20 @@
 //! A summed-area table over two maps at once: exact box sums of small integer values in O(1)
-//! reads. Small maps keep it flat; larger ones in two levels, with O(T² + W + H + WH/T²) work
-//! to change one cell (T the tile side).
+//! reads. Small maps keep it flat; larger ones split into bands of rows, with O((B + H/B) W)
+//! work to change one cell (B the band height), and the largest into tiles, with
+//! O(T² + W + H + WH/T²) (T the tile side).
 //!
 //! A plain summed-area table answers a box sum in four reads but costs O(W·H) to update after
 //! one cell changes, and the visit map changes every step. Up to [`FLAT_MAX`] prefix sums that
 //! is cheap, and one read per prefix sum made the wasm encoding 24-43 % faster on 32² and 128²
-//! maps (README, "Decision time"); larger tables are tiled. Splitting the prefix sum
-//! `I(x, y) = Σ_{x'<x, y'<y} v(x', y')` at tile boundaries gives four parts, all stored in the
+//! maps (README, "Decision time").
+//!
+//! Banded, the prefix sum `I(x, y) = Σ_{x'<x, y'<y} v(x', y')` is two reads: the prefix sum at
+//! the top row of `y`'s band, `tops[y / B][x]`, and the sum within the band above `y`,
+//! `rows[y][x]`. One change costs at most `(B - 1 + H/B)(W + 1)` additions; [`BoxSum::new`]
+//! bands a table when that is at most [`FLAT_MAX`], as a flat table's worst change is (a
+//! 512² map and its 256² level).
+//!
+//! Tiled, splitting the prefix sum at tile boundaries gives four parts, all stored in the
 //! block of the tile holding `(x, y)`:
 //!
 //! * `corner`: the sum over the whole tiles above and left of the tile;
@@ -25,6 +33,7 @@ pub const TILE: usize = 32;
 
 /// [`BoxSum::new`] keeps a table flat when it has at most this many prefix sums
 /// (`(W + 1)(H + 1)`, about 180² cells): one change then costs at most that many additions.
+/// Larger tables are banded when one change costs at most this many additions there too.
 pub const FLAT_MAX: usize = 1 << 15;
 
 /// Number of maps kept together.
@@ -64,6 +73,9 @@ pub struct BoxSum {
 enum Layout {
     /// `I(x, y)` itself at `y (W + 1) + x`.
     Flat,
+    /// `rows[y][x]` at `y (W + 1) + x`, then `tops[y >> shift][x]` at
+    /// `(H + 1 + (y >> shift)) (W + 1) + x`, bands of `2^shift` rows.
+    Banded { shift: u32 },
     /// Per tile: `[corner, rows[0..T], cols[0..T], local[0..T*T]]`.
     Tiled(Tiles),
 }
@@ -96,14 +108,73 @@ impl Tiles {
     }
 }
 
+/// The band height (a power of two) whose worst change, `(B - 1 + H/B)(W + 1)` additions, is
+/// least for a `width` x `height` table, if that is at most [`FLAT_MAX`].
+fn band_for(width: usize, height: usize) -> Option<usize> {
+    (0..usize::BITS)
+        .map(|shift| 1usize << shift)
+        .take_while(|&band| band <= height.max(1))
+        .map(|band| (band, (band - 1 + height / band) * (width + 1)))
+        .min_by_key(|&(_, cost)| cost)
+        .filter(|&(_, cost)| cost <= FLAT_MAX)
+        .map(|(band, _)| band)
+}
+
 impl BoxSum {
     /// A table over `width` x `height` cells (row-major values): flat up to [`FLAT_MAX`] prefix
-    /// sums, else in tiles of side [`TILE`].
+    /// sums, else banded if a change costs at most [`FLAT_MAX`] additions there, else in tiles
+    /// of side [`TILE`].
     pub fn new(width: usize, height: usize, values: Vec<[u32; LANES]>) -> BoxSum {
         if (width + 1) * (height + 1) <= FLAT_MAX {
             Self::flat(width, height, values)
+        } else if let Some(band) = band_for(width, height) {
+            Self::with_bands(width, height, values, band)
         } else {
             Self::with_tile(width, height, values, TILE)
+        }
+    }
+
+    /// A banded table, bands of `band` rows (a power of two), whatever its size.
+    pub fn with_bands(
+        width: usize,
+        height: usize,
+        values: Vec<[u32; LANES]>,
+        band: usize,
+    ) -> BoxSum {
+        assert!(band.is_power_of_two(), "band height must be a power of two");
+        assert_eq!(values.len(), width * height, "one value per cell");
+        let shift = band.trailing_zeros();
+        let stride = width + 1;
+        let mut table = vec![0u64; (height + 1 + (height >> shift) + 1) * stride];
+        let (rows, tops) = table.split_at_mut((height + 1) * stride);
+        // prefix = I(·, y), row by row.
+        let mut prefix = vec![0u64; stride];
+        for y in 0..=height {
+            let top = &mut tops[(y >> shift) * stride..][..stride];
+            if y & (band - 1) == 0 {
+                top.copy_from_slice(&prefix);
+            }
+            for ((r, p), t) in rows[y * stride..][..stride]
+                .iter_mut()
+                .zip(&prefix)
+                .zip(&*top)
+            {
+                *r = p.wrapping_sub(*t);
+            }
+            if y < height {
+                let mut acc = 0u64;
+                for (p, v) in prefix[1..].iter_mut().zip(&values[y * width..][..width]) {
+                    acc = acc.wrapping_add(pack(*v));
+                    *p = p.wrapping_add(acc);
+                }
+            }
+        }
+        BoxSum {
+            width,
+            height,
+            values,
+            layout: Layout::Banded { shift },
+            table,
         }
     }
 
@@ -261,8 +332,8 @@ impl BoxSum {
         }
     }
 
-    /// Sets one cell's value in `lane`, updating the table in O(W·H) when flat, else in
-    /// O(T² + W + H + WH/T²).
+    /// Sets one cell's value in `lane`, updating the table in O(W·H) when flat, O((B + H/B) W)
+    /// when banded, else in O(T² + W + H + WH/T²).
     pub fn set(&mut self, x: usize, y: usize, lane: usize, v: u32) {
         if x >= self.width || y >= self.height {
             return;
@@ -280,6 +351,18 @@ impl BoxSum {
             Layout::Flat => {
                 let stride = self.width + 1;
                 for row in self.table.chunks_exact_mut(stride).skip(y + 1) {
+                    row[x + 1..].iter_mut().for_each(|e| *e = e.wrapping_add(d));
+                }
+                return;
+            }
+            Layout::Banded { shift } => {
+                let stride = self.width + 1;
+                let (rows, tops) = self.table.split_at_mut((self.height + 1) * stride);
+                // The rows below y in its band, and the tops of the bands below it.
+                let band_end = (((y >> shift) + 1) << shift).min(self.height + 1);
+                let rows = rows.chunks_exact_mut(stride).take(band_end).skip(y + 1);
+                let tops = tops.chunks_exact_mut(stride).skip((y >> shift) + 1);
+                for row in rows.chain(tops) {
                     row[x + 1..].iter_mut().for_each(|e| *e = e.wrapping_add(d));
                 }
                 return;
@@ -323,6 +406,11 @@ impl BoxSum {
     fn prefix_packed(&self, x: usize, y: usize) -> u64 {
         let tiles = match self.layout {
             Layout::Flat => return self.table[y * (self.width + 1) + x],
+            Layout::Banded { shift } => {
+                let stride = self.width + 1;
+                let top = (self.height + 1 + (y >> shift)) * stride + x;
+                return self.table[y * stride + x].wrapping_add(self.table[top]);
+            }
             Layout::Tiled(tiles) => tiles,
         };
         let t = tiles.side();
@@ -353,6 +441,20 @@ impl BoxSum {
             Layout::Flat => {
                 let (stride, i) = (self.width + 1, yi * (self.width + 1) + xi);
                 (self.table[i], self.table[i + 1], self.table[i + stride])
+            }
+            Layout::Banded { shift } => {
+                let stride = self.width + 1;
+                let (i, tops) = (yi * stride + xi, (self.height + 1) * stride + xi);
+                let (t0, t1) = (
+                    tops + (yi >> shift) * stride,
+                    tops + ((yi + 1) >> shift) * stride,
+                );
+                let t = &self.table;
+                (
+                    t[i].wrapping_add(t[t0]),
+                    t[i + 1].wrapping_add(t[t0 + 1]),
+                    t[i + stride].wrapping_add(t[t1]),
+                )
             }
             Layout::Tiled(_) => (
                 self.prefix_packed(xi, yi),
@@ -408,10 +510,12 @@ mod tests {
             let mut vals: Vec<[u32; 2]> = (0..w * h)
                 .map(|_| [r.random_range(0..2), r.random_range(0..9)])
                 .collect();
-            // Both layouts, changed alike.
+            // All three layouts, changed alike.
             let mut tables = [
                 BoxSum::with_tile(w, h, vals.clone(), t),
                 BoxSum::flat(w, h, vals.clone()),
+                BoxSum::with_bands(w, h, vals.clone(), t),
+                BoxSum::with_bands(w, h, vals.clone(), 1),
             ];
             for round in 0..80 {
                 if round > 0 {
@@ -422,6 +526,21 @@ mod tests {
                     tables.iter_mut().for_each(|s| s.set(x, y, lane, v));
                 }
                 for _ in 0..20 {
+                    // The integral at a real point, which reads the table its own way: the
+                    // same to the bit in every layout.
+                    let (x, y) = (
+                        r.random_range(-1.0..w as f64 + 1.0),
+                        r.random_range(-1.0..h as f64 + 1.0),
+                    );
+                    let want = tables[1].integral(x, y);
+                    for s in &tables {
+                        assert_eq!(
+                            s.integral(x, y),
+                            want,
+                            "{w}x{h} {:?} at ({x},{y})",
+                            s.layout
+                        );
+                    }
                     let (x, y) = (r.random_range(0..=w), r.random_range(0..=h));
                     for (s, lane) in tables.iter().flat_map(|s| [(s, 0), (s, 1)]) {
                         assert_eq!(
@@ -451,6 +570,7 @@ mod tests {
         vals[5 + 2] = [1, 4];
         for s in [
             BoxSum::with_tile(5, 4, vals.clone(), 4),
+            BoxSum::with_bands(5, 4, vals.clone(), 2),
             BoxSum::flat(5, 4, vals),
         ] {
             // The box [2.5, 3.5] x [1.25, 1.75] covers half the cell's width, half its height.
@@ -464,11 +584,17 @@ mod tests {
     }
 
     #[test]
-    fn small_tables_are_flat_and_large_ones_tiled() {
+    fn small_tables_are_flat_middling_ones_banded_and_large_ones_tiled() {
         let table = |w: usize, h: usize| BoxSum::new(w, h, vec![[0, 0]; w * h]).layout;
         assert!(matches!(table(180, 180), Layout::Flat));
-        assert!(matches!(table(181, 181), Layout::Tiled(t) if t.side() == TILE));
         assert!(matches!(table(1, 16382), Layout::Flat));
+        // (15 + 32) x 513 additions at most for a change, against 2^15 for the flat limit.
+        assert!(matches!(table(512, 512), Layout::Banded { shift: 4 }));
+        assert!(matches!(table(181, 181), Layout::Banded { .. }));
+        assert_eq!(band_for(512, 512), Some(16));
+        // (31 + 32) x 1025 > 2^15: tiled.
+        assert!(matches!(table(1024, 1024), Layout::Tiled(t) if t.side() == TILE));
+        assert!(matches!(table(2048, 128), Layout::Tiled(_)));
     }
 
     #[test]
@@ -476,6 +602,7 @@ mod tests {
         let vals = vec![[1, 8]; 36];
         for mut s in [
             BoxSum::with_tile(6, 6, vals.clone(), 4),
+            BoxSum::with_bands(6, 6, vals.clone(), 4),
             BoxSum::flat(6, 6, vals),
         ] {
             for y in 0..6 {
