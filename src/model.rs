@@ -190,7 +190,25 @@ pub fn config_for(input: InputKind) -> GoseloNetConfig {
     shipped_config().with_in_channels(input.channels())
 }
 
-/// One encoding as a `[1, C, S, S]` tensor.
+/// One encoding as a `[1, C, S, S]` tensor, for [`GoseloNet::forward`] and
+/// [`GoseloNet::infer`].
+///
+/// ```
+/// use goselo::encoder::{Encoder, DEFAULT_SIZE};
+/// use goselo::grid::{Cell, Dir, Grid};
+/// use goselo::model::{input_tensor, shipped};
+///
+/// let grid = Grid::new(16, 16).unwrap();
+/// let encoder = Encoder::new(&grid, &vec![0; grid.len()], DEFAULT_SIZE).unwrap();
+/// let encoding = encoder.encode(Cell::new(2, 3), Cell::new(12, 9), Dir::E);
+/// let net = shipped().unwrap();
+/// let x = input_tensor(&encoding, &Default::default());
+/// assert_eq!(x.dims(), [1, 6, DEFAULT_SIZE, DEFAULT_SIZE]);
+/// let logits = net.forward(x.clone()).into_data().to_vec::<f32>().unwrap();
+/// let same = net.infer(x).into_data().to_vec::<f32>().unwrap();
+/// assert_eq!(logits.len(), 8);
+/// assert!(logits.iter().zip(&same).all(|(a, b)| (a - b).abs() < 1e-4));
+/// ```
 pub fn input_tensor<B: Backend>(enc: &Encoding, device: &B::Device) -> Tensor<B, 4> {
     let s = enc.size;
     Tensor::from_data(
