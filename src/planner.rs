@@ -226,21 +226,43 @@ pub fn astar(grid: &Grid, start: Cell, goal: Cell, rule: CornerRule) -> Option<(
 }
 
 /// The cells connected to `from` (row-major flags): a flat breadth-first flood fill, O(cells).
+///
+/// It works on row-major indices and the grid's flags directly rather than through
+/// [`Grid::moves`], and reaches the same cells: a straight move needs its target free; a
+/// diagonal one under [`CornerRule::Cut`] too, and under [`CornerRule::NoCut`] also both
+/// orthogonal neighbours, through either of which two straight moves reach its target, so
+/// that without corner cutting the straight moves alone connect the same cells.
 pub fn flood(grid: &Grid, from: Cell, rule: CornerRule) -> Vec<bool> {
-    let mut seen = vec![false; grid.len()];
+    let (w, h) = (grid.width() as usize, grid.height() as usize);
+    let blocked = grid.cells();
+    let mut seen = vec![false; w * h];
     if grid.is_blocked(from) {
         return seen;
     }
-    let mut queue = std::collections::VecDeque::new();
-    seen[grid.index(from)] = true;
-    queue.push_back(from);
-    while let Some(c) = queue.pop_front() {
-        for (_, n) in grid.moves(c, rule) {
-            let i = grid.index(n);
-            if !seen[i] {
-                seen[i] = true;
-                queue.push_back(n);
+    let cut = rule == CornerRule::Cut;
+    // Each cell enters the queue once, so a vector and a read position will do.
+    let mut queue = vec![grid.index(from)];
+    seen[queue[0]] = true;
+    let mut head = 0;
+    while let Some(&i) = queue.get(head) {
+        head += 1;
+        let (x, y) = (i % w, i / w);
+        let (west, east, north, south) = (x > 0, x + 1 < w, y > 0, y + 1 < h);
+        let mut visit = |inside: bool, j: usize| {
+            if inside && !blocked[j] && !seen[j] {
+                seen[j] = true;
+                queue.push(j);
             }
+        };
+        visit(west, i.wrapping_sub(1));
+        visit(east, i + 1);
+        visit(north, i.wrapping_sub(w));
+        visit(south, i + w);
+        if cut {
+            visit(north && west, i.wrapping_sub(w + 1));
+            visit(north && east, i.wrapping_sub(w).wrapping_add(1));
+            visit(south && west, (i + w).wrapping_sub(1));
+            visit(south && east, i + w + 1);
         }
     }
     seen
@@ -260,6 +282,39 @@ pub fn connected(grid: &Grid, start: Cell, goal: Cell, rule: CornerRule) -> bool
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_flood_reaches_what_the_grids_moves_reach() {
+        use rand::{Rng, SeedableRng};
+        let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        for (w, h) in [(1, 1), (1, 9), (9, 1), (2, 2), (7, 5), (30, 30), (41, 17)] {
+            for density in [0.0, 0.2, 0.35, 0.5] {
+                let mut g = Grid::new(w, h).unwrap();
+                for c in (0..w * h).map(|i| g.cell(i as usize)).collect::<Vec<_>>() {
+                    g.set_blocked(c, r.random_bool(density));
+                }
+                let from = g.cell(r.random_range(0..g.len()));
+                for rule in [CornerRule::Cut, CornerRule::NoCut] {
+                    // The reference: a breadth-first search through `Grid::moves`.
+                    let mut want = vec![false; g.len()];
+                    let mut stack = vec![from];
+                    if g.is_free(from) {
+                        want[g.index(from)] = true;
+                    } else {
+                        stack.clear();
+                    }
+                    while let Some(c) = stack.pop() {
+                        for (_, n) in g.moves(c, rule) {
+                            if !std::mem::replace(&mut want[g.index(n)], true) {
+                                stack.push(n);
+                            }
+                        }
+                    }
+                    assert_eq!(flood(&g, from, rule), want, "{w}x{h} {density} {rule:?}");
+                }
+            }
+        }
+    }
 
     fn wall_grid() -> Grid {
         // A wall with one gap at the bottom.
