@@ -233,16 +233,91 @@ pub fn astar(grid: &Grid, start: Cell, goal: Cell, rule: CornerRule) -> Option<(
 /// orthogonal neighbours, through either of which two straight moves reach its target, so
 /// that without corner cutting the straight moves alone connect the same cells.
 pub fn flood(grid: &Grid, from: Cell, rule: CornerRule) -> Vec<bool> {
+    let mut seen = vec![false; grid.len()];
+    if grid.is_free(from) {
+        let i = grid.index(from);
+        seen[i] = true;
+        spread(grid, &mut seen, vec![i], rule);
+    }
+    seen
+}
+
+/// The eight cells around `c`, in turn round it (N, NE, E, SE, S, SW, W, NW), `None` outside
+/// the grid.
+fn ring(grid: &Grid, c: Cell) -> [Option<Cell>; 8] {
+    [
+        (0, -1),
+        (1, -1),
+        (1, 0),
+        (1, 1),
+        (0, 1),
+        (-1, 1),
+        (-1, 0),
+        (-1, -1),
+    ]
+    .map(|(dx, dy)| {
+        let (x, y) = (c.x as i64 + dx, c.y as i64 + dy);
+        let inside = x >= 0 && y >= 0 && x < grid.width() as i64 && y < grid.height() as i64;
+        inside.then(|| Cell::new(x as u32, y as u32))
+    })
+}
+
+/// Grows `seen`, a set [`flood`] made (closed under the moves), after the cell `freed` became
+/// free: the cells now connected to it. Only the newly connected cells are visited.
+///
+/// Every move that freeing a cell makes legal starts or ends within one cell of it, so the
+/// set's cells there are the only ones the new cells can be reached from.
+pub fn flood_after_freeing(grid: &Grid, seen: &mut [bool], freed: Cell, rule: CornerRule) {
+    let seeds = ring(grid, freed)
+        .into_iter()
+        .flatten()
+        .map(|c| grid.index(c))
+        .filter(|&i| seen[i])
+        .collect();
+    spread(grid, seen, seeds, rule);
+}
+
+/// Whether blocking the free cell `c` leaves every other cell connected as before: true when
+/// the cells one move from `c` stay connected to each other through the cells around it.
+/// Then a path through `c` can go round it. A false answer means only that this local test
+/// cannot tell.
+///
+/// Connected means 4-connected without corner cutting (the straight moves connect the same
+/// cells, [`flood`]) and 8-connected with it. Around `c`, two cells next to each other in
+/// turn are 4-adjacent; with corner cutting the straight neighbours two apart in turn (N and
+/// E, say) are adjacent too.
+pub fn blocking_keeps_connected(grid: &Grid, c: Cell, rule: CornerRule) -> bool {
+    let free = ring(grid, c).map(|n| n.is_some_and(|n| grid.is_free(n)));
+    let cut = rule == CornerRule::Cut;
+    // The cells one move from c: the straight neighbours (even places), and with corner
+    // cutting the diagonal ones too.
+    let Some(first) = (0..8).find(|&k| free[k] && (cut || k % 2 == 0)) else {
+        return true;
+    };
+    // The cells around c connected to the first, by a search over the eight.
+    let mut reached = [false; 8];
+    reached[first] = true;
+    let mut stack = vec![first];
+    while let Some(k) = stack.pop() {
+        let two_apart = cut && k % 2 == 0;
+        let next = [(k + 1) % 8, (k + 7) % 8, (k + 2) % 8, (k + 6) % 8];
+        for (m, n) in next.into_iter().enumerate() {
+            if (m < 2 || two_apart) && free[n] && !reached[n] {
+                reached[n] = true;
+                stack.push(n);
+            }
+        }
+    }
+    (0..8).all(|k| !free[k] || !(cut || k % 2 == 0) || reached[k])
+}
+
+/// The breadth-first part of [`flood`]: marks in `seen` every cell connected to the cells of
+/// `queue` (already marked), visiting only unmarked ones.
+fn spread(grid: &Grid, seen: &mut [bool], mut queue: Vec<usize>, rule: CornerRule) {
     let (w, h) = (grid.width() as usize, grid.height() as usize);
     let blocked = grid.cells();
-    let mut seen = vec![false; w * h];
-    if grid.is_blocked(from) {
-        return seen;
-    }
     let cut = rule == CornerRule::Cut;
-    // Each cell enters the queue once, so a vector and a read position will do.
-    let mut queue = vec![grid.index(from)];
-    seen[queue[0]] = true;
+    // Each cell enters the queue at most once, so a vector and a read position will do.
     let mut head = 0;
     while let Some(&i) = queue.get(head) {
         head += 1;
@@ -265,7 +340,6 @@ pub fn flood(grid: &Grid, from: Cell, rule: CornerRule) -> Vec<bool> {
             visit(south && east, i + w + 1);
         }
     }
-    seen
 }
 
 /// Breadth-first reachability of `goal` from `start` (cheap check, no costs).
@@ -282,6 +356,78 @@ pub fn connected(grid: &Grid, start: Cell, goal: Cell, rule: CornerRule) -> bool
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_flood_kept_through_edits_is_the_flood_made_anew() {
+        use rand::{Rng, SeedableRng};
+        let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(12);
+        let mut kept_through_blocking = 0;
+        for (w, h) in [(1, 6), (5, 5), (12, 9), (24, 24)] {
+            for rule in [CornerRule::Cut, CornerRule::NoCut] {
+                let mut g = Grid::new(w, h).unwrap();
+                for c in (0..w * h).map(|i| g.cell(i as usize)).collect::<Vec<_>>() {
+                    g.set_blocked(c, r.random_bool(0.3));
+                }
+                let from = g.cell(0);
+                g.set_blocked(from, false);
+                let mut seen = flood(&g, from, rule);
+                for _ in 0..300 {
+                    let c = g.cell(r.random_range(1..g.len()));
+                    let blocked = !g.is_blocked(c);
+                    if blocked && seen[g.index(c)] && !blocking_keeps_connected(&g, c, rule) {
+                        g.set_blocked(c, true);
+                        seen = flood(&g, from, rule);
+                        continue;
+                    }
+                    let was_seen = seen[g.index(c)];
+                    g.set_blocked(c, blocked);
+                    if blocked {
+                        seen[g.index(c)] = false;
+                        kept_through_blocking += was_seen as u32;
+                    } else {
+                        flood_after_freeing(&g, &mut seen, c, rule);
+                    }
+                    assert_eq!(seen, flood(&g, from, rule), "{w}x{h} {rule:?} at {c:?}");
+                }
+            }
+        }
+        // The local test answered yes for many reached cells, so the case is exercised.
+        assert!(kept_through_blocking > 100, "{kept_through_blocking}");
+    }
+
+    #[test]
+    fn blocking_a_cut_vertex_is_not_kept() {
+        // A corridor one cell wide: blocking its middle disconnects it, under both rules.
+        let mut g = Grid::new(5, 3).unwrap();
+        for x in 0..5 {
+            g.set_blocked(Cell::new(x, 0), true);
+            g.set_blocked(Cell::new(x, 2), true);
+        }
+        for rule in [CornerRule::Cut, CornerRule::NoCut] {
+            assert!(!blocking_keeps_connected(&g, Cell::new(2, 1), rule));
+            // Its end: nothing beyond it.
+            assert!(blocking_keeps_connected(&g, Cell::new(4, 1), rule));
+        }
+        // Open ground around the cell: a way round it.
+        let g = Grid::new(5, 5).unwrap();
+        assert!(blocking_keeps_connected(
+            &g,
+            Cell::new(2, 2),
+            CornerRule::NoCut
+        ));
+        // Two cells touching only at a corner: connected with corner cutting only.
+        let mut g = Grid::new(3, 3).unwrap();
+        for c in [(1, 0), (2, 0), (0, 1), (2, 1), (0, 2), (1, 2), (2, 2)] {
+            g.set_blocked(Cell::new(c.0, c.1), true);
+        }
+        g.set_blocked(Cell::new(2, 0), false);
+        // Free: (0, 0), (1, 1), (2, 0). Blocking (1, 1) leaves (0, 0) and (2, 0) apart.
+        assert!(!blocking_keeps_connected(
+            &g,
+            Cell::new(1, 1),
+            CornerRule::Cut
+        ));
+    }
 
     #[test]
     fn the_flood_reaches_what_the_grids_moves_reach() {

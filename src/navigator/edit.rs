@@ -4,7 +4,7 @@
 
 use super::Navigator;
 use crate::grid::Cell;
-use crate::{generate, scenarios};
+use crate::{generate, planner, scenarios};
 
 /// How far [`Navigator::random_goal`] draws a goal at least: this share of the map's shorter
 /// side (octile distance), so that a tour's tasks are not a few steps long.
@@ -41,20 +41,49 @@ impl Navigator {
         if blocked && (c == self.agent || c == self.goal) {
             return Ok(false);
         }
+        let before = self.truth_key();
         if let Some(u) = self.unknown.as_mut() {
             // The robot learns of it when its laser (or a bump) reaches the cell.
-            let changed = u.truth.set_blocked(c, blocked);
-            if changed {
-                self.truth_version += 1;
+            if !u.truth.set_blocked(c, blocked) {
+                return Ok(false);
             }
-            return Ok(changed);
-        }
-        if self.grid.set_blocked(c, blocked) {
+            self.truth_version += 1;
+        } else if self.grid.set_blocked(c, blocked) {
             self.encoder.set_blocked(c, blocked);
             self.map_version += 1;
-            return Ok(true);
+        } else {
+            return Ok(false);
         }
-        Ok(false)
+        self.keep_reach(before, c, blocked);
+        Ok(true)
+    }
+
+    /// Carries [`Navigator::goal_reachable`]'s flood over one changed cell `c` of the true
+    /// map, made for the map `before` ([`Navigator::truth_key`]), where that is cheap: a
+    /// freed cell grows it by the cells newly connected
+    /// ([`planner::flood_after_freeing`]), a blocked cell it had not reached changes nothing
+    /// else, and one it had reached nothing else either when a way round it is at hand
+    /// ([`planner::blocking_keeps_connected`]). Otherwise the flood is dropped, to be made
+    /// anew when next asked for.
+    fn keep_reach(&mut self, before: (bool, u64), c: Cell, blocked: bool) {
+        let Some(mut reach) = self.reach.take() else {
+            return;
+        };
+        if reach.truth != before || reach.goal != self.goal || reach.rule != self.rule {
+            return;
+        }
+        let truth = self.truth();
+        let i = truth.index(c);
+        if blocked {
+            if reach.cells[i] && !planner::blocking_keeps_connected(truth, c, self.rule) {
+                return;
+            }
+            reach.cells[i] = false;
+        } else {
+            planner::flood_after_freeing(truth, &mut reach.cells, c, self.rule);
+        }
+        reach.truth = self.truth_key();
+        self.reach = Some(reach);
     }
 
     /// Blocks or frees every cell within `radius` (Euclidean, cells) of `centre`; cells

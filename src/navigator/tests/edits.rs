@@ -222,3 +222,40 @@ fn the_episode_changes_whenever_the_path_is_replaced_and_only_then() {
         .unwrap();
     assert_ne!(nav.episode(), last, "resume");
 }
+
+#[test]
+fn the_reachability_kept_through_paint_and_erase_is_the_flood_made_anew() {
+    use rand::{Rng, SeedableRng};
+    let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(21);
+    let mut kept = 0;
+    for (unknown, rule) in [
+        (false, CornerRule::Cut),
+        (false, CornerRule::NoCut),
+        (true, CornerRule::NoCut),
+    ] {
+        let grid = crate::generate::generate(crate::generate::MapKind::Vin, 24, 24, 3).unwrap();
+        let free: Vec<Cell> = grid.free_cells().collect();
+        let (start, goal) = (free[0], free[free.len() - 1]);
+        let mut nav = Navigator::new(grid, start, goal, rule, Box::new(GreedyPolicy), 8).unwrap();
+        nav.set_unknown_terrain(unknown);
+        for round in 0..200 {
+            let c = Cell::new(r.random_range(0..24), r.random_range(0..24));
+            nav.paint(c, r.random_range(0..2), r.random_bool(0.6))
+                .unwrap();
+            if round % 3 == 0 {
+                nav.step();
+            }
+            let want = planner::flood(nav.truth(), nav.goal, rule);
+            if let Some(reach) = nav.reach.as_ref().filter(|r| r.truth == nav.truth_key()) {
+                kept += 1;
+                assert_eq!(
+                    reach.cells, want,
+                    "round {round}, unknown {unknown}, {rule:?}"
+                );
+            }
+            assert_eq!(nav.goal_reachable(), want[nav.grid.index(nav.agent)]);
+        }
+    }
+    // The flood was carried over the edits, not only made anew.
+    assert!(kept > 100, "{kept}");
+}
