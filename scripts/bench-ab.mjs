@@ -3,23 +3,10 @@
 // change of the machine's speed (here it varies by 2-3 times from minute to minute) hits each
 // build alike. Usage: node scripts/bench-ab.mjs DIR [DIR...] (each a package folder as
 // scripts/build-wasm.sh writes it, e.g. pkg and a copy of an older pkg).
-import { readFile } from 'node:fs/promises';
-import { resolve } from 'node:path';
-import { pathToFileURL } from 'node:url';
 import { performance } from 'node:perf_hooks';
+import { loadBuilds, median } from './ab-builds.mjs';
 
-const dirs = process.argv.slice(2);
-if (dirs.length === 0) {
-  console.error('usage: node scripts/bench-ab.mjs DIR [DIR...]');
-  process.exit(2);
-}
-const builds = [];
-for (const d of dirs) {
-  const m = await import(pathToFileURL(resolve(d, 'goselo.js')).href);
-  m.initSync({ module: await readFile(resolve(d, 'goselo_bg.wasm')) });
-  builds.push(m);
-}
-const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
+const { dirs, builds } = await loadBuilds('bench-ab.mjs');
 const ROUNDS = 30, STEPS = 12, ENCODINGS = 6;
 console.log(`median ms over ${(ROUNDS - 1) * STEPS} decisions and ${(ROUNDS - 1) * ENCODINGS} encodings, VIN-style map of seed 42`);
 for (const n of [32, 128, 512]) {

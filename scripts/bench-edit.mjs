@@ -3,23 +3,10 @@
 // VIN-style maps of 128², 512² and 1024² (corner cutting, the CNN policy). Each build is loaded
 // in the same process and the builds run in turn per size, as in scripts/bench-ab.mjs.
 // Usage: node scripts/bench-edit.mjs DIR [DIR...] (package folders, e.g. pkg and an older copy).
-import { readFile } from 'node:fs/promises';
-import { resolve } from 'node:path';
-import { pathToFileURL } from 'node:url';
 import { performance } from 'node:perf_hooks';
+import { loadBuilds, median } from './ab-builds.mjs';
 
-const dirs = process.argv.slice(2);
-if (dirs.length === 0) {
-  console.error('usage: node scripts/bench-edit.mjs DIR [DIR...]');
-  process.exit(2);
-}
-const builds = [];
-for (const d of dirs) {
-  const m = await import(pathToFileURL(resolve(d, 'goselo.js')).href);
-  m.initSync({ module: await readFile(resolve(d, 'goselo_bg.wasm')) });
-  builds.push(m);
-}
-const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
+const { dirs, builds } = await loadBuilds('bench-edit.mjs');
 const EDITS = 60;
 console.log(`median ms over ${EDITS} edits (a disc of radius 2 painted or erased, in turn), VIN-style map of seed 42`);
 for (const n of [128, 512, 1024]) {
