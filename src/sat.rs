@@ -39,6 +39,9 @@ pub const FLAT_MAX: usize = 1 << 15;
 /// Number of maps kept together.
 pub const LANES: usize = 2;
 
+mod tiled;
+use tiled::Tiles;
+
 #[inline]
 fn pack(v: [u32; LANES]) -> u64 {
     v[0] as u64 | (v[1] as u64) << 32
@@ -78,34 +81,6 @@ enum Layout {
     Banded { shift: u32 },
     /// Per tile: `[corner, rows[0..T], cols[0..T], local[0..T*T]]`.
     Tiled(Tiles),
-}
-
-/// The tiling of a [`Layout::Tiled`] table.
-#[derive(Clone, Copy, Debug)]
-struct Tiles {
-    shift: u32,
-    /// Tiles across and down, plus one padding tile each way.
-    across: usize,
-    down: usize,
-}
-
-impl Tiles {
-    #[inline]
-    fn side(self) -> usize {
-        1 << self.shift
-    }
-
-    #[inline]
-    fn block_len(self) -> usize {
-        let t = self.side();
-        1 + 2 * t + t * t
-    }
-
-    /// Where the block of tile `(tx, ty)` starts.
-    #[inline]
-    fn block(self, tx: usize, ty: usize) -> usize {
-        (ty * self.across + tx) * self.block_len()
-    }
 }
 
 /// The band height (a power of two) whose worst change, `(B - 1 + H/B)(W + 1)` additions, is
@@ -199,119 +174,12 @@ impl BoxSum {
         s
     }
 
-    /// A tiled table, tile side `tile` (a power of two), whatever its size.
-    pub fn with_tile(
-        width: usize,
-        height: usize,
-        values: Vec<[u32; LANES]>,
-        tile: usize,
-    ) -> BoxSum {
-        assert!(tile.is_power_of_two(), "tile side must be a power of two");
-        assert_eq!(values.len(), width * height, "one value per cell");
-        let tiles = Tiles {
-            shift: tile.trailing_zeros(),
-            across: width.div_ceil(tile) + 1,
-            down: height.div_ceil(tile) + 1,
-        };
-        let mut s = BoxSum {
-            width,
-            height,
-            values,
-            layout: Layout::Tiled(tiles),
-            table: vec![0; tiles.across * tiles.down * tiles.block_len()],
-        };
-        s.rebuild(tiles);
-        s
-    }
-
     #[inline]
     fn packed(&self, x: usize, y: usize) -> u64 {
         if x < self.width && y < self.height {
             pack(self.values[y * self.width + x])
         } else {
             0
-        }
-    }
-
-    /// Recomputes the tiled table from the values, O(W·H).
-    fn rebuild(&mut self, tiles: Tiles) {
-        let t = tiles.side();
-        let (tx_n, ty_n) = (tiles.across, tiles.down);
-        let mut tile_sum = vec![0u64; tx_n * ty_n];
-        let mut row_part = vec![0u64; tx_n * ty_n * t]; // Σ rows < r of the tile
-        let mut col_part = vec![0u64; tx_n * ty_n * t]; // Σ cols < r of the tile
-        for ty in 0..ty_n {
-            for tx in 0..tx_n {
-                let ti = ty * tx_n + tx;
-                let local = tiles.block(tx, ty) + 1 + 2 * t;
-                // prev[lx] = Σ_{lx' < lx} v(lx', ly - 1): the row above, as a prefix.
-                let mut prev = vec![0u64; t];
-                let mut col_tot = vec![0u64; t];
-                let mut total = 0u64;
-                for ly in 0..t {
-                    for (lx, &p) in prev.iter().enumerate() {
-                        let up = if ly > 0 {
-                            self.table[local + (ly - 1) * t + lx]
-                        } else {
-                            0
-                        };
-                        self.table[local + ly * t + lx] = up.wrapping_add(p);
-                    }
-                    row_part[ti * t + ly] = total;
-                    let mut acc = 0u64;
-                    for lx in 0..t {
-                        prev[lx] = acc;
-                        let v = self.packed(tx * t + lx, ty * t + ly);
-                        acc = acc.wrapping_add(v);
-                        col_tot[lx] = col_tot[lx].wrapping_add(v);
-                    }
-                    total = total.wrapping_add(acc);
-                }
-                let mut acc = 0u64;
-                for lx in 0..t {
-                    col_part[ti * t + lx] = acc;
-                    acc = acc.wrapping_add(col_tot[lx]);
-                }
-                tile_sum[ti] = total;
-            }
-        }
-        // Corners: a summed-area table over the tile sums.
-        let mut corner = vec![0u64; tx_n * ty_n];
-        for j in 1..ty_n {
-            for i in 1..tx_n {
-                corner[j * tx_n + i] = corner[(j - 1) * tx_n + i]
-                    .wrapping_add(corner[j * tx_n + i - 1])
-                    .wrapping_sub(corner[(j - 1) * tx_n + i - 1])
-                    .wrapping_add(tile_sum[(j - 1) * tx_n + i - 1]);
-            }
-        }
-        for ty in 0..ty_n {
-            for tx in 0..tx_n {
-                let b = tiles.block(tx, ty);
-                self.table[b] = corner[ty * tx_n + tx];
-            }
-        }
-        // Row bands: running sums of the tiles' row parts along each band.
-        for ty in 0..ty_n {
-            for r in 0..t {
-                let mut acc = 0u64;
-                for tx in 0..tx_n {
-                    let b = tiles.block(tx, ty);
-                    self.table[b + 1 + r] = acc;
-                    acc = acc.wrapping_add(row_part[(ty * tx_n + tx) * t + r]);
-                }
-            }
-        }
-        // Column bands likewise.
-        for tx in 0..tx_n {
-            for r in 0..t {
-                let mut acc = 0u64;
-                for ty in 0..ty_n {
-                    let b = tiles.block(tx, ty);
-                    self.table[b + 1 + t + r] = acc;
-                    acc = acc.wrapping_add(col_part[(ty * tx_n + tx) * t + r]);
-                }
-            }
         }
     }
 
@@ -346,14 +214,12 @@ impl BoxSum {
             return;
         }
         let d = new.wrapping_sub(old);
-        let tiles = match self.layout {
-            Layout::Tiled(tiles) => tiles,
+        match self.layout {
             Layout::Flat => {
                 let stride = self.width + 1;
                 for row in self.table.chunks_exact_mut(stride).skip(y + 1) {
                     row[x + 1..].iter_mut().for_each(|e| *e = e.wrapping_add(d));
                 }
-                return;
             }
             Layout::Banded { shift } => {
                 let stride = self.width + 1;
@@ -365,38 +231,8 @@ impl BoxSum {
                 for row in rows.chain(tops) {
                     row[x + 1..].iter_mut().for_each(|e| *e = e.wrapping_add(d));
                 }
-                return;
             }
-        };
-        let t = tiles.side();
-        let (tx, lx) = (x >> tiles.shift, x & (t - 1));
-        let (ty, ly) = (y >> tiles.shift, y & (t - 1));
-        let (tx_n, ty_n) = (tiles.across, tiles.down);
-        let local = tiles.block(tx, ty) + 1 + 2 * t;
-        for ry in ly + 1..t {
-            for e in &mut self.table[local + ry * t + lx + 1..local + ry * t + t] {
-                *e = e.wrapping_add(d);
-            }
-        }
-        // Row parts of the tiles right of this one in the band, for rows below y.
-        for i in tx + 1..tx_n {
-            let b = tiles.block(i, ty);
-            for e in &mut self.table[b + 1 + ly + 1..b + 1 + t] {
-                *e = e.wrapping_add(d);
-            }
-        }
-        // Column parts of the tiles below this one in the band, for columns right of x.
-        for j in ty + 1..ty_n {
-            let b = tiles.block(tx, j);
-            for e in &mut self.table[b + 1 + t + lx + 1..b + 1 + 2 * t] {
-                *e = e.wrapping_add(d);
-            }
-        }
-        for j in ty + 1..ty_n {
-            for i in tx + 1..tx_n {
-                let b = tiles.block(i, j);
-                self.table[b] = self.table[b].wrapping_add(d);
-            }
+            Layout::Tiled(tiles) => self.set_tiled(tiles, x, y, d),
         }
     }
 
@@ -404,22 +240,15 @@ impl BoxSum {
     /// `y <= height`.
     #[inline]
     fn prefix_packed(&self, x: usize, y: usize) -> u64 {
-        let tiles = match self.layout {
-            Layout::Flat => return self.table[y * (self.width + 1) + x],
+        match self.layout {
+            Layout::Flat => self.table[y * (self.width + 1) + x],
             Layout::Banded { shift } => {
                 let stride = self.width + 1;
                 let top = (self.height + 1 + (y >> shift)) * stride + x;
-                return self.table[y * stride + x].wrapping_add(self.table[top]);
+                self.table[y * stride + x].wrapping_add(self.table[top])
             }
-            Layout::Tiled(tiles) => tiles,
-        };
-        let t = tiles.side();
-        let (tx, lx) = (x >> tiles.shift, x & (t - 1));
-        let (ty, ly) = (y >> tiles.shift, y & (t - 1));
-        let b = &self.table[tiles.block(tx, ty)..][..tiles.block_len()];
-        b[0].wrapping_add(b[1 + ly])
-            .wrapping_add(b[1 + t + lx])
-            .wrapping_add(b[1 + 2 * t + ly * t + lx])
+            Layout::Tiled(tiles) => self.prefix_tiled(tiles, x, y),
+        }
     }
 
     /// `Σ v(x', y')` over `x' < x, y' < y` in `lane`.
@@ -489,129 +318,4 @@ impl BoxSum {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use rand::{Rng, SeedableRng};
-
-    fn brute_prefix(w: usize, v: &[[u32; 2]], x: usize, y: usize, lane: usize) -> u32 {
-        let mut s = 0;
-        for yy in 0..y {
-            for xx in 0..x {
-                s += v[yy * w + xx][lane];
-            }
-        }
-        s
-    }
-
-    #[test]
-    fn prefix_sums_match_brute_force_through_updates() {
-        let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(5);
-        for (w, h, t) in [(1, 1, 4), (7, 5, 4), (13, 9, 4), (16, 16, 8), (40, 33, 32)] {
-            let mut vals: Vec<[u32; 2]> = (0..w * h)
-                .map(|_| [r.random_range(0..2), r.random_range(0..9)])
-                .collect();
-            // All three layouts, changed alike.
-            let mut tables = [
-                BoxSum::with_tile(w, h, vals.clone(), t),
-                BoxSum::flat(w, h, vals.clone()),
-                BoxSum::with_bands(w, h, vals.clone(), t),
-                BoxSum::with_bands(w, h, vals.clone(), 1),
-            ];
-            for round in 0..80 {
-                if round > 0 {
-                    let (x, y) = (r.random_range(0..w), r.random_range(0..h));
-                    let lane = r.random_range(0..2);
-                    let v = r.random_range(0..9);
-                    vals[y * w + x][lane] = v;
-                    tables.iter_mut().for_each(|s| s.set(x, y, lane, v));
-                }
-                for _ in 0..20 {
-                    // The integral at a real point, which reads the table its own way: the
-                    // same to the bit in every layout.
-                    let (x, y) = (
-                        r.random_range(-1.0..w as f64 + 1.0),
-                        r.random_range(-1.0..h as f64 + 1.0),
-                    );
-                    let want = tables[1].integral(x, y);
-                    for s in &tables {
-                        assert_eq!(
-                            s.integral(x, y),
-                            want,
-                            "{w}x{h} {:?} at ({x},{y})",
-                            s.layout
-                        );
-                    }
-                    let (x, y) = (r.random_range(0..=w), r.random_range(0..=h));
-                    for (s, lane) in tables.iter().flat_map(|s| [(s, 0), (s, 1)]) {
-                        assert_eq!(
-                            s.prefix(x, y, lane),
-                            brute_prefix(w, &vals, x, y, lane),
-                            "{w}x{h} t{t} {:?} at ({x},{y}) lane {lane}",
-                            s.layout
-                        );
-                    }
-                }
-            }
-            let fresh = BoxSum::with_tile(w, h, vals.clone(), t);
-            for y in 0..=h {
-                for x in 0..=w {
-                    for s in &tables {
-                        assert_eq!(fresh.prefix_packed(x, y), s.prefix_packed(x, y));
-                    }
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn fractional_boxes_are_exact_area_integrals() {
-        // One cell of value 4 (lane 1) and 1 (lane 0) at (2, 1).
-        let mut vals = vec![[0u32; 2]; 5 * 4];
-        vals[5 + 2] = [1, 4];
-        for s in [
-            BoxSum::with_tile(5, 4, vals.clone(), 4),
-            BoxSum::with_bands(5, 4, vals.clone(), 2),
-            BoxSum::flat(5, 4, vals),
-        ] {
-            // The box [2.5, 3.5] x [1.25, 1.75] covers half the cell's width, half its height.
-            let got = s.box_integral(2.5, 1.25, 3.5, 1.75);
-            assert!((got[1] - 4.0 * 0.25).abs() < 1e-12, "{got:?}");
-            assert!((got[0] - 0.25).abs() < 1e-12, "{got:?}");
-            // A box partly outside the map counts the outside as 0.
-            let got = s.box_integral(-3.0, -3.0, 10.0, 10.0);
-            assert!((got[1] - 4.0).abs() < 1e-12 && (got[0] - 1.0).abs() < 1e-12);
-        }
-    }
-
-    #[test]
-    fn small_tables_are_flat_middling_ones_banded_and_large_ones_tiled() {
-        let table = |w: usize, h: usize| BoxSum::new(w, h, vec![[0, 0]; w * h]).layout;
-        assert!(matches!(table(180, 180), Layout::Flat));
-        assert!(matches!(table(1, 16382), Layout::Flat));
-        // (15 + 32) x 513 additions at most for a change, against 2^15 for the flat limit.
-        assert!(matches!(table(512, 512), Layout::Banded { shift: 4 }));
-        assert!(matches!(table(181, 181), Layout::Banded { .. }));
-        assert_eq!(band_for(512, 512), Some(16));
-        // (31 + 32) x 1025 > 2^15: tiled.
-        assert!(matches!(table(1024, 1024), Layout::Tiled(t) if t.side() == TILE));
-        assert!(matches!(table(2048, 128), Layout::Tiled(_)));
-    }
-
-    #[test]
-    fn lanes_stay_separate_when_values_fall() {
-        let vals = vec![[1, 8]; 36];
-        for mut s in [
-            BoxSum::with_tile(6, 6, vals.clone(), 4),
-            BoxSum::with_bands(6, 6, vals.clone(), 4),
-            BoxSum::flat(6, 6, vals),
-        ] {
-            for y in 0..6 {
-                for x in 0..6 {
-                    s.set(x, y, 1, 0);
-                }
-            }
-            assert_eq!(s.prefix(6, 6, 0), 36);
-            assert_eq!(s.prefix(6, 6, 1), 0);
-        }
-    }
-}
+mod tests;
