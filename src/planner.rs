@@ -242,24 +242,10 @@ pub fn flood(grid: &Grid, from: Cell, rule: CornerRule) -> Vec<bool> {
     seen
 }
 
-/// The eight cells around `c`, in turn round it (N, NE, E, SE, S, SW, W, NW), `None` outside
-/// the grid.
+/// The eight cells around `c`, in turn round it in the order of [`Dir::ALL`] (E, SE, S, …, NE:
+/// the straight neighbours at even places), `None` outside the grid.
 fn ring(grid: &Grid, c: Cell) -> [Option<Cell>; 8] {
-    [
-        (0, -1),
-        (1, -1),
-        (1, 0),
-        (1, 1),
-        (0, 1),
-        (-1, 1),
-        (-1, 0),
-        (-1, -1),
-    ]
-    .map(|(dx, dy)| {
-        let (x, y) = (c.x as i64 + dx, c.y as i64 + dy);
-        let inside = x >= 0 && y >= 0 && x < grid.width() as i64 && y < grid.height() as i64;
-        inside.then(|| Cell::new(x as u32, y as u32))
-    })
+    Dir::ALL.map(|d| grid.neighbour(c, d))
 }
 
 /// Grows `seen`, a set [`flood`] made (closed under the moves), after the cell `freed` became
