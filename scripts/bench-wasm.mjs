@@ -72,7 +72,12 @@ for (const n of sizes) {
   for (let i = 0; i < 20; i++) nav.encoding(); // warm up
   const enc = median(Array.from({ length: 200 }, () => time(() => nav.encoding())));
   const reps = n >= 512 ? 5 : 30;
-  const replan = median(Array.from({ length: reps }, () => time(() => nav.expertPath())));
+  // The navigator keeps the cost-to-go field until the map or the goal changes, so each
+  // replan is timed right after a goal move.
+  const replan = median(Array.from({ length: reps }, (_, r) => {
+    nav.randomGoal(100 + r);
+    return time(() => nav.expertPath());
+  }));
   console.log(`${String(n).padStart(5)}² ${(enc * 1000).toFixed(1).padStart(11)} ${(replan * 1000).toFixed(0).padStart(11)}`);
   nav.free();
 }

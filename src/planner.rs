@@ -4,14 +4,14 @@
 //! Both corner rules give a symmetric move relation (a move from `a` to `b` is legal exactly
 //! when the move back is), so the distance from the goal equals the distance to the goal.
 //!
-//! The whole-grid Dijkstra runs on flat arrays; A* uses the `pathfinding` crate. The benchmark
-//! (`goselo bench`) times both this Dijkstra and `pathfinding::dijkstra_all` on the same maps:
-//! the crate's hash-map version measured 3.5–6.6× slower on 32² to 1024² maps, which is why
+//! The whole-grid Dijkstra runs on flat arrays with a bucket queue; A* uses the `pathfinding`
+//! crate. The benchmark (`goselo bench --with-crate`) times both this Dijkstra and
+//! `pathfinding::dijkstra_all` on the same maps: the crate's hash-map version measured 7–18×
+//! slower on 32² to 1024² maps (and this one with a binary heap 2.0–2.7× slower), which is why
 //! the whole-grid field is hand-written.
 
 use crate::grid::{Cell, CornerRule, Dir, Grid};
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
+use std::f64::consts::SQRT_2;
 
 /// Cost-to-go of every cell to one goal.
 #[derive(Clone, Debug)]
@@ -21,30 +21,6 @@ pub struct CostField {
     goal: Cell,
     rule: CornerRule,
     dist: Vec<f64>,
-}
-
-#[derive(Clone, Copy, PartialEq)]
-struct Entry {
-    cost: f64,
-    index: u32,
-}
-
-impl Eq for Entry {}
-
-impl Ord for Entry {
-    fn cmp(&self, other: &Self) -> Ordering {
-        // Min-heap on cost, then on index for a deterministic order.
-        other
-            .cost
-            .total_cmp(&self.cost)
-            .then_with(|| other.index.cmp(&self.index))
-    }
-}
-
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
 }
 
 impl CostField {
@@ -60,50 +36,82 @@ impl CostField {
         Self::search(grid, goal, rule, Some(stop))
     }
 
+    /// Dijkstra with a bucket queue: bucket `k` holds the cells whose tentative cost lies in
+    /// `[k, k + 1)`. Every move costs at least 1, so when bucket `k` is reached its cells are
+    /// final (the cell before one on a shortest way costs at least 1 less, so it lay in an
+    /// earlier bucket and has been relaxed), and they relax cells only into buckets `k + 1`
+    /// and `k + 2` (a move costs less than 2): three buckets, used in turn, are the whole
+    /// queue. Each cost is the same sum of the same float steps as a binary heap's Dijkstra
+    /// gives (a test checks it bit for bit), at O(1) a queue operation.
     fn search(grid: &Grid, goal: Cell, rule: CornerRule, stop: Option<Cell>) -> CostField {
-        let mut dist = vec![f64::INFINITY; grid.len()];
+        let (w, h) = (grid.width() as usize, grid.height() as usize);
         let mut field = CostField {
             width: grid.width(),
             height: grid.height(),
             goal,
             rule,
-            dist: Vec::new(),
+            dist: vec![f64::INFINITY; grid.len()],
         };
         if grid.is_blocked(goal) {
-            field.dist = dist;
             return field;
         }
-        let stop = stop
-            .filter(|&s| grid.contains(s))
-            .map(|s| grid.index(s) as u32);
-        let mut heap = BinaryHeap::new();
+        let stop = stop.filter(|&s| grid.contains(s)).map(|s| grid.index(s));
+        let dist = &mut field.dist;
+        let blocked = grid.cells();
+        let cut = rule == CornerRule::Cut;
+        let mut settled = vec![false; grid.len()];
+        let mut buckets: [Vec<usize>; 3] = Default::default();
         let gi = grid.index(goal);
         dist[gi] = 0.0;
-        heap.push(Entry {
-            cost: 0.0,
-            index: gi as u32,
-        });
-        while let Some(Entry { cost, index }) = heap.pop() {
-            if cost > dist[index as usize] {
-                continue;
-            }
-            if Some(index) == stop {
-                break;
-            }
-            let c = grid.cell(index as usize);
-            for (d, n) in grid.moves(c, rule) {
-                let ni = grid.index(n);
-                let nc = cost + d.cost();
-                if nc < dist[ni] {
-                    dist[ni] = nc;
-                    heap.push(Entry {
-                        cost: nc,
-                        index: ni as u32,
-                    });
+        buckets[0].push(gi);
+        let mut k = 0;
+        while buckets.iter().any(|b| !b.is_empty()) {
+            let mut cells = std::mem::take(&mut buckets[k % 3]);
+            for &i in &cells {
+                if std::mem::replace(&mut settled[i], true) {
+                    continue;
                 }
+                if Some(i) == stop {
+                    return field;
+                }
+                let d = dist[i];
+                let (x, y) = (i % w, i / w);
+                let (west, east, north, south) = (x > 0, x + 1 < w, y > 0, y + 1 < h);
+                let mut relax = |legal: bool, j: usize, cost: f64| {
+                    if legal && !blocked[j] {
+                        let nd = d + cost;
+                        if nd < dist[j] {
+                            dist[j] = nd;
+                            buckets[nd as usize % 3].push(j);
+                        }
+                    }
+                };
+                // A diagonal move needs its target free and, without corner cutting, both
+                // straight cells beside it (as `Grid::step`).
+                let (we, ea) = (i.wrapping_sub(1), i + 1);
+                let (no, so) = (i.wrapping_sub(w), i + w);
+                let open = |inside: bool, j: usize| inside && !blocked[j];
+                let (fw, fe, fn_, fs) = (
+                    open(west, we),
+                    open(east, ea),
+                    open(north, no),
+                    open(south, so),
+                );
+                relax(fw, we, 1.0);
+                relax(fe, ea, 1.0);
+                relax(fn_, no, 1.0);
+                relax(fs, so, 1.0);
+                let diag = |a: bool, b: bool, inside: bool| inside && (cut || (a && b));
+                relax(diag(fn_, fw, north && west), no.wrapping_sub(1), SQRT_2);
+                relax(diag(fn_, fe, north && east), no.wrapping_add(1), SQRT_2);
+                relax(diag(fs, fw, south && west), so.wrapping_sub(1), SQRT_2);
+                relax(diag(fs, fe, south && east), so + 1, SQRT_2);
             }
+            // Nothing was pushed into this bucket meanwhile (costs rise by at least 1).
+            cells.clear();
+            buckets[k % 3] = cells;
+            k += 1;
         }
-        field.dist = dist;
         field
     }
 
@@ -499,6 +507,65 @@ mod tests {
         // From (0,0): cut goes SE then E (sqrt2 + 1); no cut goes S, E, E... or S then SE? SE from
         // (0,1) to (1,2)? Either way it is longer than with cutting.
         assert!(cut.distance(Cell::new(0, 0)) < nocut.distance(Cell::new(0, 0)));
+    }
+
+    /// Dijkstra with a binary heap through [`Grid::moves`], the planner's earlier code.
+    fn heap_dijkstra(grid: &Grid, goal: Cell, rule: CornerRule) -> Vec<f64> {
+        use std::cmp::Reverse;
+        use std::collections::BinaryHeap;
+        let mut dist = vec![f64::INFINITY; grid.len()];
+        if grid.is_blocked(goal) {
+            return dist;
+        }
+        let mut heap = BinaryHeap::new();
+        dist[grid.index(goal)] = 0.0;
+        // Non-negative floats order as their bits.
+        heap.push(Reverse((0f64.to_bits(), grid.index(goal))));
+        while let Some(Reverse((bits, i))) = heap.pop() {
+            let cost = f64::from_bits(bits);
+            if cost > dist[i] {
+                continue;
+            }
+            for (d, n) in grid.moves(grid.cell(i), rule) {
+                let (j, nc) = (grid.index(n), cost + d.cost());
+                if nc < dist[j] {
+                    dist[j] = nc;
+                    heap.push(Reverse((nc.to_bits(), j)));
+                }
+            }
+        }
+        dist
+    }
+
+    #[test]
+    fn the_bucket_queue_gives_a_heaps_costs_to_the_bit() {
+        use rand::{Rng, SeedableRng};
+        let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(21);
+        let mut unreachable = 0;
+        for (w, h) in [(1, 1), (1, 9), (7, 3), (16, 16), (40, 25), (90, 90)] {
+            for density in [0.0, 0.15, 0.35] {
+                for rule in CornerRule::ALL {
+                    let mut g = Grid::new(w, h).unwrap();
+                    for i in 0..g.len() {
+                        g.set_blocked(g.cell(i), r.random_bool(density));
+                    }
+                    let goal = g.cell(r.random_range(0..g.len()));
+                    let want = heap_dijkstra(&g, goal, rule);
+                    let got = CostField::new(&g, goal, rule);
+                    for (i, want) in want.iter().enumerate() {
+                        let c = g.cell(i);
+                        assert_eq!(
+                            got.distance(c).to_bits(),
+                            want.to_bits(),
+                            "{w}x{h} {density} {rule:?} goal {goal:?} at {c:?}"
+                        );
+                        unreachable += want.is_infinite() as u32;
+                    }
+                }
+            }
+        }
+        // Blocked goals and walled-off cells are exercised too.
+        assert!(unreachable > 100, "{unreachable}");
     }
 
     #[test]
