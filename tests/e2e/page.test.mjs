@@ -371,6 +371,28 @@ test('the rose shows the network\'s move probabilities and the move taken', asyn
   await page.close();
 });
 
+test('what the network sees stands between the map and the controls in a wide window, below them in a narrower one', async () => {
+  const { page, errors } = await open(env);
+  const boxes = () => page.evaluate(() => Object.fromEntries(['world', 'channels', 'rose', 'play'].map((id) => {
+    const r = document.getElementById(id).getBoundingClientRect();
+    return [id, { left: r.left, right: r.right, top: r.top, bottom: r.bottom }];
+  })));
+  await page.setViewportSize({ width: 1400, height: 900 });
+  let b = await boxes();
+  assert.ok(b.world.right <= b.channels.left && b.channels.right <= b.play.left, JSON.stringify(b));
+  assert.ok(b.rose.bottom <= b.world.bottom, `the move scores beside the map: ${JSON.stringify(b)}`);
+  // Narrower: the controls keep their place beside the map, the network's view goes below.
+  await page.setViewportSize({ width: 900, height: 900 });
+  b = await boxes();
+  assert.ok(b.world.right <= b.play.left && b.play.top < b.world.bottom, JSON.stringify(b));
+  assert.ok(b.channels.top >= b.world.bottom, JSON.stringify(b));
+  await page.setViewportSize({ width: 1400, height: 900 });
+  await page.waitForTimeout(300);
+  await page.screenshot({ path: `${OUT}/page-wide.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('the goal and the robot are drawn whole at the edges of a big map', async () => {
   const { page, errors } = await open(env);
   const counts = await page.evaluate(async () => {
