@@ -11,7 +11,6 @@ use crate::model::{CnnPolicy, Cpu, GoseloNet, GoseloNetConfig};
 use burn::backend::Autodiff;
 use burn::module::AutodiffModule;
 use burn::optim::{AdamConfig, GradientsParams, Optimizer};
-use burn::tensor::activation::log_softmax;
 use burn::tensor::backend::Backend;
 use burn::tensor::{Tensor, TensorData};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -88,13 +87,33 @@ pub struct RoundReport {
 
 /// Per row, `log P(optimal set)` `[N, 1]`: the log of the softmax mass the logits `[N, 8]` put
 /// on the classes where `optimal` `[N, 8]` is 1 (a row without any gives about -1e4).
+///
+/// The values are those of burn's `log_softmax` and `log` (the same operations in the same
+/// order); the logs go through [`ln_exact_gradient`], so that training repeats to the bit.
 pub fn optimal_set_log_likelihood<B: Backend>(
     logits: Tensor<B, 2>,
     optimal: Tensor<B, 2>,
 ) -> Tensor<B, 2> {
-    let masked = log_softmax(logits, 1) + (optimal - 1.0) * 1e4;
+    // burn's log_softmax: shifted by the (untracked) row maximum.
+    let shifted = logits.clone() - logits.detach().max_dim(1);
+    let log_softmax = shifted.clone() - ln_exact_gradient(shifted.exp().sum_dim(1));
+    let masked = log_softmax + (optimal - 1.0) * 1e4;
     let mx = masked.clone().max_dim(1);
-    mx.clone() + (masked - mx).exp().sum_dim(1).log()
+    mx.clone() + ln_exact_gradient((masked - mx).exp().sum_dim(1))
+}
+
+/// `ln(x)` for positive `x`, whose gradient is `1 / x` from a division.
+///
+/// burn's `log` (and a division's) gradient multiplies by the backend's `recip`, which
+/// burn-ndarray's SIMD build computes with the x86 approximate reciprocal (`rcp_ps`, about 12
+/// bits) on the elements its vector loop covers and exactly on the rest, and which elements
+/// those are depends on where the buffer lies: the same training gave other weights from run
+/// to run. Here the value is `ln(x)` itself (`x - x` is 0) and the gradient is the incoming
+/// one times `1 / x`, divided exactly and held constant.
+pub fn ln_exact_gradient<B: Backend>(x: Tensor<B, 2>) -> Tensor<B, 2> {
+    let held = x.clone().detach();
+    let inverse = held.ones_like() / held.clone();
+    held.clone().log() + (x - held) * inverse
 }
 
 /// The learning rate of batch `done` of the `batches` in `round`: halved each round, and with
@@ -396,5 +415,64 @@ mod tests {
         assert!((v[0] - (0.25f32).ln()).abs() < 1e-5, "{v:?}");
         assert!(v[1].abs() < 1e-5 && v[1] <= 0.0, "{v:?}");
         assert!(v[2] < -9e3, "{v:?}");
+    }
+
+    /// Random logits `[64, 8]` and optimal sets (at least one class each) from `seed`.
+    fn random_batch(seed: u64) -> (Vec<f32>, Vec<f32>) {
+        let mut r = rng(seed);
+        let logits = (0..64 * 8).map(|_| r.random_range(-6.0..6.0)).collect();
+        let optimal = (0..64)
+            .flat_map(|_| bits_to_floats(r.random_range(1..=255u8)))
+            .collect();
+        (logits, optimal)
+    }
+
+    #[test]
+    fn the_loss_has_the_values_of_burns_log_softmax_and_log() {
+        let device = Default::default();
+        let (logits, optimal) = random_batch(3);
+        let t = |v: &Vec<f32>| {
+            Tensor::<Cpu, 2>::from_data(TensorData::new(v.clone(), [64, 8]), &device)
+        };
+        let masked =
+            burn::tensor::activation::log_softmax(t(&logits), 1) + (t(&optimal) - 1.0) * 1e4;
+        let mx = masked.clone().max_dim(1);
+        let burns: Vec<f32> = (mx.clone() + (masked - mx).exp().sum_dim(1).log())
+            .into_data()
+            .into_vec()
+            .unwrap();
+        let ours: Vec<f32> = optimal_set_log_likelihood(t(&logits), t(&optimal))
+            .into_data()
+            .into_vec()
+            .unwrap();
+        let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&ours), bits(&burns));
+    }
+
+    #[test]
+    fn the_loss_gradients_repeat_to_the_bit() {
+        // The gradients of the loss with respect to the logits, computed again and again in
+        // one process (the buffers lie elsewhere each time). burn's own log took its gradient
+        // from an approximate reciprocal on part of the elements, which part depending on
+        // the buffer's alignment, and gave different bits here.
+        let device = Default::default();
+        let (logits, optimal) = random_batch(4);
+        let gradient = || {
+            let x =
+                Tensor::<Train, 2>::from_data(TensorData::new(logits.clone(), [64, 8]), &device)
+                    .require_grad();
+            let o =
+                Tensor::<Train, 2>::from_data(TensorData::new(optimal.clone(), [64, 8]), &device);
+            let grads = optimal_set_log_likelihood(x.clone(), o).mean().backward();
+            let g: Vec<f32> = x.grad(&grads).unwrap().into_data().into_vec().unwrap();
+            g.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+        };
+        let first = gradient();
+        // Buffers of other sizes in between, so that the next ones start elsewhere.
+        let mut keep = Vec::new();
+        for k in 1..24 {
+            keep.push(vec![0u8; k * 4 + 8]);
+            assert_eq!(gradient(), first, "after {k} shifts");
+        }
     }
 }
