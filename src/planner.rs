@@ -77,8 +77,10 @@ impl CostField {
                 let d = dist[i];
                 let (x, y) = (i % w, i / w);
                 let (west, east, north, south) = (x > 0, x + 1 < w, y > 0, y + 1 < h);
+                // `legal`: the move stays on the grid onto a free cell (and, diagonally,
+                // passes the corner rule).
                 let mut relax = |legal: bool, j: usize, cost: f64| {
-                    if legal && !blocked[j] {
+                    if legal {
                         let nd = d + cost;
                         if nd < dist[j] {
                             dist[j] = nd;
@@ -101,11 +103,18 @@ impl CostField {
                 relax(fe, ea, 1.0);
                 relax(fn_, no, 1.0);
                 relax(fs, so, 1.0);
-                let diag = |a: bool, b: bool, inside: bool| inside && (cut || (a && b));
-                relax(diag(fn_, fw, north && west), no.wrapping_sub(1), SQRT_2);
-                relax(diag(fn_, fe, north && east), no.wrapping_add(1), SQRT_2);
-                relax(diag(fs, fw, south && west), so.wrapping_sub(1), SQRT_2);
-                relax(diag(fs, fe, south && east), so + 1, SQRT_2);
+                let diag = |a: bool, b: bool, inside: bool, j: usize| {
+                    (inside && (cut || (a && b)) && !blocked[j], j)
+                };
+                let moves = [
+                    diag(fn_, fw, north && west, no.wrapping_sub(1)),
+                    diag(fn_, fe, north && east, no.wrapping_add(1)),
+                    diag(fs, fw, south && west, so.wrapping_sub(1)),
+                    diag(fs, fe, south && east, so.wrapping_add(1)),
+                ];
+                for (legal, j) in moves {
+                    relax(legal, j, SQRT_2);
+                }
             }
             // Nothing was pushed into this bucket meanwhile (costs rise by at least 1).
             cells.clear();
