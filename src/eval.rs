@@ -26,6 +26,10 @@ pub struct Outcome {
     /// The octile distance from start to goal: the optimal length were there no obstacles.
     pub straight: f64,
     pub steps: u64,
+    /// How many moves of the expert's path (one shortest way, [`CostField::path`]) squeeze
+    /// diagonally between two blocked cells ([`Grid::squeezes`]), which only corner cutting
+    /// allows.
+    pub squeezes: u32,
     /// Milliseconds of each decision (encode + policy + avoidance + move).
     #[serde(skip)]
     pub decision_ms: Vec<f64>,
@@ -91,6 +95,10 @@ pub fn run_episode_timed(
         optimal,
         straight: ep.start.octile(ep.goal),
         steps: nav.steps(),
+        squeezes: path
+            .windows(2)
+            .filter(|m| ep.grid.squeezes(m[0], m[1]))
+            .count() as u32,
         decision_ms,
     })
 }
@@ -280,6 +288,7 @@ pub fn bands(
 ///     optimal,
 ///     straight: optimal,
 ///     steps: optimal as u64,
+///     squeezes: 0,
 ///     decision_ms: vec![],
 /// };
 /// let bands = by_length(&[o(10.0, true), o(20.0, false), o(700.0, false)]);
@@ -297,6 +306,12 @@ pub fn by_length(outcomes: &[Outcome]) -> Vec<Band> {
 /// the way round may stray from the straight line before a policy loses it.
 pub fn by_detour(outcomes: &[Outcome]) -> Vec<Band> {
     bands(outcomes, 1.0, &DETOUR_BAND_EDGES, Outcome::detour)
+}
+
+/// Outcomes by [`Outcome::squeezes`], in the bands 0, 1 and 2 or more: whether a policy
+/// takes the diagonal squeezes between two walls that corner cutting opens.
+pub fn by_squeezes(outcomes: &[Outcome]) -> Vec<Band> {
+    bands(outcomes, 0.0, &[1.0, 2.0], |o| f64::from(o.squeezes))
 }
 
 /// Closed-loop success on `count` VIN-style worlds of side `n` drawn from `seed` (corner
@@ -346,8 +361,60 @@ mod tests {
             optimal,
             straight: optimal / 2.0,
             steps: optimal as u64,
+            squeezes: 0,
             decision_ms: vec![1.0],
         }
+    }
+
+    /// The expert's path down a diagonal of gaps between walls counts each squeeze, and
+    /// `by_squeezes` puts each episode in its band.
+    #[test]
+    fn an_episode_counts_the_squeezes_of_the_experts_path() {
+        // S at the top left, G at the bottom right; the only way runs down the diagonal,
+        // each of its four moves between two walls.
+        let rows = ["S#...", "#.#..", ".#.#.", "..#.#", "...#G"];
+        let blocked: Vec<bool> = rows
+            .iter()
+            .flat_map(|r| r.bytes().map(|b| b == b'#'))
+            .collect();
+        let grid = Grid::from_cells(5, 5, blocked).unwrap();
+        let (start, goal) = (Cell::new(0, 0), Cell::new(4, 4));
+        let ep = episode(&grid, start, goal);
+        let expert = || Box::new(crate::policy::ExpertPolicy::new()) as Box<dyn Policy>;
+        let o = run_episode_timed(ep, CornerRule::Cut, expert(), 2.0, 16, &mut ticks(1.0)).unwrap();
+        assert!(o.success);
+        assert_eq!(o.squeezes, 4, "every move of the diagonal squeezes");
+        // Without corner cutting there is no way at all.
+        assert!(
+            run_episode_timed(ep, CornerRule::NoCut, expert(), 2.0, 16, &mut ticks(1.0)).is_none()
+        );
+
+        let open = Grid::new(5, 5).unwrap();
+        let free = run_episode_timed(
+            episode(&open, start, goal),
+            CornerRule::Cut,
+            expert(),
+            2.0,
+            16,
+            &mut ticks(1.0),
+        )
+        .unwrap();
+        assert_eq!(free.squeezes, 0);
+        let one = Outcome {
+            squeezes: 1,
+            ..outcome(10.0, false)
+        };
+        let bands = by_squeezes(&[o.clone(), free, one, o]);
+        let edges: Vec<_> = bands
+            .iter()
+            .map(|b| (b.min, b.max, b.summary.episodes))
+            .collect();
+        assert_eq!(
+            edges,
+            [(0.0, Some(1.0), 1), (1.0, Some(2.0), 1), (2.0, None, 2)]
+        );
+        assert_eq!(bands[1].summary.success_rate, 0.0);
+        assert_eq!(bands[2].summary.success_rate, 1.0);
     }
 
     /// A 16² VIN-style world and a task on it whose optimal path has several moves.

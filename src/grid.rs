@@ -327,6 +327,22 @@ impl Grid {
         Some(n)
     }
 
+    /// Whether the move from `a` to its diagonal neighbour `b` passes between two blocked
+    /// cells, a squeeze only corner cutting allows (`false` for a straight move).
+    ///
+    /// ```
+    /// use goselo::grid::{Cell, Grid};
+    /// let g = Grid::from_cells(2, 2, vec![false, true, true, false]).unwrap();
+    /// assert!(g.squeezes(Cell::new(0, 0), Cell::new(1, 1)));
+    /// assert!(!g.squeezes(Cell::new(0, 0), Cell::new(1, 0)));
+    /// ```
+    pub fn squeezes(&self, a: Cell, b: Cell) -> bool {
+        a.x != b.x
+            && a.y != b.y
+            && self.is_blocked(Cell::new(b.x, a.y))
+            && self.is_blocked(Cell::new(a.x, b.y))
+    }
+
     /// Legal moves from `c` with their targets.
     pub fn moves(&self, c: Cell, rule: CornerRule) -> impl Iterator<Item = (Dir, Cell)> + '_ {
         Dir::ALL

@@ -383,3 +383,25 @@ fn every_shipped_weights_file_runs_through_eval_weights() {
         assert_eq!(v["episodes"], 2, "{policy}");
     }
 }
+
+/// `goselo eval --by-squeezes` adds the bands by the expert path's diagonal squeezes: on 16²
+/// VIN-style worlds with corner cutting some paths squeeze and most do not, the bands add up
+/// to the whole, and the expert succeeds in each.
+#[test]
+fn eval_by_squeezes_splits_the_worlds_into_bands() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_goselo"))
+        .args(["eval", "--policy", "expert", "--size", "16", "--count", "60"])
+        .args(["--seed", "5000", "--corner", "cut", "--json", "--by-squeezes"])
+        .output()
+        .expect("goselo runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    let bands = v["by_squeezes"].as_array().expect("by_squeezes");
+    assert!(bands.len() >= 2, "{bands:?}");
+    assert_eq!(bands[0]["min"], 0.0);
+    assert_eq!(bands[0]["max"], 1.0);
+    let episodes: u64 = bands.iter().map(|b| b["episodes"].as_u64().unwrap()).sum();
+    assert_eq!(episodes, 60);
+    assert!(bands.iter().all(|b| b["success_rate"] == 1.0), "{bands:?}");
+}

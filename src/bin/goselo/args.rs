@@ -145,6 +145,11 @@ pub enum Command {
         /// distance (bands 1–1.05, 1.05–1.25, 1.25–1.5, 1.5–2, 2–4, 4+; JSON key `by_detour`).
         #[arg(long)]
         by_detour: bool,
+        /// Also give the figures by the number of the expert path's diagonal squeezes between
+        /// two blocked cells, which only corner cutting allows (bands 0, 1, 2+; JSON key
+        /// `by_squeezes`).
+        #[arg(long)]
+        by_squeezes: bool,
         /// Episodes run at once, one thread each (0 = one per core). The outcomes are the
         /// same for any value; the decision times are not when the threads share cores.
         #[arg(long, default_value_t = 1)]

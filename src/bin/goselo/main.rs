@@ -200,6 +200,7 @@ mod cli {
                 no_escape,
                 by_length,
                 by_detour,
+                by_squeezes,
                 jobs,
                 json,
             } => {
@@ -273,6 +274,10 @@ mod cli {
                 }
                 if by_detour {
                     groups.push(("by_detour", "detour", goselo::eval::by_detour(&outcomes)));
+                }
+                if by_squeezes {
+                    let bands = goselo::eval::by_squeezes(&outcomes);
+                    groups.push(("by_squeezes", "squeezes", bands));
                 }
                 if json {
                     let mut v = serde_json::to_value(&summary).expect("serialisable");
