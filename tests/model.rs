@@ -390,8 +390,9 @@ fn every_shipped_weights_file_runs_through_eval_weights() {
 #[test]
 fn eval_by_squeezes_splits_the_worlds_into_bands() {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_goselo"))
-        .args(["eval", "--policy", "expert", "--size", "16", "--count", "60"])
-        .args(["--seed", "5000", "--corner", "cut", "--json", "--by-squeezes"])
+        .args(["eval", "--policy", "expert", "--size", "16"])
+        .args(["--count", "60", "--seed", "5000", "--corner", "cut"])
+        .args(["--json", "--by-squeezes"])
         .output()
         .expect("goselo runs");
     let err = String::from_utf8_lossy(&out.stderr);
