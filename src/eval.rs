@@ -95,10 +95,7 @@ pub fn run_episode_timed(
         optimal,
         straight: ep.start.octile(ep.goal),
         steps: nav.steps(),
-        squeezes: path
-            .windows(2)
-            .filter(|m| ep.grid.squeezes(m[0], m[1]))
-            .count() as u32,
+        squeezes: ep.grid.squeezes_along(&path),
         decision_ms,
     })
 }

@@ -343,6 +343,20 @@ impl Grid {
             && self.is_blocked(Cell::new(a.x, b.y))
     }
 
+    /// How many moves of `path` [squeeze](Grid::squeezes) between two blocked cells.
+    ///
+    /// ```
+    /// use goselo::grid::{Cell, Grid};
+    /// let g = Grid::from_cells(2, 2, vec![false, true, true, false]).unwrap();
+    /// assert_eq!(g.squeezes_along(&[Cell::new(0, 0), Cell::new(1, 1)]), 1);
+    /// assert_eq!(g.squeezes_along(&[Cell::new(0, 0)]), 0);
+    /// ```
+    pub fn squeezes_along(&self, path: &[Cell]) -> u32 {
+        path.windows(2)
+            .filter(|m| self.squeezes(m[0], m[1]))
+            .count() as u32
+    }
+
     /// Legal moves from `c` with their targets.
     pub fn moves(&self, c: Cell, rule: CornerRule) -> impl Iterator<Item = (Dir, Cell)> + '_ {
         Dir::ALL
