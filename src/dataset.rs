@@ -127,6 +127,10 @@ pub struct MapMix {
     /// When above 0, every other episode's task is the one, of this many drawn, whose optimal
     /// path is longest against the straight line ([`MixKind::Detours`]); 0 draws one task.
     pub detour_tries: usize,
+    /// When above 0, every other episode on a corner-cutting map takes the task, of this many
+    /// drawn, whose optimal path [squeezes](Grid::squeezes) most often between two walls (the
+    /// first drawn when none squeezes more; [`MixKind::Squeezes`]); 0 draws one task.
+    pub squeeze_tries: usize,
 }
 
 /// The VIN-style world sizes [`MixKind::Small`] draws more often.
@@ -162,7 +166,15 @@ pub enum MixKind {
     /// four expert samples lie on ways within 1.25 times the straight line, where the MovingAI
     /// scenarios are lost beyond it. Tried in weights/README.md.
     Detours,
+    /// Small's maps, with every other episode on a VIN-style world given the task, of
+    /// [`SQUEEZE_TRIES`] drawn, whose optimal path squeezes most often diagonally between two
+    /// walls: 14 % of the 16² test worlds' expert paths squeeze, and they held most of the 16²
+    /// misses (weights/README.md, "Where the misses lie").
+    Squeezes,
 }
+
+/// Tasks drawn per squeeze-seeking episode of [`MixKind::Squeezes`].
+pub const SQUEEZE_TRIES: usize = 4;
 
 /// Tasks drawn per detour-seeking episode of [`MixKind::Detours`].
 pub const DETOUR_TRIES: usize = 8;
@@ -171,12 +183,13 @@ pub const DETOUR_TRIES: usize = 8;
 pub const OFFICE_SIZES: [u32; 3] = [64, 128, 256];
 
 impl MixKind {
-    pub const ALL: [MixKind; 5] = [
+    pub const ALL: [MixKind; 6] = [
         MixKind::Small,
         MixKind::Standard,
         MixKind::Large,
         MixKind::Offices,
         MixKind::Detours,
+        MixKind::Squeezes,
     ];
 
     /// The name `goselo train --mix` takes.
@@ -187,6 +200,7 @@ impl MixKind {
             MixKind::Small => "small",
             MixKind::Offices => "offices",
             MixKind::Detours => "detours",
+            MixKind::Squeezes => "squeezes",
         }
     }
 }
@@ -217,7 +231,10 @@ impl MapMix {
         for n in [32, 64] {
             maps.push((MapKind::Maze, n));
         }
-        if matches!(kind, MixKind::Small | MixKind::Offices | MixKind::Detours) {
+        if matches!(
+            kind,
+            MixKind::Small | MixKind::Offices | MixKind::Detours | MixKind::Squeezes
+        ) {
             for _ in 0..SMALL_EXTRA_COPIES {
                 for n in SMALL_VIN_SIZES {
                     maps.push((MapKind::Vin, n));
@@ -238,6 +255,11 @@ impl MapMix {
                 } else {
                     0
                 },
+                squeeze_tries: if kind == MixKind::Squeezes {
+                    SQUEEZE_TRIES
+                } else {
+                    0
+                },
             };
         }
         maps.push((MapKind::Maze, 128));
@@ -252,6 +274,7 @@ impl MapMix {
             maps,
             samples_per_path: Some(100),
             detour_tries: 0,
+            squeeze_tries: 0,
         }
     }
 }
@@ -292,6 +315,18 @@ pub fn episode_setup(
             .filter_map(|_| random_task(&grid, rule, min_distance, &mut r))
             .map(|t| (detour(&t), t))
             .max_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, t)| t)?
+    } else if mix.squeeze_tries > 0 && index % 2 == 1 && rule == CornerRule::Cut {
+        let squeezes = |t: &crate::scenarios::Task| {
+            CostField::new(&grid, t.goal, rule)
+                .path(&grid, t.start)
+                .map_or(0, |p| grid.squeezes_along(&p))
+        };
+        // The first of the most squeezing (`max_by_key` would keep the last).
+        (0..mix.squeeze_tries)
+            .filter_map(|_| random_task(&grid, rule, min_distance, &mut r))
+            .map(|t| (squeezes(&t), t))
+            .reduce(|best, next| if next.0 > best.0 { next } else { best })
             .map(|(_, t)| t)?
     } else {
         random_task(&grid, rule, min_distance, &mut r)?
@@ -433,6 +468,41 @@ mod tests {
     }
 
     #[test]
+    fn the_squeezes_mix_seeks_squeezing_paths_in_every_other_vin_episode() {
+        let (small, squeezes) = (MapMix::of(MixKind::Small), MapMix::of(MixKind::Squeezes));
+        assert_eq!(small.maps, squeezes.maps);
+        assert_eq!(
+            (small.squeeze_tries, squeezes.squeeze_tries),
+            (0, SQUEEZE_TRIES)
+        );
+        let count = |setup: &(Grid, CornerRule, crate::scenarios::Task)| {
+            let (g, rule, t) = setup;
+            let path = CostField::new(g, t.goal, *rule).path(g, t.start).unwrap();
+            g.squeezes_along(&path)
+        };
+        let (mut plain, mut sought, mut vin_odd) = (0, 0, 0);
+        for i in 0..200 {
+            let a = episode_setup(&small, 4, i).unwrap();
+            let b = episode_setup(&squeezes, 4, i).unwrap();
+            if i % 2 == 0 || a.1 == CornerRule::NoCut {
+                // Even episodes, and those on maps without corner cutting, are the small mix's.
+                assert_eq!(a, b, "episode {i}");
+                continue;
+            }
+            vin_odd += 1;
+            assert_eq!(a.0, b.0, "the same map");
+            assert!(count(&b) >= count(&a), "episode {i}");
+            plain += count(&a);
+            sought += count(&b);
+        }
+        assert!(vin_odd > 30, "{vin_odd} odd episodes on VIN-style worlds");
+        assert!(
+            sought >= 2 * plain.max(1),
+            "{sought} squeezes against {plain} over {vin_odd} episodes"
+        );
+    }
+
+    #[test]
     fn the_small_mix_lists_small_vin_worlds_four_times_as_often() {
         let count =
             |mix: &MapMix, n: u32| mix.maps.iter().filter(|&&m| m == (MapKind::Vin, n)).count();
@@ -464,6 +534,7 @@ mod tests {
             maps: vec![(MapKind::Noise, 200)],
             samples_per_path: None,
             detour_tries: 0,
+            squeeze_tries: 0,
         };
         let thin = MapMix {
             samples_per_path: Some(10),
