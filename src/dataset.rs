@@ -171,7 +171,16 @@ pub enum MixKind {
     /// walls: 14 % of the 16² test worlds' expert paths squeeze, and they held most of the 16²
     /// misses (weights/README.md, "Where the misses lie").
     Squeezes,
+    /// Standard with VIN-style worlds of 12²–28² eight times as often
+    /// ([`SMALL8_EXTRA_COPIES`]): the small mix's four times took 16² from 98.7 to 99.0, 98.0
+    /// to 99.1 and 97.9 to 99.5 % on three test seeds, and those worlds still give about 3 %
+    /// of its expert samples. Run with 50/22 of the standard mix's episode counts, so that the
+    /// other maps keep their number of samples.
+    Small8,
 }
+
+/// How many more times [`MixKind::Small8`] lists each of [`SMALL_VIN_SIZES`].
+pub const SMALL8_EXTRA_COPIES: usize = 7;
 
 /// Tasks drawn per squeeze-seeking episode of [`MixKind::Squeezes`].
 pub const SQUEEZE_TRIES: usize = 4;
@@ -183,13 +192,14 @@ pub const DETOUR_TRIES: usize = 8;
 pub const OFFICE_SIZES: [u32; 3] = [64, 128, 256];
 
 impl MixKind {
-    pub const ALL: [MixKind; 6] = [
+    pub const ALL: [MixKind; 7] = [
         MixKind::Small,
         MixKind::Standard,
         MixKind::Large,
         MixKind::Offices,
         MixKind::Detours,
         MixKind::Squeezes,
+        MixKind::Small8,
     ];
 
     /// The name `goselo train --mix` takes.
@@ -201,6 +211,7 @@ impl MixKind {
             MixKind::Offices => "offices",
             MixKind::Detours => "detours",
             MixKind::Squeezes => "squeezes",
+            MixKind::Small8 => "small8",
         }
     }
 }
@@ -233,9 +244,18 @@ impl MapMix {
         }
         if matches!(
             kind,
-            MixKind::Small | MixKind::Offices | MixKind::Detours | MixKind::Squeezes
+            MixKind::Small
+                | MixKind::Offices
+                | MixKind::Detours
+                | MixKind::Squeezes
+                | MixKind::Small8
         ) {
-            for _ in 0..SMALL_EXTRA_COPIES {
+            let copies = if kind == MixKind::Small8 {
+                SMALL8_EXTRA_COPIES
+            } else {
+                SMALL_EXTRA_COPIES
+            };
+            for _ in 0..copies {
                 for n in SMALL_VIN_SIZES {
                     maps.push((MapKind::Vin, n));
                 }
@@ -521,6 +541,13 @@ mod tests {
         };
         assert_eq!(rest(&standard), rest(&small));
         assert!(small.samples_per_path.is_none());
+        // Small8: the same, eight times.
+        let small8 = MapMix::of(MixKind::Small8);
+        for n in SMALL_VIN_SIZES {
+            assert_eq!(count(&small8, n), 1 + SMALL8_EXTRA_COPIES);
+        }
+        assert_eq!(rest(&standard), rest(&small8));
+        assert_eq!(small8.maps.len(), 50);
         // The office mix: the small one and one office grid of each size after it.
         let offices = MapMix::of(MixKind::Offices);
         let (head, tail) = offices.maps.split_at(small.maps.len());

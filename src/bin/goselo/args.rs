@@ -65,8 +65,9 @@ pub enum Command {
         /// it), large (standard plus caves and MovingAI-sized maps), offices (small plus
         /// office grids of small rooms with one-cell doors; tried), detours (small's maps,
         /// every other task the one of 8 with the longest way round against the straight
-        /// line; tried) or squeezes (small's maps, every other task on a VIN-style world the
-        /// one of 4 whose optimal path squeezes most often diagonally between two walls).
+        /// line; tried), squeezes (small's maps, every other task on a VIN-style world the
+        /// one of 4 whose optimal path squeezes most often diagonally between two walls;
+        /// tried) or small8 (standard with VIN-style worlds of 12²–28² eight times as often).
         #[arg(long, default_value_t = goselo::train::TrainConfig::default().mix)]
         mix: goselo::dataset::MixKind,
         /// Channels of the three convolutions (default: the shipped network's).
