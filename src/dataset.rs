@@ -169,13 +169,13 @@ pub enum MixKind {
     /// Small's maps, with every other episode on a VIN-style world given the task, of
     /// [`SQUEEZE_TRIES`] drawn, whose optimal path squeezes most often diagonally between two
     /// walls: 14 % of the 16² test worlds' expert paths squeeze, and they held most of the 16²
-    /// misses (weights/README.md, "Where the misses lie").
+    /// misses (weights/README.md, "Where the misses lie"). Tried in weights/README.md.
     Squeezes,
     /// Standard with VIN-style worlds of 12²–28² eight times as often
     /// ([`SMALL8_EXTRA_COPIES`]): the small mix's four times took 16² from 98.7 to 99.0, 98.0
     /// to 99.1 and 97.9 to 99.5 % on three test seeds, and those worlds still give about 3 %
     /// of its expert samples. Run with 50/22 of the standard mix's episode counts, so that the
-    /// other maps keep their number of samples.
+    /// other maps keep their number of samples. Tried in weights/README.md.
     Small8,
 }
 
