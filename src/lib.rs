@@ -8,6 +8,8 @@
 //! decides, avoids and moves; `wasm` exposes it to the page.
 
 #[cfg(not(target_arch = "wasm32"))]
+pub mod average;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod bench;
 pub mod builtin;
 pub mod card;

@@ -3,6 +3,7 @@
 //! accuracy (the share of moves the network picks among the optimal ones) and success rate after
 //! each round.
 
+use crate::average::WeightAverage;
 use crate::dataset::{collect, MapMix, MixKind, Samples};
 use crate::encoder::InputKind;
 use crate::eval::{vin_worlds_success, Summary};
@@ -19,6 +20,11 @@ use rand::Rng;
 use serde::Serialize;
 
 type Train = Autodiff<Cpu>;
+
+/// The decay per batch of [`TrainConfig::average`]'s moving average (a memory of about 3 300
+/// batches, most of the last round's 4 000 or so). Chosen over 0.999 and the plain mean of
+/// the round on the tuning worlds of seed 9000 (weights/README.md).
+pub const AVERAGE_DECAY: f32 = 0.9997;
 
 /// Training settings; every field is printed on the weights' card.
 #[derive(Clone, Debug, Serialize)]
@@ -42,6 +48,11 @@ pub struct TrainConfig {
     /// left off their card when off).
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub full_rollout: bool,
+    /// Write, instead of the last weights, their exponential moving average over the last
+    /// round's batches ([`AVERAGE_DECAY`]; off: the shipped weights'; left off their card
+    /// when off).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub average: bool,
     pub validation_episodes: usize,
 }
 
@@ -61,6 +72,7 @@ impl Default for TrainConfig {
             learning_rate: 2e-3,
             anneal: false,
             full_rollout: false,
+            average: false,
             validation_episodes: 100,
         }
     }
@@ -256,6 +268,7 @@ pub fn train(
         val.len()
     ));
     let mut rounds = Vec::new();
+    let mut written = None;
     let mut next_episode = cfg.expert_episodes;
     for round in 0..=cfg.dagger_rounds {
         if round > 0 {
@@ -289,6 +302,8 @@ pub fn train(
         let batches = order.len().div_ceil(cfg.batch);
         let round_batches = cfg.epochs_per_round as usize * batches;
         let mut done = 0usize;
+        let mut average =
+            (cfg.average && round == cfg.dagger_rounds).then(|| WeightAverage::new(AVERAGE_DECAY));
         for epoch in 0..cfg.epochs_per_round {
             order.shuffle(&mut r);
             let bar = if quiet {
@@ -319,12 +334,18 @@ pub fn train(
                 loss_n += 1;
                 let grads = GradientsParams::from_grads(loss.backward(), &model);
                 model = optim.step(lr, model, grads);
+                if let Some(a) = average.as_mut() {
+                    a.update(&model);
+                }
                 bar.inc(1);
                 bar.set_message(format!("loss {:.3}", loss_sum / loss_n as f64));
             }
             bar.finish();
         }
-        let net = model.valid();
+        let net = match &average {
+            Some(a) => a.apply(model.valid()),
+            None => model.valid(),
+        };
         let acc = accuracy(&net, &val);
         let mut success = Vec::new();
         for n in [16, 28, 64] {
@@ -349,6 +370,7 @@ pub fn train(
                 .join(", ")
         ));
         rounds.push(rep);
+        written = Some(net);
     }
     let report = Report {
         samples: data.len(),
@@ -356,7 +378,7 @@ pub fn train(
         rounds,
         seconds: t0.elapsed().as_secs_f64(),
     };
-    (model.valid(), report)
+    (written.unwrap_or_else(|| model.valid()), report)
 }
 
 #[cfg(test)]
@@ -393,6 +415,33 @@ mod tests {
             .expect("the shipped card is JSON");
         let defaults = serde_json::to_value(TrainConfig::default()).unwrap();
         assert_eq!(card["config"], defaults);
+    }
+
+    #[test]
+    fn with_average_training_writes_other_weights_and_says_so_on_the_card() {
+        let cfg = TrainConfig {
+            expert_episodes: 12,
+            dagger_rounds: 0,
+            epochs_per_round: 1,
+            validation_episodes: 1,
+            ..Default::default()
+        };
+        let net_cfg = GoseloNetConfig::new()
+            .with_channels([4, 4, 4])
+            .with_hidden(8);
+        let averaged = TrainConfig {
+            average: true,
+            ..cfg.clone()
+        };
+        let bytes = |c: &TrainConfig| train(c, &net_cfg, true).0.to_bytes();
+        let (last, mean) = (bytes(&cfg), bytes(&averaged));
+        assert_eq!(last.len(), mean.len());
+        // More than the 13-character parameter ids burn draws at random (weights/README.md).
+        let differ = last.iter().zip(&mean).filter(|(a, b)| a != b).count();
+        assert!(differ > 200, "{differ} bytes differ");
+        let card = |c: &TrainConfig| serde_json::to_value(c).unwrap();
+        assert_eq!(card(&averaged)["average"], true);
+        assert!(card(&cfg).get("average").is_none(), "left off when off");
     }
 
     #[test]

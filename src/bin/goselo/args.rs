@@ -54,6 +54,10 @@ pub enum Command {
         /// averaging and loop escape), not the paper's rollout (tried, not shipped).
         #[arg(long, default_value_t = goselo::train::TrainConfig::default().full_rollout)]
         full_rollout: bool,
+        /// Write the moving average of the weights over the last round's batches instead of
+        /// the last weights (tried, not shipped).
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().average)]
+        average: bool,
         /// The network's input: goselo, a baseline's (novisits, reactive), goselo-local
         /// (GOSELO plus a local view), goselo-sqrt (the obstacle means' square roots) or
         /// goselo-near (the crops of a goal at most 64 cells away on the way to the real

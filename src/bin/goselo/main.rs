@@ -117,6 +117,7 @@ mod cli {
                 validation_episodes,
                 anneal,
                 full_rollout,
+                average,
                 input,
                 mix,
                 channels,
@@ -136,6 +137,7 @@ mod cli {
                     validation_episodes,
                     anneal,
                     full_rollout,
+                    average,
                     ..Default::default()
                 };
                 let mut net_cfg = goselo::model::config_for(input);
