@@ -38,6 +38,7 @@ impl<B: Backend> ModuleMapper<B> for Write<'_> {
 }
 
 impl WeightAverage {
+    /// An empty average whose updates move it `1 - decay` of the way each.
     pub fn new(decay: f32) -> Self {
         WeightAverage {
             decay,

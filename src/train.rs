@@ -434,10 +434,10 @@ mod tests {
             ..cfg.clone()
         };
         let bytes = |c: &TrainConfig| train(c, &net_cfg, true).0.to_bytes();
-        let (last, mean) = (bytes(&cfg), bytes(&averaged));
-        assert_eq!(last.len(), mean.len());
+        let (last, average) = (bytes(&cfg), bytes(&averaged));
+        assert_eq!(last.len(), average.len());
         // More than the 13-character parameter ids burn draws at random (weights/README.md).
-        let differ = last.iter().zip(&mean).filter(|(a, b)| a != b).count();
+        let differ = last.iter().zip(&average).filter(|(a, b)| a != b).count();
         assert!(differ > 200, "{differ} bytes differ");
         let card = |c: &TrainConfig| serde_json::to_value(c).unwrap();
         assert_eq!(card(&averaged)["average"], true);
