@@ -27,7 +27,7 @@
 //! * crops never shrink below `L + 4 = 4`, `4·max(L, 1)` and `8·max(L, 1)` cells, so P next
 //!   to G (`L = 1`) gives sides 5, 4 and 8.
 
-use crate::grid::{Cell, Dir, Grid};
+use crate::grid::{Cell, CornerRule, Dir, Grid};
 use crate::names;
 use crate::pyramid::Pyramid;
 use glam::DVec2;
@@ -67,16 +67,24 @@ pub enum InputKind {
     /// that the `L + 4` crop keeps about two cells a pixel however far away the goal is.
     #[serde(rename = "goselo-near")]
     GoseloNear,
+    /// A departure from the paper: the GOSELO map plus one plane that tells the corner rule,
+    /// all 1 where diagonal moves may cut corners and all 0 where they may not, so that the
+    /// network need not guess from the map whether a diagonal gap between two walls is a way
+    /// through (the training mix drives VIN-style worlds with corner cutting, the others without).
+    #[serde(rename = "goselo-rule")]
+    GoseloRule,
 }
 
 /// The longest `L` of [`InputKind::GoseloNear`]'s crops, in cells: sides of 68, 256 and 512.
 pub const NEAR_L: f64 = 64.0;
 
 impl InputKind {
-    /// Channels of this input: [`CHANNELS`], plus [`LOCAL_CHANNELS`] for the local view.
+    /// Channels of this input: [`CHANNELS`], plus [`LOCAL_CHANNELS`] for the local view and
+    /// one for the corner rule's plane.
     pub fn channels(self) -> usize {
         match self {
             InputKind::GoseloLocal => CHANNELS + LOCAL_CHANNELS,
+            InputKind::GoseloRule => CHANNELS + 1,
             _ => CHANNELS,
         }
     }
@@ -95,11 +103,12 @@ pub const LOCAL_CHANNELS: usize = 2;
 pub const LOCAL_SIDE: f64 = 32.0;
 
 impl InputKind {
-    pub const ALL: [InputKind; 6] = [
+    pub const ALL: [InputKind; 7] = [
         InputKind::Goselo,
         InputKind::GoseloLocal,
         InputKind::GoseloSqrt,
         InputKind::GoseloNear,
+        InputKind::GoseloRule,
         InputKind::NoVisits,
         InputKind::Reactive,
     ];
@@ -113,6 +122,7 @@ impl InputKind {
             InputKind::GoseloLocal => "goselo-local",
             InputKind::GoseloSqrt => "goselo-sqrt",
             InputKind::GoseloNear => "goselo-near",
+            InputKind::GoseloRule => "goselo-rule",
         }
     }
 }
@@ -360,12 +370,26 @@ impl Encoder {
         }
     }
 
-    /// Encodes the state for the network input `kind`.
-    pub fn encode_as(&self, kind: InputKind, agent: Cell, goal: Cell, heading: Dir) -> Encoding {
+    /// Encodes the state for the network input `kind`, where diagonal moves follow `rule`
+    /// (only [`InputKind::GoseloRule`] shows it).
+    pub fn encode_as(
+        &self,
+        kind: InputKind,
+        agent: Cell,
+        goal: Cell,
+        heading: Dir,
+        rule: CornerRule,
+    ) -> Encoding {
         let n = self.size;
         let plane = n * n;
         match kind {
             InputKind::Goselo => self.encode(agent, goal, heading),
+            InputKind::GoseloRule => {
+                let mut e = self.encode(agent, goal, heading);
+                let cut = f32::from(u8::from(rule == CornerRule::Cut));
+                e.data.resize(kind.channels() * plane, cut);
+                e
+            }
             InputKind::GoseloLocal => {
                 let mut e = self.encode(agent, goal, heading);
                 // Half a cell towards P's back along PG, so that (for PG along an axis) the

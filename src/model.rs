@@ -309,6 +309,7 @@ impl<B: Backend> Policy for CnnPolicy<B> {
             InputKind::GoseloLocal => "cnn-local",
             InputKind::GoseloSqrt => "cnn-sqrt",
             InputKind::GoseloNear => "cnn-near",
+            InputKind::GoseloRule => "cnn-rule",
         }
     }
 

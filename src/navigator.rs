@@ -245,7 +245,7 @@ impl Navigator {
             .or(self.keep_encoding)
             .unwrap_or_default();
         self.encoder
-            .encode_as(kind, self.agent, self.goal, self.heading)
+            .encode_as(kind, self.agent, self.goal, self.heading, self.rule)
     }
 
     /// Drives with `policy` from the next step; an error, and the policy unchanged, if it
@@ -395,7 +395,7 @@ impl Navigator {
 
         let encoding = self.policy.input().or(self.keep_encoding).map(|kind| {
             self.encoder
-                .encode_as(kind, self.agent, self.goal, self.heading)
+                .encode_as(kind, self.agent, self.goal, self.heading, self.rule)
         });
         let obs = Observation {
             grid: &self.grid,

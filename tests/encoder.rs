@@ -193,6 +193,7 @@ fn golden_local_view_is_stable() {
         agent,
         goal,
         Dir::E,
+        goselo::grid::CornerRule::Cut,
     );
     let plane = common::GOLDEN_SIZE * common::GOLDEN_SIZE;
     assert_eq!(enc.data.len(), 8 * plane);

@@ -39,6 +39,7 @@ fn reactive_input_is_north_up_with_the_goal_marked() {
         Cell::new(50, 50),
         Cell::new(52, 50),
         Dir::E,
+        CornerRule::Cut,
     );
     for k in 0..8 {
         assert_eq!(enc.frame.world_dir(k), Dir::from_index(k));
@@ -54,6 +55,7 @@ fn reactive_input_is_north_up_with_the_goal_marked() {
         Cell::new(50, 50),
         Cell::new(99, 50),
         Dir::E,
+        CornerRule::Cut,
     );
     assert_eq!(enc.at(3, 15, 31), 1.0);
     assert_eq!(enc.data[3 * 1024..4 * 1024].iter().sum::<f32>(), 1.0);
@@ -62,6 +64,7 @@ fn reactive_input_is_north_up_with_the_goal_marked() {
         Cell::new(50, 50),
         Cell::new(99, 50),
         Dir::E,
+        CornerRule::Cut,
     );
     assert!(nv.data[3 * 1024..].iter().all(|&v| v == 0.0));
 }
@@ -78,7 +81,7 @@ fn the_sqrt_input_lifts_faint_walls_and_keeps_the_visits() {
     let e = Encoder::new(&g, &visits, 32).unwrap();
     let (p, goal) = (Cell::new(200, 350), Cell::new(200, 50));
     let plain = e.encode(p, goal, Dir::N);
-    let lifted = e.encode_as(InputKind::GoseloSqrt, p, goal, Dir::N);
+    let lifted = e.encode_as(InputKind::GoseloSqrt, p, goal, Dir::N, CornerRule::Cut);
     assert_eq!(lifted.data.len(), plain.data.len());
     assert_eq!(lifted.data[3 * 1024..], plain.data[3 * 1024..]);
     let wall = (0..1024).map(|k| plain.data[k]).fold(0.0, f32::max);
@@ -99,13 +102,14 @@ fn the_near_input_is_goselo_up_to_near_l_and_a_nearer_goals_beyond() {
     // Within NEAR_L: the GOSELO map itself.
     let close = Cell::new(60, 170);
     assert_eq!(
-        e.encode_as(InputKind::GoseloNear, p, close, Dir::E).data,
+        e.encode_as(InputKind::GoseloNear, p, close, Dir::E, CornerRule::Cut)
+            .data,
         e.encode(p, close, Dir::E).data
     );
     // Beyond: the map of the cell NEAR_L away on the line (here along a row), same frame
     // orientation and goal.
     let far = Cell::new(280, 150);
-    let near = e.encode_as(InputKind::GoseloNear, p, far, Dir::E);
+    let near = e.encode_as(InputKind::GoseloNear, p, far, Dir::E, CornerRule::Cut);
     let stand_in = e.encode(p, Cell::new(20 + NEAR_L as u32, 150), Dir::E);
     assert_eq!(near.frame.goal, far);
     assert_eq!(near.frame.down, e.encode(p, far, Dir::E).frame.down);
@@ -124,7 +128,7 @@ fn local_view_is_sharp_around_the_agent() {
     let e = Encoder::new(&g, &visits, 32).unwrap();
     // Goal far north: the frame is north up, the local view one cell per pixel.
     let (p, goal) = (Cell::new(50, 51), Cell::new(50, 1));
-    let enc = e.encode_as(InputKind::GoseloLocal, p, goal, Dir::N);
+    let enc = e.encode_as(InputKind::GoseloLocal, p, goal, Dir::N, CornerRule::Cut);
     assert_eq!(InputKind::GoseloLocal.channels(), 8);
     assert_eq!(enc.data.len(), 8 * 1024);
     let plain = e.encode(p, goal, Dir::N);
@@ -138,6 +142,28 @@ fn local_view_is_sharp_around_the_agent() {
     assert_eq!(enc.at(7, 15, 15), 0.75);
     assert_eq!(enc.at(7, 15, 16), 0.75);
     assert!(is_obstacle_channel(6) && !is_obstacle_channel(7) && !is_obstacle_channel(3));
+}
+
+#[test]
+fn the_rule_input_adds_a_plane_of_ones_for_corner_cutting_and_zeros_without() {
+    let g = crate::generate::generate(crate::generate::MapKind::Vin, 16, 16, 5).unwrap();
+    let mut visits = vec![0; g.len()];
+    visits[g.index(Cell::new(3, 4))] = 2;
+    let e = Encoder::new(&g, &visits, 32).unwrap();
+    let (p, goal) = (Cell::new(3, 4), Cell::new(12, 11));
+    let plain = e.encode(p, goal, Dir::E);
+    assert_eq!(InputKind::GoseloRule.channels(), 7);
+    for (rule, value) in [(CornerRule::Cut, 1.0), (CornerRule::NoCut, 0.0)] {
+        let enc = e.encode_as(InputKind::GoseloRule, p, goal, Dir::E, rule);
+        assert_eq!(enc.data.len(), 7 * 1024);
+        assert_eq!(enc.data[..6 * 1024], plain.data[..]);
+        assert!(enc.data[6 * 1024..].iter().all(|&v| v == value), "{rule:?}");
+        // The other inputs do not show the rule.
+        assert_eq!(
+            e.encode_as(InputKind::Goselo, p, goal, Dir::E, rule).data,
+            plain.data
+        );
+    }
 }
 
 #[test]

@@ -29,6 +29,27 @@ fn expert_drives_optimally() {
 }
 
 #[test]
+fn the_rule_input_shows_the_navigators_corner_rule() {
+    let mut nav = Navigator::new(
+        open(12, 12),
+        Cell::new(2, 2),
+        Cell::new(9, 9),
+        CornerRule::Cut,
+        Box::new(ExpertPolicy::new()),
+        16,
+    )
+    .unwrap();
+    nav.keep_encoding_as(crate::encoder::InputKind::GoseloRule);
+    let plane = |nav: &Navigator| nav.encode_now().data[6 * 256..].to_vec();
+    assert_eq!(plane(&nav), vec![1.0; 256]);
+    nav.set_rule(CornerRule::NoCut);
+    assert_eq!(plane(&nav), vec![0.0; 256]);
+    nav.step();
+    let kept = nav.last_encoding().unwrap();
+    assert!(kept.data[6 * 256..].iter().all(|&v| v == 0.0));
+}
+
+#[test]
 fn a_wall_painted_mid_run_is_driven_around() {
     let g = open(20, 20);
     let mut nav = Navigator::new(

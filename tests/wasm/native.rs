@@ -32,7 +32,13 @@ fn golden_encoding_matches_native() {
     // The local view of the `goselo-local` input.
     let local = goselo::Encoder::new(&grid, &visits, common::GOLDEN_SIZE)
         .unwrap()
-        .encode_as(goselo::encoder::InputKind::GoseloLocal, agent, goal, Dir::E);
+        .encode_as(
+            goselo::encoder::InputKind::GoseloLocal,
+            agent,
+            goal,
+            Dir::E,
+            goselo::grid::CornerRule::Cut,
+        );
     let plane = common::GOLDEN_SIZE * common::GOLDEN_SIZE;
     let d = common::max_diff(&local.data[6 * plane..], &common::golden_local_view());
     assert!(

@@ -59,9 +59,10 @@ pub enum Command {
         #[arg(long, default_value_t = goselo::train::TrainConfig::default().average)]
         average: bool,
         /// The network's input: goselo, a baseline's (novisits, reactive), goselo-local
-        /// (GOSELO plus a local view), goselo-sqrt (the obstacle means' square roots) or
+        /// (GOSELO plus a local view), goselo-sqrt (the obstacle means' square roots),
         /// goselo-near (the crops of a goal at most 64 cells away on the way to the real
-        /// one); the last three tried, not shipped.
+        /// one) or goselo-rule (GOSELO plus a plane that tells the corner rule); the last
+        /// four tried, not shipped.
         #[arg(long, default_value = "goselo")]
         input: goselo::encoder::InputKind,
         /// The training maps: small (the shipped weights' and the baselines': standard with
