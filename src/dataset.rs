@@ -131,6 +131,9 @@ pub struct MapMix {
     /// drawn, whose optimal path [squeezes](Grid::squeezes) most often between two walls (the
     /// first drawn when none squeezes more; [`MixKind::Squeezes`]); 0 draws one task.
     pub squeeze_tries: usize,
+    /// When above 0, every other episode on a VIN-style world larger than this many cells a
+    /// side drives without corner cutting ([`MixKind::Rules`]); 0 keeps [`rule_for`].
+    pub nocut_vin_above: u32,
 }
 
 /// The VIN-style world sizes [`MixKind::Small`] draws more often.
@@ -177,7 +180,17 @@ pub enum MixKind {
     /// of its expert samples. Run with 50/22 of the standard mix's episode counts, so that the
     /// other maps keep their number of samples. Tried in weights/README.md.
     Small8,
+    /// Small's maps, with every other episode on a VIN-style world larger than
+    /// [`RULES_NOCUT_ABOVE`]² driven without corner cutting: for the `goselo-rule` input, which
+    /// tells the network the rule, so that the no-cut rule is not learnt from rooms, noise
+    /// and mazes alone (the VIN benchmark's sizes keep corner cutting). Tried in
+    /// weights/README.md.
+    Rules,
 }
+
+/// VIN-style worlds of [`MixKind::Rules`] larger than this side drive every other episode
+/// without corner cutting (the VIN benchmark scores 16² and 28² with it).
+pub const RULES_NOCUT_ABOVE: u32 = 28;
 
 /// How many more times [`MixKind::Small8`] lists each of [`SMALL_VIN_SIZES`].
 pub const SMALL8_EXTRA_COPIES: usize = 7;
@@ -192,7 +205,7 @@ pub const DETOUR_TRIES: usize = 8;
 pub const OFFICE_SIZES: [u32; 3] = [64, 128, 256];
 
 impl MixKind {
-    pub const ALL: [MixKind; 7] = [
+    pub const ALL: [MixKind; 8] = [
         MixKind::Small,
         MixKind::Standard,
         MixKind::Large,
@@ -200,6 +213,7 @@ impl MixKind {
         MixKind::Detours,
         MixKind::Squeezes,
         MixKind::Small8,
+        MixKind::Rules,
     ];
 
     /// The name `goselo train --mix` takes.
@@ -212,6 +226,7 @@ impl MixKind {
             MixKind::Detours => "detours",
             MixKind::Squeezes => "squeezes",
             MixKind::Small8 => "small8",
+            MixKind::Rules => "rules",
         }
     }
 }
@@ -249,6 +264,7 @@ impl MapMix {
                 | MixKind::Detours
                 | MixKind::Squeezes
                 | MixKind::Small8
+                | MixKind::Rules
         ) {
             let copies = if kind == MixKind::Small8 {
                 SMALL8_EXTRA_COPIES
@@ -280,6 +296,11 @@ impl MapMix {
                 } else {
                     0
                 },
+                nocut_vin_above: if kind == MixKind::Rules {
+                    RULES_NOCUT_ABOVE
+                } else {
+                    0
+                },
             };
         }
         maps.push((MapKind::Maze, 128));
@@ -295,6 +316,7 @@ impl MapMix {
             samples_per_path: Some(100),
             detour_tries: 0,
             squeeze_tries: 0,
+            nocut_vin_above: 0,
         }
     }
 }
@@ -324,7 +346,15 @@ pub fn episode_setup(
     let mut r = rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ index);
     let (kind, n) = mix.maps[r.random_range(0..mix.maps.len())];
     let grid = generate(kind, n, n, r.random()).ok()?;
-    let rule = rule_for(kind);
+    let rule = if mix.nocut_vin_above > 0
+        && kind == MapKind::Vin
+        && n > mix.nocut_vin_above
+        && index % 2 == 1
+    {
+        CornerRule::NoCut
+    } else {
+        rule_for(kind)
+    };
     let min_distance = (n as f64 / 4.0).max(2.0);
     let task = if mix.detour_tries > 0 && index % 2 == 1 {
         let detour = |t: &crate::scenarios::Task| {
@@ -556,12 +586,47 @@ mod tests {
     }
 
     #[test]
+    fn the_rules_mix_drives_every_other_large_vin_episode_without_corner_cutting() {
+        let (rules, small) = (MapMix::of(MixKind::Rules), MapMix::of(MixKind::Small));
+        assert_eq!(rules.maps, small.maps);
+        let (mut large, mut nocut) = (0, 0);
+        for i in 0..200 {
+            let (g, rule, t) = episode_setup(&rules, 4, i).unwrap();
+            let (g0, rule0, t0) = episode_setup(&small, 4, i).unwrap();
+            // The same maps; only the rule of odd episodes on large VIN worlds (and so the
+            // task, drawn among the cells reachable under it).
+            assert!(g.cells() == g0.cells(), "episode {i}");
+            if rule == rule0 {
+                assert_eq!((t.start, t.goal), (t0.start, t0.goal), "episode {i}");
+            }
+            let vin = rule0 == CornerRule::Cut;
+            if vin && g.width() > RULES_NOCUT_ABOVE {
+                large += 1;
+                let want = if i % 2 == 1 {
+                    CornerRule::NoCut
+                } else {
+                    CornerRule::Cut
+                };
+                assert_eq!(rule, want, "episode {i}");
+                nocut += usize::from(rule == CornerRule::NoCut);
+            } else {
+                assert_eq!(rule, rule0, "episode {i}");
+            }
+        }
+        assert!(
+            large > 20 && nocut > 5,
+            "{large} large VIN episodes, {nocut} without cutting"
+        );
+    }
+
+    #[test]
     fn long_episodes_are_thinned_to_about_samples_per_path() {
         let every = MapMix {
             maps: vec![(MapKind::Noise, 200)],
             samples_per_path: None,
             detour_tries: 0,
             squeeze_tries: 0,
+            nocut_vin_above: 0,
         };
         let thin = MapMix {
             samples_per_path: Some(10),

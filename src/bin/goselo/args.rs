@@ -72,8 +72,9 @@ pub enum Command {
         /// every other task the one of 8 with the longest way round against the straight
         /// line; tried), squeezes (small's maps, every other task on a VIN-style world the
         /// one of 4 whose optimal path squeezes most often diagonally between two walls;
-        /// tried) or small8 (standard with VIN-style worlds of 12²–28² eight times as often;
-        /// tried).
+        /// tried), small8 (standard with VIN-style worlds of 12²–28² eight times as often;
+        /// tried) or rules (small's maps, every other episode on a VIN-style world larger
+        /// than 28² without corner cutting, for --input goselo-rule; tried).
         #[arg(long, default_value_t = goselo::train::TrainConfig::default().mix)]
         mix: goselo::dataset::MixKind,
         /// Channels of the three convolutions (default: the shipped network's).
