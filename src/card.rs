@@ -3,7 +3,7 @@
 //! their card before a network is built for them.
 
 use crate::encoder::InputKind;
-use crate::model::{shipped_config, Cpu, GoseloNet, GoseloNetConfig};
+use crate::model::{shipped_config, Cpu, GoseloNet, GoseloNetConfig, SHIPPED_INPUT};
 
 /// The network shape written on a training card (`goselo train` writes `FILE.json` beside
 /// `FILE.bin`): `None` when there is no such file, an error when it cannot be read. Cards
@@ -57,20 +57,21 @@ pub fn card_network(text: &str) -> Result<(GoseloNetConfig, InputKind), String> 
 pub const MAX_USER_PARAMETERS: usize = 4_000_000;
 
 /// A GOSELO network from weights someone trained (`goselo train`'s `FILE.bin` and, for another
-/// shape than the shipped one, the card `FILE.json` beside it), for a navigator that encodes
-/// `size`-pixel GOSELO maps: the card's shape is checked before anything is built (the GOSELO
-/// input at that size, every width at least 1, at most [`MAX_USER_PARAMETERS`]), then the
-/// weights against it ([`GoseloNet::from_bytes`]).
+/// shape or input than the shipped one, the card `FILE.json` beside it), for a navigator that
+/// encodes `size`-pixel GOSELO maps, and the input it sees: the card's shape is checked before
+/// anything is built (the GOSELO map, with or without the corner rule's plane, at that size,
+/// every width at least 1, at most [`MAX_USER_PARAMETERS`]), then the weights against it
+/// ([`GoseloNet::from_bytes`]).
 pub fn user_network(
     bytes: &[u8],
     card: Option<&str>,
     size: usize,
-) -> Result<GoseloNet<Cpu>, String> {
+) -> Result<(GoseloNet<Cpu>, InputKind), String> {
     let (config, input) = match card {
         Some(text) => card_network(text).map_err(|e| format!("cannot read the card: {e}"))?,
-        None => (shipped_config(), InputKind::Goselo),
+        None => (shipped_config(), SHIPPED_INPUT),
     };
-    if input != InputKind::Goselo {
+    if !matches!(input, InputKind::Goselo | InputKind::GoseloRule) {
         return Err(format!(
             "these weights were trained on the '{}' input; here the network sees the GOSELO map",
             input.name()
@@ -98,7 +99,10 @@ pub fn user_network(
         ))
         }
     }
-    GoseloNet::from_bytes(&config, bytes, &Default::default())
+    Ok((
+        GoseloNet::from_bytes(&config, bytes, &Default::default())?,
+        input,
+    ))
 }
 
 #[cfg(test)]
@@ -111,19 +115,38 @@ mod tests {
         let card = include_str!("../weights/goselo.json");
         assert!(user_network(SHIPPED_WEIGHTS, None, 32).is_ok());
         assert!(user_network(SHIPPED_WEIGHTS, Some(card), 32).is_ok());
-        let narrow = GoseloNetConfig::new().with_hidden(64);
+        let c = SHIPPED_INPUT.channels();
+        let narrow = GoseloNetConfig::new().with_in_channels(c).with_hidden(64);
         let bytes = narrow.init::<Cpu>(&Default::default()).to_bytes();
-        let narrow_card = r#"{"network": {"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 64}}"#;
-        assert!(user_network(&bytes, Some(narrow_card), 32).is_ok());
         let card_of = |net: &str, input: &str| {
             format!(r#"{{"network": {net}, "config": {{"input": "{input}"}}}}"#)
         };
+        let narrow_card = card_of(
+            &format!(
+                r#"{{"in_channels": {c}, "input": 32, "channels": [12, 24, 48], "hidden": 64}}"#
+            ),
+            SHIPPED_INPUT.name(),
+        );
+        let narrow_card = narrow_card.as_str();
+        assert_eq!(
+            user_network(&bytes, Some(narrow_card), 32).unwrap().1,
+            SHIPPED_INPUT
+        );
+        // Weights trained on the GOSELO map alone load with their card, and see it.
+        let plain = GoseloNetConfig::new().with_hidden(64);
+        let plain_card = card_of(
+            r#"{"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 64}"#,
+            "goselo",
+        );
+        let plain_bytes = plain.init::<Cpu>(&Default::default()).to_bytes();
+        let (_, input) = user_network(&plain_bytes, Some(&plain_card), 32).unwrap();
+        assert_eq!(input, InputKind::Goselo);
         let net = |channels: &str, in_channels: u32, hidden: u64| {
             format!(
                 r#"{{"in_channels": {in_channels}, "input": 32, "channels": [{channels}], "hidden": {hidden}}}"#
             )
         };
-        let shipped = net("12, 24, 48", 6, 192);
+        let shipped = net("12, 24, 48", c as u32, 192);
         let cases: [(&[u8], Option<String>, usize, &str); 11] = [
             (
                 &bytes,
@@ -149,12 +172,7 @@ mod tests {
                 32,
                 "missing field `network`",
             ),
-            (
-                SHIPPED_WEIGHTS,
-                None,
-                24,
-                "the GOSELO map here is 6 of 24×24",
-            ),
+            (SHIPPED_WEIGHTS, None, 24, "of 24×24"),
             (
                 SHIPPED_WEIGHTS,
                 Some(card_of(&shipped, "novisits")),
@@ -185,7 +203,12 @@ mod tests {
                 32,
                 "takes 7 channels of 32×32",
             ),
-            (SHIPPED_WEIGHTS, Some(card_of(&shipped, "goselo")), 32, ""),
+            (
+                SHIPPED_WEIGHTS,
+                Some(card_of(&shipped, SHIPPED_INPUT.name())),
+                32,
+                "",
+            ),
         ];
         for (bytes, card, size, why) in cases {
             match user_network(bytes, card.as_deref(), size) {

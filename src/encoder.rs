@@ -127,6 +127,12 @@ impl InputKind {
     }
 }
 
+impl std::fmt::Display for InputKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 impl std::str::FromStr for InputKind {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {

@@ -187,7 +187,7 @@ pub fn policy_maker_with(
             let input = input.unwrap_or(match kind {
                 PolicyKind::NoVisits => InputKind::NoVisits,
                 PolicyKind::Reactive => InputKind::Reactive,
-                _ => InputKind::Goselo,
+                _ => crate::model::SHIPPED_INPUT,
             });
             let (cfg, bytes) = match weights {
                 Some(b) => (
@@ -474,7 +474,7 @@ mod tests {
             err(policy_maker(PolicyKind::Vin, None, Some(InputKind::Goselo)))
                 .starts_with("the vin policy has no CNN input to choose")
         );
-        assert!(policy_maker(PolicyKind::Cnn, bin, Some(InputKind::Goselo)).is_ok());
+        assert!(policy_maker(PolicyKind::Cnn, bin, Some(crate::model::SHIPPED_INPUT)).is_ok());
         assert!(policy_maker(PolicyKind::Expert, None, None).is_ok());
     }
 

@@ -26,6 +26,11 @@ pub type Cpu = burn::backend::NdArray<f32>;
 /// The shipped weights (half precision, burn's binary record).
 pub const SHIPPED_WEIGHTS: &[u8] = include_bytes!("../weights/goselo.bin");
 
+/// The input the shipped weights were trained on (their card, `weights/goselo.json`, says the
+/// same; a test checks it): what `CnnPolicy::shipped`, `goselo eval --policy cnn`, `goselo
+/// train` and the page's `cnn` policy show the network by default.
+pub const SHIPPED_INPUT: InputKind = InputKind::Goselo;
+
 /// The network's shape.
 #[derive(Config, Debug)]
 pub struct GoseloNetConfig {
@@ -146,17 +151,24 @@ impl<B: Backend> GoseloNet<B> {
 }
 
 /// Where the training command writes, and `goselo eval` reads, the weights for `input`
-/// (relative to the repository root).
+/// (relative to the repository root): `weights/goselo.bin` for the shipped input, else
+/// `weights/<input>.bin`.
 pub fn weights_path(input: InputKind) -> std::path::PathBuf {
-    std::path::PathBuf::from(format!("weights/{}.bin", input.name()))
+    let name = if input == SHIPPED_INPUT {
+        "goselo"
+    } else {
+        input.name()
+    };
+    std::path::PathBuf::from(format!("weights/{name}.bin"))
 }
 
-/// The weights for `input` and the shape of the network they fit: the embedded ones for GOSELO
-/// ([`shipped_config`]), else `weights/<input>.bin` read from the current folder or this
-/// crate's (the baselines are not embedded in the web build), shaped as the card beside it
-/// says ([`crate::card::network_of_card`]; [`config_for`] when there is no card).
+/// The weights for `input` and the shape of the network they fit: the embedded ones for
+/// [`SHIPPED_INPUT`] ([`shipped_config`]), else [`weights_path`] read from the current folder
+/// or this crate's (the baselines are not embedded in the web build), shaped as the card
+/// beside it says ([`crate::card::trained_on`]; [`config_for`] when there is no card), and
+/// an error when the card says they were trained on another input.
 pub fn load_weights(input: InputKind) -> Result<(GoseloNetConfig, Vec<u8>), String> {
-    if input == InputKind::Goselo {
+    if input == SHIPPED_INPUT {
         return Ok((shipped_config(), SHIPPED_WEIGHTS.to_vec()));
     }
     let rel = weights_path(input);
@@ -169,15 +181,25 @@ pub fn load_weights(input: InputKind) -> Result<(GoseloNetConfig, Vec<u8>), Stri
             (here, b)
         }
     };
-    let config = crate::card::network_of_card(&path.with_extension("json"))
-        .transpose()?
-        .unwrap_or_else(|| config_for(input));
+    let card = path.with_extension("json");
+    let config = match crate::card::trained_on(&card).transpose()? {
+        Some((_, trained)) if trained != input => {
+            return Err(format!(
+                "{} was trained on the '{}' input, not '{}'",
+                path.display(),
+                trained.name(),
+                input.name()
+            ))
+        }
+        Some((config, _)) => config,
+        None => config_for(input),
+    };
     Ok((config, bytes))
 }
 
 /// The shape of the shipped network.
 pub fn shipped_config() -> GoseloNetConfig {
-    GoseloNetConfig::new()
+    GoseloNetConfig::new().with_in_channels(SHIPPED_INPUT.channels())
 }
 
 /// The shipped network on the CPU backend.
@@ -195,15 +217,16 @@ pub fn config_for(input: InputKind) -> GoseloNetConfig {
 ///
 /// ```
 /// use goselo::encoder::{Encoder, DEFAULT_SIZE};
-/// use goselo::grid::{Cell, Dir, Grid};
-/// use goselo::model::{input_tensor, shipped};
+/// use goselo::grid::{Cell, CornerRule, Dir, Grid};
+/// use goselo::model::{input_tensor, shipped, SHIPPED_INPUT};
 ///
 /// let grid = Grid::new(16, 16).unwrap();
 /// let encoder = Encoder::new(&grid, &vec![0; grid.len()], DEFAULT_SIZE).unwrap();
-/// let encoding = encoder.encode(Cell::new(2, 3), Cell::new(12, 9), Dir::E);
+/// let (agent, goal) = (Cell::new(2, 3), Cell::new(12, 9));
+/// let encoding = encoder.encode_as(SHIPPED_INPUT, agent, goal, Dir::E, CornerRule::Cut);
 /// let net = shipped().unwrap();
 /// let x = input_tensor(&encoding, &Default::default());
-/// assert_eq!(x.dims(), [1, 6, DEFAULT_SIZE, DEFAULT_SIZE]);
+/// assert_eq!(x.dims(), [1, SHIPPED_INPUT.channels(), DEFAULT_SIZE, DEFAULT_SIZE]);
 /// let logits = net.forward(x.clone()).into_data().to_vec::<f32>().unwrap();
 /// let same = net.infer(x).into_data().to_vec::<f32>().unwrap();
 /// assert_eq!(logits.len(), 8);
@@ -235,7 +258,7 @@ impl CnnPolicy<Cpu> {
         Ok(Self::with_input(
             shipped()?,
             Default::default(),
-            InputKind::Goselo,
+            SHIPPED_INPUT,
         ))
     }
 }
@@ -360,7 +383,10 @@ mod tests {
             .with_input(20)
             .init::<Cpu>(&Default::default());
         assert_eq!(net.input_shape(), (6, 24));
-        assert_eq!(shipped().unwrap().input_shape(), (6, 32));
+        assert_eq!(
+            shipped().unwrap().input_shape(),
+            (SHIPPED_INPUT.channels(), 32)
+        );
         let nav = |size: usize, policy: Box<dyn crate::policy::Policy>| {
             let (s, g) = (Cell::new(1, 1), Cell::new(8, 8));
             Navigator::new(
@@ -377,10 +403,16 @@ mod tests {
             .err()
             .unwrap()
             .to_string();
+        let (name, c) = (
+            CnnPolicy::shipped().unwrap().name(),
+            SHIPPED_INPUT.channels(),
+        );
         assert_eq!(
             err,
-            "the cnn policy's network takes 6 channels of side 25 to 32; the navigator \
-             encodes 6 channels of side 8"
+            format!(
+                "the {name} policy's network takes {c} channels of side 25 to 32; the navigator \
+                 encodes {c} channels of side 8"
+            )
         );
         for size in [17, 24] {
             let policy = CnnPolicy::new(net.clone(), Default::default());
@@ -412,7 +444,10 @@ mod tests {
             let net = config.init::<Cpu>(&Default::default());
             assert_eq!(config.parameters(), Some(net.num_params()));
         }
-        assert_eq!(shipped_config().parameters(), Some(162_884));
+        // 162 884 on the six GOSELO channels; each input channel more adds a 3×3 kernel per
+        // first-layer filter.
+        let extra = 12 * 9 * (SHIPPED_INPUT.channels() - 6);
+        assert_eq!(shipped_config().parameters(), Some(162_884 + extra));
         assert_eq!(
             GoseloNetConfig::new().with_hidden(usize::MAX).parameters(),
             None
@@ -423,7 +458,7 @@ mod tests {
     fn each_network_loads_with_the_shape_on_its_card() {
         // GOSELO's shape is the config default (its weights are embedded), the baselines'
         // are read from their cards: all must match what the training command wrote.
-        for input in [InputKind::Goselo, InputKind::NoVisits, InputKind::Reactive] {
+        for input in [SHIPPED_INPUT, InputKind::NoVisits, InputKind::Reactive] {
             let (config, bytes) = load_weights(input).unwrap();
             let card = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
                 .join(weights_path(input))
@@ -432,6 +467,20 @@ mod tests {
             let shape = |c: &GoseloNetConfig| (c.in_channels, c.input, c.channels, c.hidden);
             assert_eq!(shape(&config), shape(&on_card), "{input:?}");
             GoseloNet::<Cpu>::from_bytes(&config, &bytes, &Default::default()).unwrap();
+        }
+        // The shipped card names the shipped input.
+        let card = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("weights/goselo.json");
+        assert_eq!(
+            crate::card::trained_on(&card).unwrap().unwrap().1,
+            SHIPPED_INPUT
+        );
+        // weights/goselo.bin is the shipped input's: another input has no weights of its own.
+        if SHIPPED_INPUT != InputKind::Goselo {
+            let e = load_weights(InputKind::Goselo).unwrap_err();
+            let says = format!(
+                "weights/goselo.bin was trained on the '{SHIPPED_INPUT}' input, not 'goselo'"
+            );
+            assert!(e.ends_with(&says), "{e}");
         }
     }
 
@@ -460,8 +509,8 @@ mod tests {
             .with_input(20)
             .init::<Cpu>(&Default::default());
         for (net, x) in [
-            (&net, input(1, 6, 32)),
-            (&net, input(2, 6, 32)),
+            (&net, input(1, SHIPPED_INPUT.channels(), 32)),
+            (&net, input(2, SHIPPED_INPUT.channels(), 32)),
             (&fresh, input(2, 7, 20)),
         ] {
             let want = floats(net.forward(x.clone()));

@@ -60,7 +60,7 @@ impl Default for TrainConfig {
     fn default() -> Self {
         TrainConfig {
             seed: 1,
-            input: InputKind::Goselo,
+            input: crate::model::SHIPPED_INPUT,
             mix: MixKind::default(),
             // 3 000 and 1 000 episodes on the standard mix's 22 maps, scaled to the small
             // mix's 34 so that each of the 22 keeps its expected number of episodes.
@@ -426,7 +426,7 @@ mod tests {
             validation_episodes: 1,
             ..Default::default()
         };
-        let net_cfg = GoseloNetConfig::new()
+        let net_cfg = crate::model::config_for(cfg.input)
             .with_channels([4, 4, 4])
             .with_hidden(8);
         let averaged = TrainConfig {

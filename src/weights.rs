@@ -278,7 +278,7 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{Cpu, GoseloNet, GoseloNetConfig, SHIPPED_WEIGHTS};
+    use crate::model::{shipped_config, Cpu, GoseloNet, GoseloNetConfig, SHIPPED_WEIGHTS};
 
     fn read(config: &GoseloNetConfig, bytes: &[u8]) -> Result<GoseloNet<Cpu>, String> {
         GoseloNet::from_bytes(config, bytes, &Default::default())
@@ -298,7 +298,7 @@ mod tests {
 
     #[test]
     fn bytes_that_are_not_a_record_are_an_error() {
-        let config = GoseloNetConfig::new();
+        let config = shipped_config();
         read(&config, SHIPPED_WEIGHTS).unwrap();
         // In words, where it stops (bincode's own errors are Rust debug text:
         // `UnexpectedEnd { additional: 462 }`).
@@ -355,7 +355,7 @@ mod tests {
         // VIN's layers are found with their types and parameters (its linear layer has no
         // bias).
         let dev = Default::default();
-        let config = GoseloNetConfig::new();
+        let config = shipped_config();
         assert!(read(&config, SHIPPED_WEIGHTS).is_ok());
         assert!(vin(crate::vin::SHIPPED_VIN_WEIGHTS).is_ok());
         let small = GoseloNetConfig::new().with_hidden(32);
@@ -376,7 +376,7 @@ mod tests {
 
     #[test]
     fn each_fault_is_named() {
-        let config = GoseloNetConfig::new();
+        let config = shipped_config();
         let n = SHIPPED_WEIGHTS.len();
         let mut longer = SHIPPED_WEIGHTS.to_vec();
         longer.push(0);
@@ -421,7 +421,7 @@ mod tests {
     #[test]
     fn the_raw_reading_writes_back_the_same_bytes() {
         let dev = Default::default();
-        let goselo = layers(&GoseloNetConfig::new().init::<Cpu>(&dev));
+        let goselo = layers(&shipped_config().init::<Cpu>(&dev));
         let vin_layers = layers(&crate::vin::VinConfig::new().init::<Cpu>(&dev));
         for (layers, bytes) in [
             (&goselo, SHIPPED_WEIGHTS),
@@ -439,7 +439,7 @@ mod tests {
         let bias = &mut fc2.bias.as_mut().unwrap().param;
         let short = bias.bytes[..14].to_vec();
         *bias = TensorData::from_bytes_vec(short, [8], bias.dtype);
-        let e = read(&GoseloNetConfig::new(), &rewrite(&raw)).expect_err("refused");
+        let e = read(&shipped_config(), &rewrite(&raw)).expect_err("refused");
         assert!(
             e.ends_with("fc2.bias has 14 bytes of values, its shape [8] needs 16"),
             "{e}"
@@ -451,7 +451,7 @@ mod tests {
     /// refused, none panics (in wasm a panic would abort).
     #[test]
     fn no_damaged_record_panics() {
-        let config = GoseloNetConfig::new();
+        let config = shipped_config();
         let mut refused = 0;
         let mut read_ok = 0;
         let mut count = |r: bool| if r { read_ok += 1 } else { refused += 1 };

@@ -168,9 +168,13 @@ fn mirror_averaging_is_mirror_equivariant() {
     }
     let visits = vec![0; grid.len()];
     let enc = |g: &Grid| {
-        Encoder::new(g, &visits, 32)
-            .unwrap()
-            .encode(agent, goal, Dir::N)
+        Encoder::new(g, &visits, 32).unwrap().encode_as(
+            goselo::model::SHIPPED_INPUT,
+            agent,
+            goal,
+            Dir::N,
+            goselo::grid::CornerRule::Cut,
+        )
     };
     let (a, b) = (enc(&grid), enc(&mirrored));
     assert_ne!(a.data, b.data, "the map is not symmetric");
@@ -291,6 +295,10 @@ fn eval_refuses_a_weights_file_that_does_not_fit() {
 fn arguments_out_of_range_are_refused_before_anything_runs() {
     let zero = "0 is not in 1..";
     let budget = "the budget must be a number from 0.1 to 100";
+    let trained = format!(
+        "weights/goselo.bin was trained on the '{}' input (its card says so), not 'novisits'",
+        goselo::model::SHIPPED_INPUT
+    );
     for (args, says) in [
         (&["eval", "--size", "8", "--count", "0"][..], zero),
         (&["train", "--epochs", "0"], zero),
@@ -329,8 +337,16 @@ fn arguments_out_of_range_are_refused_before_anything_runs() {
             "the expert policy has no weights to load",
         ),
         (
-            &["eval", "--weights", "weights/goselo.bin", "--input", "novisits", "--size", "8"],
-            "weights/goselo.bin was trained on the 'goselo' input (its card says so), not 'novisits'",
+            &[
+                "eval",
+                "--weights",
+                "weights/goselo.bin",
+                "--input",
+                "novisits",
+                "--size",
+                "8",
+            ],
+            trained.as_str(),
         ),
         // An output that cannot be written, before the work (before: after the whole training).
         (

@@ -457,7 +457,7 @@ async function main() {
   const missing = unsupported();
   if (missing) throw new Error(missing);
   const titles = ['obstacles, L+4', 'obstacles, 4L', 'obstacles, 8L', 'visits, L+4', 'visits, 4L', 'visits, 8L',
-    'obstacles, local 32 cells', 'visits, local 32 cells'];
+    'corner rule (white: corners may be cut)'];
   for (const title of titles) {
     const cv = document.createElement('canvas');
     cv.title = title;

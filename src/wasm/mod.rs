@@ -3,6 +3,7 @@
 //! is plain Rust that tests natively.
 
 use crate::builtin;
+use crate::encoder::InputKind;
 use crate::formats;
 use crate::generate::{generate, MapKind};
 use crate::grid::{Cell, CornerRule, Grid, MAX_SIDE};
@@ -37,13 +38,13 @@ pub fn start() {
 /// the shipped one.
 fn make_policy(
     kind: PolicyKind,
-    weights: Option<&GoseloNet<Cpu>>,
+    weights: Option<&(GoseloNet<Cpu>, InputKind)>,
 ) -> Result<Box<dyn Policy>, JsError> {
     match kind {
         PolicyKind::Expert => Ok(Box::new(ExpertPolicy::new())),
         PolicyKind::Greedy => Ok(Box::new(GreedyPolicy)),
         PolicyKind::Cnn => Ok(Box::new(match weights {
-            Some(net) => CnnPolicy::new(net.clone(), Default::default()),
+            Some((net, input)) => CnnPolicy::with_input(net.clone(), Default::default(), *input),
             None => CnnPolicy::shipped().map_err(js_err)?,
         })),
         PolicyKind::Vin => Ok(Box::new(crate::vin::VinPolicy::shipped().map_err(js_err)?)),
@@ -87,7 +88,7 @@ pub struct WasmNavigator {
     nav: Navigator,
     policy: PolicyKind,
     /// The network of the `cnn` policy when not the shipped one ([`WasmNavigator::set_weights`]).
-    weights: Option<GoseloNet<Cpu>>,
+    weights: Option<(GoseloNet<Cpu>, InputKind)>,
     /// The true map's cost-to-go field to the goal, kept while the true map, the goal and the
     /// rule stay the same: `optimalLength`, `budgetSteps` and `expertPath`, which the page asks
     /// for together, each ran a Dijkstra of its own (the three 3.0–3.6 s on a 2048² open map in node,
@@ -294,7 +295,7 @@ impl WasmNavigator {
         let card = optional_js_string("card", &card)?;
         let net = crate::card::user_network(&bytes, card.as_deref(), PAGE_ENCODING_SIZE)
             .map_err(js_err)?;
-        let parameters = burn::module::Module::num_params(&net);
+        let parameters = burn::module::Module::num_params(&net.0);
         if self.policy == PolicyKind::Cnn {
             self.nav
                 .set_policy(make_policy(self.policy, Some(&net))?)
@@ -464,7 +465,10 @@ impl WasmNavigator {
         self.nav.encoder().size()
     }
 
-    /// The GOSELO encoding of the current state, `6 x S x S` values, channel-planar.
+    /// The encoding of the current state the policy sees, channel-planar: `7 x S x S` values
+    /// for the shipped network (the six GOSELO channels, then the corner rule's plane), `6 x
+    /// S x S` for weights trained on the GOSELO map alone and for the policies without a
+    /// network.
     pub fn encoding(&self) -> Vec<f32> {
         self.nav.encode_now().data
     }

@@ -236,7 +236,9 @@ fn state_exposes_path_visits_encoding_and_expert_path() {
     assert_eq!(n.path().len(), 6);
     assert_eq!(n.visits().iter().sum::<u32>(), 2);
     let s = n.encoding_size();
-    assert_eq!(n.encoding().len(), 6 * s * s);
+    // The shipped network's input.
+    let c = goselo::model::SHIPPED_INPUT.channels();
+    assert_eq!(n.encoding().len(), c * s * s);
     let p = n.expert_path();
     assert!(p.len() >= 4 && p.len() % 2 == 0);
     // The optimal length is the episode's, from its start, not from where the robot is now.

@@ -155,7 +155,7 @@ fn wins_on_fixed_worlds(size: usize, make: impl Fn() -> Box<dyn goselo::Policy>)
 
 #[wasm_bindgen_test]
 fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
-    use goselo::model::{Cpu, GoseloNetConfig, SHIPPED_WEIGHTS};
+    use goselo::model::{Cpu, GoseloNetConfig, SHIPPED_INPUT, SHIPPED_WEIGHTS};
     let mut n = WasmNavigator::from_builtin(js("vin16")).unwrap();
     n.step().unwrap();
     for bad in [&b"not weights"[..], &[], &SHIPPED_WEIGHTS[..1000]] {
@@ -176,17 +176,33 @@ fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
     assert_eq!(state(&n)["customWeights"], false);
 
     // A network of another shape: refused without its card, driving with it.
-    let narrow = GoseloNetConfig::new().with_hidden(64);
+    let c = SHIPPED_INPUT.channels();
+    let narrow = GoseloNetConfig::new().with_in_channels(c).with_hidden(64);
     let record = narrow.init::<Cpu>(&Default::default()).to_bytes();
     let m = message(n.set_weights(bytes(&record), JsValue::NULL).err().unwrap());
     assert!(
         m.contains("fc1.weight is [768, 64], in this network [768, 192]"),
         "{m}"
     );
-    let card =
-        r#"{"network": {"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 64}}"#;
+    let card = format!(
+        r#"{{"network": {{"in_channels": {c}, "input": 32, "channels": [12, 24, 48], "hidden": 64}}, "config": {{"input": "{SHIPPED_INPUT}"}}}}"#
+    );
+    // Weights trained on the GOSELO map alone (six channels) load with their card too.
+    let plain = GoseloNetConfig::new().with_hidden(64);
+    let plain_record = plain.init::<Cpu>(&Default::default()).to_bytes();
+    let plain_card = r#"{"network": {"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 64}, "config": {"input": "goselo"}}"#;
+    assert!(n.set_weights(bytes(&plain_record), js(plain_card)).is_ok());
+    n.step().unwrap();
+    assert_eq!(
+        n.encoding().len(),
+        6 * 32 * 32,
+        "the plain network sees six channels"
+    );
     let parameters = narrow.parameters().unwrap() as u32;
-    assert_eq!(n.set_weights(bytes(&record), js(card)).unwrap(), parameters);
+    assert_eq!(
+        n.set_weights(bytes(&record), js(&card)).unwrap(),
+        parameters
+    );
     let s = state(&n);
     assert_eq!(
         (&s["customWeights"], &s["steps"]),

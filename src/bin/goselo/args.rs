@@ -63,7 +63,7 @@ pub enum Command {
         /// goselo-near (the crops of a goal at most 64 cells away on the way to the real
         /// one) or goselo-rule (GOSELO plus a plane that tells the corner rule); the last
         /// four tried, not shipped.
-        #[arg(long, default_value = "goselo")]
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().input)]
         input: goselo::encoder::InputKind,
         /// The training maps: small (the shipped weights' and the baselines': standard with
         /// VIN-style worlds of 12²–28² four times as often), standard (the weights' before
