@@ -195,8 +195,9 @@ export function drawRobot(ctx, pose, cell, canvas) {
 const isObstacle = (c) => c < 3 || c === 6;
 
 /**
- * The encoding's channels (channel-planar Float32Array: six GOSELO channels and, for the shipped
- * network, the corner rule's plane) into small canvases; canvases beyond the channels are hidden.
+ * The encoding's channels (channel-planar Float32Array: six GOSELO channels and, for weights
+ * trained on goselo-rule, the corner rule's plane) into small canvases; canvases beyond the
+ * channels are hidden.
  */
 export function drawChannels(canvases, data, size) {
   const channels = Math.floor(data.length / (size * size));

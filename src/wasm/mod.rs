@@ -465,10 +465,9 @@ impl WasmNavigator {
         self.nav.encoder().size()
     }
 
-    /// The encoding of the current state the policy sees, channel-planar: `7 x S x S` values
-    /// for the shipped network (the six GOSELO channels, then the corner rule's plane), `6 x
-    /// S x S` for weights trained on the GOSELO map alone and for the policies without a
-    /// network.
+    /// The encoding of the current state the policy sees, channel-planar: the six GOSELO
+    /// channels (`6 x S x S` values), then, for weights trained on `goselo-rule`, the corner
+    /// rule's plane (`7 x S x S`); the GOSELO map for the policies without a network.
     pub fn encoding(&self) -> Vec<f32> {
         self.nav.encode_now().data
     }
