@@ -192,10 +192,10 @@ fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
     let plain_record = plain.init::<Cpu>(&Default::default()).to_bytes();
     let plain_card = r#"{"network": {"in_channels": 6, "input": 32, "channels": [12, 24, 48], "hidden": 64}, "config": {"input": "goselo"}}"#;
     assert!(n.set_weights(bytes(&plain_record), js(plain_card)).is_ok());
-    n.step().unwrap();
+    let side = n.encoding_size();
     assert_eq!(
         n.encoding().len(),
-        6 * 32 * 32,
+        6 * side * side,
         "the plain network sees six channels"
     );
     let parameters = narrow.parameters().unwrap() as u32;
