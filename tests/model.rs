@@ -422,3 +422,44 @@ fn eval_by_squeezes_splits_the_worlds_into_bands() {
     assert_eq!(episodes, 60);
     assert!(bands.iter().all(|b| b["success_rate"] == 1.0), "{bands:?}");
 }
+
+/// `train --average` switches the weight average on, `--average false` off, and without the
+/// flag the default holds: the card beside the weights says which (its `average` key is left
+/// off when off).
+#[test]
+fn train_average_takes_an_optional_value() {
+    let dir = std::env::temp_dir().join(format!("goselo-average-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let default = goselo::train::TrainConfig::default().average;
+    for (flag, on) in [
+        (&[][..], default),
+        (&["--average"][..], true),
+        (&["--average", "true"][..], true),
+        (&["--average", "false"][..], false),
+    ] {
+        let out_file = dir.join("tiny.bin");
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_goselo"))
+            .args(["train", "--seed", "3", "--expert-episodes", "2"])
+            .args([
+                "--dagger-rounds",
+                "0",
+                "--epochs",
+                "1",
+                "--validation-episodes",
+                "1",
+            ])
+            .args(["--channels", "2,2,2", "--hidden", "4"])
+            .args(flag)
+            .arg("--out")
+            .arg(&out_file)
+            .output()
+            .expect("goselo runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{flag:?}: {err}");
+        let card: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("tiny.json")).unwrap()).unwrap();
+        let average = card["config"].get("average").and_then(|v| v.as_bool());
+        assert_eq!(average.unwrap_or(false), on, "{flag:?}: {}", card["config"]);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -55,8 +55,9 @@ pub enum Command {
         #[arg(long, default_value_t = goselo::train::TrainConfig::default().full_rollout)]
         full_rollout: bool,
         /// Write the moving average of the weights over the last round's batches instead of
-        /// the last weights (tried, not shipped).
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().average)]
+        /// the last weights: `--average` or `--average true` on, `--average false` off.
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().average,
+              action = clap::ArgAction::Set, num_args = 0..=1, default_missing_value = "true")]
         average: bool,
         /// The network's input: goselo, a baseline's (novisits, reactive), goselo-local
         /// (GOSELO plus a local view), goselo-sqrt (the obstacle means' square roots),
