@@ -29,7 +29,7 @@ pub const SHIPPED_WEIGHTS: &[u8] = include_bytes!("../weights/goselo.bin");
 /// The input the shipped weights were trained on (their card, `weights/goselo.json`, says the
 /// same; a test checks it): what `CnnPolicy::shipped`, `goselo eval --policy cnn`, `goselo
 /// train` and the page's `cnn` policy show the network by default.
-pub const SHIPPED_INPUT: InputKind = InputKind::Goselo;
+pub const SHIPPED_INPUT: InputKind = InputKind::GoseloRule;
 
 /// The network's shape.
 #[derive(Config, Debug)]
@@ -326,13 +326,13 @@ impl<B: Backend> CnnPolicy<B> {
 impl<B: Backend> Policy for CnnPolicy<B> {
     fn name(&self) -> &'static str {
         match self.input {
-            InputKind::Goselo => "cnn",
+            // The GOSELO CNN, with or without the corner rule's plane: the policy `cnn`.
+            InputKind::Goselo | InputKind::GoseloRule => "cnn",
             InputKind::NoVisits => "novisits",
             InputKind::Reactive => "reactive",
             InputKind::GoseloLocal => "cnn-local",
             InputKind::GoseloSqrt => "cnn-sqrt",
             InputKind::GoseloNear => "cnn-near",
-            InputKind::GoseloRule => "cnn-rule",
         }
     }
 

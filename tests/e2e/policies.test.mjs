@@ -291,7 +291,7 @@ test('the CNN drives with weights the user loads, on every map after; bad files 
   await page.evaluate(() => window.goselo.setPlaying(true));
   const before = await waitFor(page, (s) => s.steps >= 2 && s.status === 'moving');
   await page.setInputFiles('#weights-file', [weights('goselo.bin'), weights('goselo.json')]);
-  await page.waitForFunction(() => document.getElementById('weights-name').textContent === 'goselo.bin + goselo.json (162,884 parameters)');
+  await page.waitForFunction(() => document.getElementById('weights-name').textContent === 'goselo.bin + goselo.json (162,992 parameters)');
   assert.equal(await page.isHidden('#weights-shipped'), false);
   let s = await waitFor(page, (s) => s.customWeights && s.steps > before.steps + 2);
   assert.equal(s.policy, 'cnn');
