@@ -59,11 +59,12 @@ pub enum Command {
         #[arg(long, default_value_t = goselo::train::TrainConfig::default().average,
               action = clap::ArgAction::Set, num_args = 0..=1, default_missing_value = "true")]
         average: bool,
-        /// The network's input: goselo, a baseline's (novisits, reactive), goselo-local
-        /// (GOSELO plus a local view), goselo-sqrt (the obstacle means' square roots),
-        /// goselo-near (the crops of a goal at most 64 cells away on the way to the real
-        /// one) or goselo-rule (GOSELO plus a plane that tells the corner rule); the last
-        /// four tried, not shipped.
+        /// The network's input: goselo-rule (the shipped weights': GOSELO plus a plane that
+        /// tells the corner rule), goselo (the six GOSELO channels, shipped until
+        /// 2026-12-20), a baseline's (novisits, reactive), or one tried and not shipped:
+        /// goselo-local (GOSELO plus a local view), goselo-sqrt (the obstacle means' square
+        /// roots), goselo-near (the crops of a goal at most 64 cells away on the way to the
+        /// real one).
         #[arg(long, default_value_t = goselo::train::TrainConfig::default().input)]
         input: goselo::encoder::InputKind,
         /// The training maps: small (the shipped weights' and the baselines': standard with
