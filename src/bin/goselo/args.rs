@@ -193,6 +193,16 @@ pub enum Command {
         #[arg(long, default_value_t = 1)]
         jobs: usize,
     },
+    /// Compare two GOSELO weight files value by value, to the bit (the record files of two
+    /// trainings that computed the same weights differ in random parameter ids); exit status
+    /// 1 where any value differs.
+    Compare {
+        /// The first weights file (its card `.json` beside it gives the network's shape; the
+        /// shipped shape where there is none).
+        first: std::path::PathBuf,
+        /// The second weights file, for a network of the same shape.
+        second: std::path::PathBuf,
+    },
     /// Median time of one encoding and one expert replan on generated maps.
     Bench {
         /// Map sides (8 or more: a VIN-style world needs room for its tasks).

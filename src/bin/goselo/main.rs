@@ -372,6 +372,28 @@ mod cli {
                     t.elapsed().as_secs_f64()
                 );
             }
+            Command::Compare { first, second } => {
+                let read = |p: &std::path::Path| {
+                    std::fs::read(p)
+                        .unwrap_or_else(|e| fail(format!("cannot read {}: {e}", p.display())))
+                };
+                let config = match goselo::card::network_of_card(&first.with_extension("json")) {
+                    Some(c) => c.unwrap_or_else(|e| fail(e)),
+                    None => goselo::model::shipped_config(),
+                };
+                let d = goselo::model::compare_weights(&config, &read(&first), &read(&second))
+                    .unwrap_or_else(|e| fail(e));
+                println!(
+                    "{} values, {} differ ({} and {})",
+                    d.values,
+                    d.differ,
+                    first.display(),
+                    second.display()
+                );
+                if d.differ > 0 {
+                    std::process::exit(1);
+                }
+            }
             Command::Bench {
                 sizes,
                 encoding_size,
