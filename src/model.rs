@@ -435,8 +435,18 @@ mod tests {
     fn weights_compare_by_value_not_by_record_bytes() {
         let cfg = shipped_config();
         let net = shipped().unwrap();
-        // The same values written again: other parameter ids, other bytes.
-        let again = net.to_bytes();
+        // The same values under another parameter id (the first layer's, after the record's
+        // settings name): other bytes, the same weights.
+        let mut again = net.to_bytes();
+        let name = b"HalfPrecisionSettings";
+        let at = again
+            .windows(name.len())
+            .enumerate()
+            .filter(|(_, w)| *w == name)
+            .nth(1)
+            .map(|(i, _)| i + name.len() + 1)
+            .expect("the settings name, then the first id");
+        again[at] = if again[at] == b'a' { b'b' } else { b'a' };
         assert_ne!(again.as_slice(), SHIPPED_WEIGHTS);
         let same = compare_weights(&cfg, SHIPPED_WEIGHTS, &again).unwrap();
         assert_eq!(

@@ -46,6 +46,34 @@ struct Conv {
 }
 
 impl Conv {
+    /// `[batch, in_c, out_c, side, k, stride, pad, dilation]`.
+    fn of(d: [usize; 8]) -> Conv {
+        let [batch, in_c, out_c, side, k, stride, pad, dilation] = d;
+        Conv {
+            batch,
+            in_c,
+            out_c,
+            side,
+            k,
+            stride,
+            pad,
+            dilation,
+        }
+    }
+
+    /// Burn's output against `reference`'s, bit for bit.
+    fn check(&self, reference: fn(&Conv) -> Vec<u32>) {
+        let what = format!("{} -> {} channels at {}²", self.in_c, self.out_c, self.side);
+        assert_eq!(self.burn(), reference(self), "{what}");
+    }
+
+    /// The input index that tap `k` of output index `o` reads, if it lies inside the input.
+    fn inside(&self, o: usize, k: usize) -> Option<usize> {
+        (o * self.stride + k * self.dilation)
+            .checked_sub(self.pad)
+            .filter(|&i| i < self.side)
+    }
+
     fn out_side(&self) -> usize {
         (self.side + 2 * self.pad - self.dilation * (self.k - 1) - 1) / self.stride + 1
     }
@@ -123,17 +151,11 @@ impl Conv {
                         let mut acc = b[oc];
                         for ic in 0..self.in_c {
                             for kh in 0..self.k {
-                                let Some(ih) = (oh * self.stride + kh * self.dilation)
-                                    .checked_sub(self.pad)
-                                    .filter(|&i| i < s)
-                                else {
+                                let Some(ih) = self.inside(oh, kh) else {
                                     continue;
                                 };
                                 for kw in 0..self.k {
-                                    let Some(iw) = (ow * self.stride + kw * self.dilation)
-                                        .checked_sub(self.pad)
-                                        .filter(|&i| i < s)
-                                    else {
+                                    let Some(iw) = self.inside(ow, kw) else {
                                         continue;
                                     };
                                     let xv = x[((bi * self.in_c + ic) * s + ih) * s + iw];
@@ -160,60 +182,14 @@ fn v3() -> bool {
 fn conv2d_without_simd_adds_in_upstreams_order() {
     // 7 output channels: no SIMD backend takes them (lanes 4 or 8), so upstream's scalar
     // kernel is the reference on every machine; 12 where macerator runs V3 (8 lanes).
-    let mut shapes = vec![
-        Conv {
-            batch: 3,
-            in_c: 5,
-            out_c: 7,
-            side: 11,
-            k: 3,
-            stride: 2,
-            pad: 1,
-            dilation: 1,
-        },
-        Conv {
-            batch: 2,
-            in_c: 4,
-            out_c: 7,
-            side: 9,
-            k: 3,
-            stride: 1,
-            pad: 0,
-            dilation: 2,
-        },
-    ];
+    let mut shapes = vec![[3, 5, 7, 11, 3, 2, 1, 1], [2, 4, 7, 9, 3, 1, 0, 2]];
     if v3() {
-        shapes.push(Conv {
-            batch: 4,
-            in_c: 7,
-            out_c: 12,
-            side: 16,
-            k: 3,
-            stride: 2,
-            pad: 1,
-            dilation: 1,
-        });
+        shapes.push([4, 7, 12, 16, 3, 2, 1, 1]);
         // The weight gradient's shape: batch and channels swapped, the output grid as kernel.
-        shapes.push(Conv {
-            batch: 7,
-            in_c: 16,
-            out_c: 12,
-            side: 16,
-            k: 8,
-            stride: 1,
-            pad: 1,
-            dilation: 2,
-        });
+        shapes.push([7, 16, 12, 16, 8, 1, 1, 2]);
     }
-    for c in &shapes {
-        assert_eq!(
-            c.burn(),
-            c.scalar(),
-            "{} -> {} channels at {}²",
-            c.in_c,
-            c.out_c,
-            c.side
-        );
+    for d in shapes {
+        Conv::of(d).check(Conv::scalar);
     }
 }
 
@@ -222,57 +198,13 @@ fn conv2d_with_simd_adds_as_upstreams_fused_kernel() {
     if !v3() {
         return; // another backend: upstream's SIMD kernel runs unchanged
     }
-    let shapes = [
-        Conv {
-            batch: 3,
-            in_c: 12,
-            out_c: 24,
-            side: 16,
-            k: 3,
-            stride: 2,
-            pad: 1,
-            dilation: 1,
-        },
-        Conv {
-            batch: 2,
-            in_c: 24,
-            out_c: 48,
-            side: 8,
-            k: 3,
-            stride: 2,
-            pad: 1,
-            dilation: 1,
-        },
-        Conv {
-            batch: 5,
-            in_c: 6,
-            out_c: 16,
-            side: 10,
-            k: 3,
-            stride: 1,
-            pad: 1,
-            dilation: 1,
-        },
-        Conv {
-            batch: 12,
-            in_c: 16,
-            out_c: 24,
-            side: 16,
-            k: 8,
-            stride: 1,
-            pad: 1,
-            dilation: 2,
-        },
-    ];
-    for c in &shapes {
-        assert_eq!(
-            c.burn(),
-            c.fused(),
-            "{} -> {} channels at {}²",
-            c.in_c,
-            c.out_c,
-            c.side
-        );
+    for d in [
+        [3, 12, 24, 16, 3, 2, 1, 1],
+        [2, 24, 48, 8, 3, 2, 1, 1],
+        [5, 6, 16, 10, 3, 1, 1, 1],
+        [12, 16, 24, 16, 8, 1, 1, 2],
+    ] {
+        Conv::of(d).check(Conv::fused);
     }
 }
 
