@@ -46,8 +46,11 @@ pub fn run_all(
     settings: &Settings,
     make: &(dyn Fn() -> Box<dyn Policy> + Sync),
 ) -> Vec<Option<Outcome>> {
-    let run =
-        |ep: &Episode| run_episode(*ep, settings.rule, make(), settings.budget, encoding_size());
+    let run = |ep: &Episode| {
+        let policy = make();
+        let size = policy.encoding_size().unwrap_or_else(encoding_size);
+        run_episode(*ep, settings.rule, policy, settings.budget, size)
+    };
     let jobs = settings.jobs.clamp(1, episodes.len().max(1));
     if jobs == 1 {
         return on_own_pool(|| episodes.iter().map(run).collect());
@@ -497,5 +500,36 @@ mod tests {
         let one = worlds(1);
         assert_eq!(one.len(), 6);
         assert_eq!(one, worlds(2));
+    }
+
+    #[test]
+    fn a_network_of_another_input_side_is_run_at_its_side() {
+        // Before, every episode encoded at the shipped side, the navigator refused the
+        // network, and the episodes were dropped from the figures without a word.
+        let cfg = crate::model::config_for(crate::model::SHIPPED_INPUT)
+            .with_input(16)
+            .with_channels([4, 4, 4])
+            .with_hidden(8);
+        let net = cfg.init::<crate::model::Cpu>(&Default::default());
+        assert_eq!(net.input_shape().1, 16);
+        let bytes = net.to_bytes();
+        let make = policy_maker_with(
+            PolicyKind::Cnn,
+            Some(&bytes),
+            None,
+            CnnOptions::FULL,
+            Some(cfg),
+        )
+        .unwrap();
+        assert_eq!(make().encoding_size(), Some(16));
+        let settings = Settings::new(CornerRule::Cut);
+        let outcomes = generated_outcomes(16, 4, 5000, &settings, &make).unwrap();
+        assert_eq!(outcomes.len(), 4);
+        assert!(outcomes.iter().all(|o| o.steps > 0));
+        // The planners take no encoding, and the shipped network its own side.
+        let expert = policy_maker(PolicyKind::Expert, None, None).unwrap();
+        assert_eq!(expert().encoding_size(), None);
+        let shipped = policy_maker(PolicyKind::Cnn, None, None).unwrap();
+        assert_eq!(shipped().encoding_size(), Some(encoding_size()));
     }
 }

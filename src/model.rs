@@ -342,6 +342,10 @@ impl<B: Backend> Policy for CnnPolicy<B> {
         Some(self.input)
     }
 
+    fn encoding_size(&self) -> Option<usize> {
+        Some(self.net.input_shape().1)
+    }
+
     fn check_encoding_size(&self, size: usize) -> Result<(), String> {
         let (channels, side) = self.net.input_shape();
         let want = self.input.channels();

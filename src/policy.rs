@@ -35,6 +35,12 @@ pub trait Policy {
         None
     }
 
+    /// The side, in pixels, of the encoding this policy's network takes (`None`: any side,
+    /// or no encoding at all).
+    fn encoding_size(&self) -> Option<usize> {
+        None
+    }
+
     /// Whether this policy can drive a navigator that encodes at side `size`, and why not
     /// if it cannot (a network made for another input side).
     fn check_encoding_size(&self, size: usize) -> Result<(), String> {

@@ -20,6 +20,18 @@ fn at_least_one() -> clap::builder::RangedU64ValueParser<usize> {
     clap::builder::RangedU64ValueParser::new().range(1..)
 }
 
+/// A side of the GOSELO map in pixels: a multiple of 8 (the network's three stride-2
+/// convolutions) up to the encoder's largest.
+fn input_side(s: &str) -> Result<usize, String> {
+    let max = goselo::encoder::MAX_SIZE;
+    match s.parse::<usize>() {
+        Ok(n) if n % 8 == 0 && (8..=max).contains(&n) => Ok(n),
+        _ => Err(format!(
+            "the input side must be a multiple of 8 from 8 to {max}, not '{s}'"
+        )),
+    }
+}
+
 /// A step budget in times the optimal number of moves, as the wasm binding takes it.
 fn budget_times(s: &str) -> Result<f64, String> {
     match s.parse::<f64>() {
@@ -85,6 +97,10 @@ pub enum Command {
         /// Width of the hidden layer (default: the shipped network's).
         #[arg(long, value_parser = at_least_one())]
         hidden: Option<usize>,
+        /// Side of the GOSELO map the network takes, in pixels, a multiple of 8 (default: the
+        /// shipped network's, 32; the demo's page encodes only that side).
+        #[arg(long, value_parser = input_side)]
+        input_side: Option<usize>,
         /// Where to write the weights (the card goes beside them, `.json`); default
         /// `weights/<input>.bin`.
         #[arg(long)]

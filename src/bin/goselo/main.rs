@@ -122,6 +122,7 @@ mod cli {
                 mix,
                 channels,
                 hidden,
+                input_side,
                 out,
             } => {
                 let out = out.unwrap_or_else(|| goselo::model::weights_path(input));
@@ -148,6 +149,9 @@ mod cli {
                 }
                 if let Some(h) = hidden {
                     net_cfg.hidden = h;
+                }
+                if let Some(side) = input_side {
+                    net_cfg.input = side;
                 }
                 let (net, report) = goselo::train::train(&cfg, &net_cfg, false);
                 save_trained(
