@@ -317,6 +317,13 @@ mod tests {
         let (head, tail) = offices.maps.split_at(small.maps.len());
         assert_eq!(head, &small.maps[..]);
         assert_eq!(tail, OFFICE_SIZES.map(|n| (MapKind::Offices, n)));
+        // The cave mix: the small one and one cave of each size after it, every episode on
+        // them driven without corner cutting (the MovingAI rule).
+        let caves = MapMix::of(MixKind::Caves);
+        let (head, tail) = caves.maps.split_at(small.maps.len());
+        assert_eq!(head, &small.maps[..]);
+        assert_eq!(tail, CAVE_SIZES.map(|n| (MapKind::Caves, n)));
+        assert_eq!(rule_for(MapKind::Caves), CornerRule::NoCut);
     }
 
     #[test]

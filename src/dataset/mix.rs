@@ -47,10 +47,10 @@ pub enum MixKind {
     Large,
     /// Standard with VIN-style worlds of 12²–28² four times as often: in the standard mix
     /// they give about 4 % of the expert samples (their episodes are short), so the sizes the
-    /// VIN benchmark scores are the ones the network saw least. The shipped weights' mix, run
-    /// with 34/22 of the standard mix's episode counts (the standard mix lists 22 maps, this
-    /// one 34), so that the other maps keep their number of samples.
-    #[default]
+    /// VIN benchmark scores are the ones the network saw least. The shipped weights' mix until
+    /// the cave mix replaced it (2026-12-21), run with 34/22 of the standard mix's episode
+    /// counts (the standard mix lists 22 maps, this one 34), so that the other maps keep their
+    /// number of samples.
     Small,
     /// Small plus office grids ([`MapKind::Offices`]: rooms of 5–11 cells, one-cell doors) of
     /// [`OFFICE_SIZES`], where a far goal leaves the robot's own room under a pixel of the
@@ -78,7 +78,17 @@ pub enum MixKind {
     /// and mazes alone (the VIN benchmark's sizes keep corner cutting). Tried in
     /// weights/README.md.
     Rules,
+    /// Small plus cellular-automaton caves ([`MapKind::Caves`]) of [`CAVE_SIZES`]: the
+    /// MovingAI game maps (den312d, lak303d, AR0011SR) are caverns joined by narrow passages,
+    /// which no map of the small mix is, and the small mix's network turned back at such
+    /// passages. The shipped weights' mix since 2026-12-21, run with 38/34 of the small mix's
+    /// episode counts, so that its maps keep their number of samples (weights/README.md).
+    #[default]
+    Caves,
 }
+
+/// The cave sizes [`MixKind::Caves`] adds.
+pub const CAVE_SIZES: [u32; 4] = [48, 64, 96, 128];
 
 /// VIN-style worlds of [`MixKind::Rules`] larger than this side drive every other episode
 /// without corner cutting (the VIN benchmark scores 16² and 28² with it).
@@ -97,7 +107,7 @@ pub const DETOUR_TRIES: usize = 8;
 pub const OFFICE_SIZES: [u32; 3] = [64, 128, 256];
 
 impl MixKind {
-    pub const ALL: [MixKind; 8] = [
+    pub const ALL: [MixKind; 9] = [
         MixKind::Small,
         MixKind::Standard,
         MixKind::Large,
@@ -106,6 +116,7 @@ impl MixKind {
         MixKind::Squeezes,
         MixKind::Small8,
         MixKind::Rules,
+        MixKind::Caves,
     ];
 
     /// The name `goselo train --mix` takes.
@@ -119,6 +130,7 @@ impl MixKind {
             MixKind::Squeezes => "squeezes",
             MixKind::Small8 => "small8",
             MixKind::Rules => "rules",
+            MixKind::Caves => "caves",
         }
     }
 }
@@ -157,6 +169,7 @@ impl MapMix {
                 | MixKind::Squeezes
                 | MixKind::Small8
                 | MixKind::Rules
+                | MixKind::Caves
         ) {
             let copies = if kind == MixKind::Small8 {
                 SMALL8_EXTRA_COPIES
@@ -172,6 +185,11 @@ impl MapMix {
         if kind == MixKind::Offices {
             for n in OFFICE_SIZES {
                 maps.push((MapKind::Offices, n));
+            }
+        }
+        if kind == MixKind::Caves {
+            for n in CAVE_SIZES {
+                maps.push((MapKind::Caves, n));
             }
         }
         if kind != MixKind::Large {
