@@ -60,7 +60,7 @@ impl Default for TrainConfig {
     fn default() -> Self {
         TrainConfig {
             // The shipped weights' seed: seed 1 of the same command missed 99 % at 16² on one
-            // test seed by one world (weights/README.md, "caves").
+            // test seed by one world (weights/README.md, its first section).
             seed: 2,
             input: crate::model::SHIPPED_INPUT,
             mix: MixKind::default(),
