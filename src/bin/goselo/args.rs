@@ -79,9 +79,10 @@ pub enum Command {
         /// real one).
         #[arg(long, default_value_t = goselo::train::TrainConfig::default().input)]
         input: goselo::encoder::InputKind,
-        /// The training maps: small (the shipped weights' and the baselines': standard with
-        /// VIN-style worlds of 12²–28² four times as often), standard (the weights' before
-        /// it), large (standard plus caves and MovingAI-sized maps), offices (small plus
+        /// The training maps: caves (the shipped weights': small plus one cellular-automaton
+        /// cave of each of 48², 64², 96², 128² and 192²), small (the baselines' and the
+        /// weights' before the caves: standard with VIN-style worlds of 12²–28² four times as
+        /// often), standard (the weights' before it), large (standard plus caves and MovingAI-sized maps), offices (small plus
         /// office grids of small rooms with one-cell doors; tried), detours (small's maps,
         /// every other task the one of 8 with the longest way round against the straight
         /// line; tried), squeezes (small's maps, every other task on a VIN-style world the
