@@ -59,17 +59,18 @@ pub struct TrainConfig {
 impl Default for TrainConfig {
     fn default() -> Self {
         TrainConfig {
-            // The shipped weights' seed: seed 1 of the same command missed 99 % at 16² on one
-            // test seed by one world (weights/README.md, its first section).
+            // The shipped weights' seed: seed 1 of the command before the 192² cave missed 99 %
+            // at 16² on one test seed by one world (weights/README.md, "Before: caves of
+            // 48²–128²").
             seed: 2,
             input: crate::model::SHIPPED_INPUT,
             mix: MixKind::default(),
             // 3 000 and 1 000 episodes on the standard mix's 22 maps, scaled to the small
             // mix's 34 (4 636 and 1 545) so that each of the 22 keeps its expected number of
-            // episodes, and again to the cave mix's 38 (5 181 and 1 727).
-            expert_episodes: 5181,
+            // episodes, and again to the cave mix's 39 (5 318 and 1 772).
+            expert_episodes: 5318,
             dagger_rounds: 2,
-            dagger_episodes: 1727,
+            dagger_episodes: 1772,
             epochs_per_round: 2,
             batch: 128,
             learning_rate: 2e-3,

@@ -81,14 +81,14 @@ pub enum MixKind {
     /// Small plus cellular-automaton caves ([`MapKind::Caves`]) of [`CAVE_SIZES`]: the
     /// MovingAI game maps (den312d, lak303d, AR0011SR) are caverns joined by narrow passages,
     /// which no map of the small mix is, and the small mix's network turned back at such
-    /// passages. The shipped weights' mix since 2026-12-21, run with 38/34 of the small mix's
+    /// passages. The shipped weights' mix since 2026-12-21, run with 39/34 of the small mix's
     /// episode counts, so that its maps keep their number of samples (weights/README.md).
     #[default]
     Caves,
 }
 
 /// The cave sizes [`MixKind::Caves`] adds.
-pub const CAVE_SIZES: [u32; 4] = [48, 64, 96, 128];
+pub const CAVE_SIZES: [u32; 5] = [48, 64, 96, 128, 192];
 
 /// VIN-style worlds of [`MixKind::Rules`] larger than this side drive every other episode
 /// without corner cutting (the VIN benchmark scores 16² and 28² with it).
