@@ -59,9 +59,9 @@ pub struct TrainConfig {
 impl Default for TrainConfig {
     fn default() -> Self {
         TrainConfig {
-            // The shipped weights' seed: seed 1 of the command before the 192² cave missed 99 %
-            // at 16² on one test seed by one world (weights/README.md, "Before: caves of
-            // 48²–128²").
+            // The shipped weights' seed, kept from the mix before the 192² cave, whose seed 1
+            // missed 99 % at 16² on one test seed by one world; with the 192² cave seed 1
+            // meets it and reaches 770 MovingAI scenarios against 774 (weights/README.md).
             seed: 2,
             input: crate::model::SHIPPED_INPUT,
             mix: MixKind::default(),
