@@ -79,17 +79,17 @@ pub enum Command {
         /// real one).
         #[arg(long, default_value_t = goselo::train::TrainConfig::default().input)]
         input: goselo::encoder::InputKind,
-        /// The training maps: caves (the shipped weights': small plus one cellular-automaton
-        /// cave of each of 48², 64², 96², 128² and 192²), small (the baselines' and the
-        /// weights' before the caves: standard with VIN-style worlds of 12²–28² four times as
-        /// often), standard (the weights' before it), large (standard plus caves and
-        /// MovingAI-sized maps), offices (small plus office grids of small rooms with one-cell doors; tried), detours (small's maps,
-        /// every other task the one of 8 with the longest way round against the straight
-        /// line; tried), squeezes (small's maps, every other task on a VIN-style world the
-        /// one of 4 whose optimal path squeezes most often diagonally between two walls;
-        /// tried), small8 (standard with VIN-style worlds of 12²–28² eight times as often;
-        /// tried) or rules (small's maps, every other episode on a VIN-style world larger
-        /// than 28² without corner cutting, for --input goselo-rule; tried).
+        /// The training maps: caves (the shipped weights': small plus one cellular-automaton cave
+        /// of each of 48², 64², 96², 128² and 192²), small (the baselines' and the weights' before
+        /// the caves: standard with VIN-style worlds of 12²–28² four times as often), standard (the
+        /// weights' before it), large (standard plus caves and MovingAI-sized maps), offices (small
+        /// plus office grids of small rooms with one-cell doors; tried), detours (small's maps,
+        /// every other task the one of 8 with the longest way round against the straight line;
+        /// tried), squeezes (small's maps, every other task on a VIN-style world the one of 4 whose
+        /// optimal path squeezes most often diagonally between two walls; tried), small8 (standard
+        /// with VIN-style worlds of 12²–28² eight times as often; tried) or rules (small's maps,
+        /// every other episode on a VIN-style world larger than 28² without corner cutting, for
+        /// --input goselo-rule; tried).
         #[arg(long, default_value_t = goselo::train::TrainConfig::default().mix)]
         mix: goselo::dataset::MixKind,
         /// Channels of the three convolutions (default: the shipped network's).
