@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the wasm package into pkg/ (ES module for browsers and node, TypeScript types), and
-# copies the MovingAI sample maps and their .scen files, when ../shared has them, to www/maps/
-# for the demo.
+# copies the MovingAI sample maps and their .scen files (data/movingai, or $GOSELO_MOVINGAI) to
+# www/maps/ for the demo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 wasm-pack build --profile wasm-release --target web --mode no-install --out-dir pkg "$@"
@@ -14,7 +14,7 @@ else
   echo "[build-wasm] node_modules/.bin/wasm-opt missing (run scripts/setup.sh): module not optimised" >&2
 fi
 mkdir -p www/maps
-SAMPLES="${GOSELO_MOVINGAI:-../shared/data/movingai}"
+SAMPLES="${GOSELO_MOVINGAI:-data/movingai}"
 names=()
 if [ -d "$SAMPLES" ]; then
   for f in "$SAMPLES"/*.map; do

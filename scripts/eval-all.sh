@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 POLICY="${1:-cnn}"
-MAPS="${GOSELO_MOVINGAI:-../shared/data/movingai}"
+MAPS="${GOSELO_MOVINGAI:-data/movingai}"
 cargo build --release --quiet
 for n in 16 28 64; do
   printf 'vin %s² cut: ' "$n"

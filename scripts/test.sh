@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-export GOSELO_MOVINGAI="${GOSELO_MOVINGAI:-$(cd .. && pwd)/shared/data/movingai}"
+export GOSELO_MOVINGAI="${GOSELO_MOVINGAI:-$(pwd)/data/movingai}"
 
 echo "== lint (cargo fmt --check; cargo clippy and cargo doc, warnings as errors)"
 cargo fmt --check

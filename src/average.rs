@@ -1,6 +1,6 @@
 //! Weight averaging for training: an exponential moving average of a network's parameters
 //! over the batches of a phase, applied to a copy of the network at the end (`train
-//! --average`, measured in weights/README.md, "an average of the last round's weights").
+//! --average`, measured in docs/experiments/weights-log.md, "an average of the last round's weights").
 
 use burn::module::{Module, ModuleMapper, ModuleVisitor, Param};
 use burn::tensor::backend::Backend;

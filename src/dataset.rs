@@ -124,16 +124,25 @@ pub fn optimal_classes(
     at: crate::grid::Cell,
     frame: &crate::encoder::Frame,
 ) -> u8 {
-    let optimal = field.optimal_moves(grid, at);
-    crate::grid::Dir::ALL
-        .into_iter()
-        .filter(|d| optimal[d.index()])
-        .fold(0, |m, d| m | 1 << frame.class_of(d))
+    classes(&field.optimal_moves(grid, at), frame)
+}
+
+/// How the robot drives in the episodes [`collect`] records.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Driving {
+    /// Route-guided with this waypoint spacing ([`crate::route`]); `None`: the pure mode.
+    pub route: Option<u32>,
+    /// Unknown terrain: the robot sees with its laser and the expert plans on what it has
+    /// seen, as [`ExpertPolicy`] does there.
+    pub unknown: bool,
 }
 
 /// Samples of `episodes` episodes starting at `first`, following `make_policy()` (the expert
-/// when `None`) for at most `budget` times the optimal number of moves, labelled by the expert;
-/// the encodings are those of `input` at side `size`.
+/// when `None`) for at most `budget` times the optimal number of moves (at least twice in
+/// unknown terrain, where the way is found as it is seen), labelled by the expert; the
+/// encodings are those of `input` at side `size`. The label is the expert's toward the cell
+/// the encoding is built toward (the goal, or route-guided the current waypoint), on the map
+/// the robot knows as the decision was made.
 #[allow(clippy::too_many_arguments)]
 pub fn collect(
     mix: &MapMix,
@@ -143,9 +152,15 @@ pub fn collect(
     size: usize,
     input: InputKind,
     budget: f64,
+    driving: Driving,
     mut make_policy: Option<&mut dyn FnMut() -> Box<dyn Policy>>,
 ) -> Samples {
     let mut out = Samples::new(size, input.channels());
+    let budget = if driving.unknown {
+        budget.max(2.0)
+    } else {
+        budget
+    };
     for index in first..first + episodes {
         let Some((grid, rule, task)) = episode_setup(mix, seed, index) else {
             continue;
@@ -163,34 +178,64 @@ pub fn collect(
         else {
             continue;
         };
+        if nav.set_route(driving.route).is_err() {
+            continue;
+        }
+        nav.set_unknown_terrain(driving.unknown);
         nav.keep_encoding_as(input);
         let max_steps = ((path.len() - 1) as f64 * budget).ceil() as u64;
         // Long episodes keep every `stride`-th step, so that big maps do not crowd out the rest.
         let stride = mix
             .samples_per_path
             .map_or(1, |k| (path.len() - 1).div_ceil(k.max(1)).max(1)) as u64;
+        let pure = driving == Driving::default();
         for step in 0..max_steps {
             let at = nav.agent();
             if at == task.goal {
                 break;
             }
-            let Some(best) = field.best_move(&grid, at) else {
-                break;
+            // What the step will see and drive to: the scan it begins with, the route after it.
+            nav.look();
+            let target = nav.update_route();
+            // The pure mode's label comes from the one field to the goal; otherwise from a
+            // search toward the target on the known map that stops at the robot's cell, whose
+            // optimal moves are exact there (they lead to cells settled before it).
+            let toward;
+            let label = if pure {
+                &field
+            } else {
+                toward = CostField::until(nav.grid(), target, rule, at);
+                &toward
             };
+            let optimal = label.optimal_moves(nav.grid(), at);
+            let best = label.best_move(nav.grid(), at);
             nav.step();
             // The encoding the policy saw at `at` (the visit there already counted).
             let Some(enc) = nav.last_encoding() else {
                 break;
             };
-            if step % stride == 0 {
-                out.push(&enc.data, optimal_classes(&field, &grid, at, &enc.frame));
+            if step % stride == 0 && optimal.iter().any(|&o| o) {
+                out.push(&enc.data, classes(&optimal, &enc.frame));
             }
-            if !learner && nav.agent() != grid.neighbour(at, best).unwrap_or(at) {
+            // The expert's own episodes end where it left its path (in unknown terrain it
+            // bumps into walls it has not seen: its episodes go on).
+            if !learner
+                && !driving.unknown
+                && Some(nav.agent()) != best.and_then(|d| grid.neighbour(at, d))
+            {
                 break;
             }
         }
     }
     out
+}
+
+/// Optimal moves (by direction index) as goal-frame classes, bit `k` for class `k`.
+fn classes(optimal: &[bool; 8], frame: &crate::encoder::Frame) -> u8 {
+    crate::grid::Dir::ALL
+        .into_iter()
+        .filter(|d| optimal[d.index()])
+        .fold(0, |m, d| m | 1 << frame.class_of(d))
 }
 
 #[cfg(test)]
@@ -373,7 +418,20 @@ mod tests {
             samples_per_path: Some(10),
             ..every.clone()
         };
-        let n = |mix: &MapMix| collect(mix, 3, 0, 4, 16, InputKind::Goselo, 1.0, None).len();
+        let n = |mix: &MapMix| {
+            collect(
+                mix,
+                3,
+                0,
+                4,
+                16,
+                InputKind::Goselo,
+                1.0,
+                Driving::default(),
+                None,
+            )
+            .len()
+        };
         let (all, kept) = (n(&every), n(&thin));
         // Four expert episodes of at least 50 moves each: every step, against ~10 per path.
         assert!(all >= 4 * 50, "{all}");
@@ -385,6 +443,37 @@ mod tests {
         for kind in MixKind::ALL {
             assert_eq!(kind.to_string().parse::<MixKind>(), Ok(kind));
         }
+    }
+
+    #[test]
+    fn route_guided_episodes_in_either_terrain_give_labelled_samples() {
+        let mix = MapMix {
+            maps: vec![(MapKind::Offices, 64)],
+            samples_per_path: None,
+            detour_tries: 0,
+            squeeze_tries: 0,
+            nocut_vin_above: 0,
+        };
+        let input = InputKind::GoseloRule;
+        for unknown in [false, true] {
+            let driving = Driving {
+                route: Some(8),
+                unknown,
+            };
+            let s = collect(&mix, 3, 0, 3, 16, input, 1.0, driving, None);
+            assert!(s.len() > 20, "unknown {unknown}: {} samples", s.len());
+            assert!(
+                s.optimal.iter().all(|&bits| bits != 0),
+                "an optimal move each"
+            );
+            assert_eq!(s.x.len(), s.len() * input.channels() * 16 * 16);
+        }
+        // A spacing out of range drives no episode.
+        let none = Driving {
+            route: Some(0),
+            unknown: false,
+        };
+        assert!(collect(&mix, 3, 0, 3, 16, input, 1.0, none, None).is_empty());
     }
 
     #[test]

@@ -15,6 +15,9 @@ pub struct Episode<'a> {
     pub goal: Cell,
     /// Unknown terrain: the robot starts knowing nothing and sees with its laser.
     pub unknown: bool,
+    /// Route-guided driving with waypoints this many cells apart ([`crate::route`]); `None`:
+    /// the paper's pure mode, the policy drives for the goal itself.
+    pub route: Option<u32>,
 }
 
 /// What one episode did.
@@ -51,9 +54,14 @@ pub fn run_episode(
     budget: f64,
     encoding_size: usize,
 ) -> Option<Outcome> {
+    run_episode_timed(ep, rule, policy, budget, encoding_size, &mut system_clock())
+}
+
+/// Milliseconds since the clock was made, by the system clock (native only).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn system_clock() -> impl FnMut() -> f64 {
     let origin = std::time::Instant::now();
-    let mut now = || origin.elapsed().as_secs_f64() * 1e3;
-    run_episode_timed(ep, rule, policy, budget, encoding_size, &mut now)
+    move || origin.elapsed().as_secs_f64() * 1e3
 }
 
 /// `run_episode` (native only) with the decisions timed by `now` (milliseconds from any origin): the
@@ -80,6 +88,7 @@ pub fn run_episode_timed(
     )
     .ok()?;
     nav.set_unknown_terrain(ep.unknown);
+    nav.set_route(ep.route).ok()?;
     let mut decision_ms = Vec::with_capacity(max_steps as usize);
     for _ in 0..max_steps {
         let t = now();
@@ -129,7 +138,7 @@ pub struct Comparison {
 /// use goselo::policy::{ExpertPolicy, GreedyPolicy, Policy};
 /// let map = "type octile\nheight 3\nwidth 8\nmap\n........\n..@@@@..\n........\n";
 /// let grid = parse_movingai_map(map).unwrap();
-/// let ep = Episode { grid: &grid, start: Cell::new(0, 1), goal: Cell::new(7, 1), unknown: false };
+/// let ep = Episode { grid: &grid, start: Cell::new(0, 1), goal: Cell::new(7, 1), unknown: false, route: None };
 /// let policies: Vec<Box<dyn Policy>> = vec![Box::new(ExpertPolicy::new()), Box::new(GreedyPolicy)];
 /// let mut clock = 0.0;
 /// let runs = compare(ep, CornerRule::NoCut, 2.0, 16, policies, &mut || { clock += 0.25; clock })
@@ -339,6 +348,7 @@ pub fn vin_worlds_success(
             start: task.start,
             goal: task.goal,
             unknown: false,
+            route: None,
         };
         if let Some(o) = run_episode(ep, CornerRule::Cut, make(), 2.0, encoding_size) {
             outcomes.push(o);
@@ -428,6 +438,7 @@ mod tests {
             start,
             goal,
             unknown: false,
+            route: None,
         }
     }
 

@@ -22,6 +22,8 @@ pub struct Settings {
     pub budget: f64,
     /// Unknown terrain: the robot starts knowing nothing and sees with its laser.
     pub unknown: bool,
+    /// Route-guided driving: the waypoint spacing ([`crate::route`]); `None`: pure mode.
+    pub route: Option<u32>,
     /// Episodes run at once, each on a thread of its own (at least 1). The outcomes do not
     /// depend on it; the decision times do, when the threads share cores.
     pub jobs: usize,
@@ -34,6 +36,7 @@ impl Settings {
             rule,
             budget: 2.0,
             unknown: false,
+            route: None,
             jobs: 1,
         }
     }
@@ -82,7 +85,7 @@ pub fn run_all(
 /// `f()` on a rayon pool of its own with one thread: the tensor operations of the decisions
 /// in it, which burn's ndarray backend hands to rayon, run on that thread instead of waking
 /// the global pool's threads for each one (a decision's operations are too small to share;
-/// README, "Decision time"). Each episode thread of [`run_all`] has its own.
+/// docs/experiments/log.md, "Decision time"). Each episode thread of [`run_all`] has its own.
 pub fn on_own_pool<T: Send>(f: impl FnOnce() -> T + Send) -> T {
     match rayon::ThreadPoolBuilder::new().num_threads(1).build() {
         Ok(pool) => pool.install(f),
@@ -268,6 +271,7 @@ pub fn generated_outcomes(
                 start: task.start,
                 goal: task.goal,
                 unknown: settings.unknown,
+                route: settings.route,
             })
             .collect();
         outcomes.extend(run_all(&episodes, settings, make).into_iter().flatten());
@@ -381,6 +385,7 @@ pub fn movingai_outcomes(
                 start: sc.start,
                 goal: sc.goal,
                 unknown: settings.unknown,
+                route: settings.route,
             })
         })
         .collect();

@@ -27,16 +27,26 @@ pub enum MapKind {
     /// A grid of small square rooms (5–11 free cells a side), one-cell doors in most walls:
     /// the family of MovingAI's room maps.
     Offices,
+    /// A perfect maze of one-cell corridors: the family of MovingAI's narrowest mazes.
+    Corridors,
+    /// Dense random clutter: independent obstacle cells at a density drawn per map from
+    /// [`CLUTTER_DENSITY`], near where the free cells stop joining up without corner cutting.
+    Clutter,
 }
 
+/// The obstacle densities [`MapKind::Clutter`] draws from.
+pub const CLUTTER_DENSITY: std::ops::RangeInclusive<f64> = 0.3..=0.4;
+
 impl MapKind {
-    pub const ALL: [MapKind; 6] = [
+    pub const ALL: [MapKind; 8] = [
         MapKind::Vin,
         MapKind::Rooms,
         MapKind::Maze,
         MapKind::Noise,
         MapKind::Caves,
         MapKind::Offices,
+        MapKind::Corridors,
+        MapKind::Clutter,
     ];
 
     pub fn name(self) -> &'static str {
@@ -47,6 +57,8 @@ impl MapKind {
             MapKind::Noise => "noise",
             MapKind::Caves => "caves",
             MapKind::Offices => "offices",
+            MapKind::Corridors => "corridors",
+            MapKind::Clutter => "clutter",
         }
     }
 }
@@ -73,6 +85,11 @@ pub fn generate(kind: MapKind, width: u32, height: u32, seed: u64) -> Result<Gri
         MapKind::Noise => noise(width, height, 0.2, &mut r),
         MapKind::Caves => caves(width, height, &mut r),
         MapKind::Offices => offices(width, height, &mut r),
+        MapKind::Corridors => maze_of(width, height, 1, &mut r),
+        MapKind::Clutter => {
+            let density = r.random_range(CLUTTER_DENSITY);
+            noise(width, height, density, &mut r)
+        }
     }
 }
 
@@ -307,9 +324,12 @@ fn caves(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError>
 }
 
 fn maze(width: u32, height: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError> {
+    maze_of(width, height, (width.min(height) / 16).clamp(1, 4), r)
+}
+
+/// A perfect maze of corridors `c` cells wide separated by walls one cell thick.
+fn maze_of(width: u32, height: u32, c: u32, r: &mut ChaCha8Rng) -> Result<Grid, GridError> {
     let mut g = Grid::from_cells(width, height, vec![true; width as usize * height as usize])?;
-    // Corridors `c` cells wide separated by walls one cell thick.
-    let c = (width.min(height) / 16).clamp(1, 4);
     let pitch = c + 1;
     let cols = (width.saturating_sub(1)) / pitch;
     let rows = (height.saturating_sub(1)) / pitch;

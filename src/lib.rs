@@ -21,6 +21,8 @@ pub mod evalcli;
 pub mod formats;
 pub mod generate;
 pub mod grid;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod horizon;
 pub mod model;
 pub mod names;
 pub mod navigator;
@@ -29,6 +31,9 @@ pub mod policy;
 pub mod pyramid;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod results;
+pub mod route;
+#[cfg(any(not(target_arch = "wasm32"), feature = "route-bench"))]
+pub mod route_bench;
 pub mod sat;
 pub mod scenarios;
 pub mod sensor;

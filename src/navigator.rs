@@ -11,6 +11,7 @@ use crate::encoder::{Encoder, Encoding, InputKind, SizeError};
 use crate::grid::{Cell, CornerRule, Dir, Grid};
 use crate::planner;
 use crate::policy::{Observation, Policy};
+use crate::route::{Known, Route, SpacingError};
 use crate::sensor::Unknown;
 use serde::{Deserialize, Serialize};
 
@@ -89,6 +90,9 @@ pub struct Navigator {
     unknown: Option<Unknown>,
     /// Changes whenever a cell of the true map changes in unknown terrain.
     truth_version: u64,
+    /// Route-guided driving: the policy's goal is the route's next waypoint; `None` drives
+    /// straight for the goal (the paper's pure mode).
+    route: Option<Route>,
 }
 
 impl Navigator {
@@ -130,6 +134,7 @@ impl Navigator {
             reach: None,
             unknown: None,
             truth_version: 0,
+            route: None,
         };
         nav.heading = nav.initial_heading();
         nav.status = nav.current_status();
@@ -245,7 +250,55 @@ impl Navigator {
             .or(self.keep_encoding)
             .unwrap_or_default();
         self.encoder
-            .encode_as(kind, self.agent, self.goal, self.heading, self.rule)
+            .encode_as(kind, self.agent, self.target(), self.heading, self.rule)
+    }
+
+    /// Route-guided driving with waypoints `spacing` cells apart along the route
+    /// ([`crate::route`]), or with `None` the paper's pure mode: the policy drives for the
+    /// goal itself. The episode goes on; a spacing out of range is refused and changes nothing.
+    pub fn set_route(&mut self, spacing: Option<u32>) -> Result<(), SpacingError> {
+        self.route = match spacing {
+            None => None,
+            Some(s) if self.route.as_ref().is_some_and(|r| r.spacing() == s) => return Ok(()),
+            Some(s) => Some(Route::new(s)?),
+        };
+        Ok(())
+    }
+
+    /// The route layer, when driving route-guided.
+    pub fn route(&self) -> Option<&Route> {
+        self.route.as_ref()
+    }
+
+    /// The cell the policy drives to: the route's current waypoint (as of the last step or
+    /// [`Navigator::update_route`]), else the goal.
+    pub fn target(&self) -> Cell {
+        self.route
+            .as_ref()
+            .and_then(Route::target)
+            .unwrap_or(self.goal)
+    }
+
+    /// The waypoints still ahead, the one driven to first and the goal last (empty in the
+    /// pure mode, or where the goal cannot be reached on the known map).
+    pub fn waypoints(&self) -> Vec<Cell> {
+        self.route.as_ref().map_or_else(Vec::new, Route::waypoints)
+    }
+
+    /// Brings the route up to date with the map, robot and goal ([`Route::update`]) and
+    /// returns the cell the policy drives to; each step does this first, so calling it
+    /// before a step only moves that work out of the step (the route's upkeep, timed apart).
+    pub fn update_route(&mut self) -> Cell {
+        match self.route.as_mut() {
+            None => self.goal,
+            Some(route) => route.update(&Known {
+                grid: &self.grid,
+                map_version: self.map_version,
+                agent: self.agent,
+                goal: self.goal,
+                rule: self.rule,
+            }),
+        }
     }
 
     /// Drives with `policy` from the next step; an error, and the policy unchanged, if it
@@ -284,6 +337,13 @@ impl Navigator {
         self.new_episode();
         self.sense();
         self.status = self.current_status();
+    }
+
+    /// Unknown terrain: the laser scan the next step begins with, taken now, so that what it
+    /// reveals is on the known map before the step (training labels what the step will see).
+    /// The step's own scan then reveals nothing more: the robot has not moved or turned.
+    pub fn look(&mut self) {
+        self.sense();
     }
 
     /// Unknown terrain: one laser scan from the robot; what it reveals goes into the known map.
@@ -327,6 +387,9 @@ impl Navigator {
             }
         }
         self.path = vec![self.agent];
+        if let Some(r) = self.route.as_mut() {
+            r.forget();
+        }
         self.episode += 1;
         self.path_length = 0.0;
         self.steps = 0;
@@ -393,15 +456,16 @@ impl Navigator {
         self.visits[ai] = self.visits[ai].saturating_add(1);
         self.encoder.set_visits(self.agent, self.visits[ai]);
 
+        let target = self.update_route();
         let encoding = self.policy.input().or(self.keep_encoding).map(|kind| {
             self.encoder
-                .encode_as(kind, self.agent, self.goal, self.heading, self.rule)
+                .encode_as(kind, self.agent, target, self.heading, self.rule)
         });
         let obs = Observation {
             grid: &self.grid,
             visits: &self.visits,
             agent: self.agent,
-            goal: self.goal,
+            goal: target,
             heading: self.heading,
             rule: self.rule,
             map_version: self.map_version,

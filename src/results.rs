@@ -38,7 +38,7 @@ impl Default for ResultsConfig {
             count: 200,
             per_map: 20,
             // VIN runs the same sets as the others since its recurrence became a plain loop
-            // (README: 2 and 50 before).
+            // (docs/experiments/log.md: 2 and 50 before).
             vin_per_map: 20,
             unknown_per_map: 4,
             vin_unknown_count: 200,
@@ -63,22 +63,54 @@ fn vin_sets(cfg: &ResultsConfig) -> String {
     )
 }
 
-/// The rows, in order, with the CNN policies' options (ignored by the others).
-pub const ROWS: [(PolicyKind, &str, CnnOptions); 6] = [
-    (PolicyKind::Cnn, "GOSELO", CnnOptions::FULL),
-    (
+/// One row of the table: a policy, its name there, the CNN policies' options (ignored by
+/// the others) and whether it drives route-guided ([`crate::route`], the default spacing).
+#[derive(Clone, Copy, Debug)]
+pub struct RowSpec {
+    pub policy: PolicyKind,
+    pub name: &'static str,
+    pub options: CnnOptions,
+    pub route: Option<u32>,
+}
+
+const fn row(policy: PolicyKind, name: &'static str, options: CnnOptions) -> RowSpec {
+    RowSpec {
+        policy,
+        name,
+        options,
+        route: None,
+    }
+}
+
+const fn routed(policy: PolicyKind, name: &'static str) -> RowSpec {
+    RowSpec {
+        policy,
+        name,
+        options: CnnOptions::FULL,
+        route: Some(crate::route::DEFAULT_SPACING),
+    }
+}
+
+/// The rows, in order: the route-guided policies, then the paper's pure mode.
+pub const ROWS: [RowSpec; 10] = [
+    routed(PolicyKind::Cnn, "Route + GOSELO"),
+    routed(PolicyKind::Greedy, "Route + greedy"),
+    routed(PolicyKind::Vin, "Route + VIN"),
+    routed(PolicyKind::Expert, "Route + expert"),
+    row(PolicyKind::Cnn, "GOSELO", CnnOptions::FULL),
+    row(
         PolicyKind::Cnn,
         "GOSELO, paper's rollout (no mirror averaging, no loop escape)",
         CnnOptions::PAPER,
     ),
-    (PolicyKind::Vin, "VIN", CnnOptions::FULL),
-    (PolicyKind::Reactive, "Reactive CNN", CnnOptions::FULL),
-    (
+    row(PolicyKind::Vin, "VIN", CnnOptions::FULL),
+    row(PolicyKind::Reactive, "Reactive CNN", CnnOptions::FULL),
+    row(
         PolicyKind::NoVisits,
         "GOSELO without visits",
         CnnOptions::FULL,
     ),
-    (PolicyKind::Expert, "Expert (Dijkstra)", CnnOptions::FULL),
+    row(PolicyKind::Expert, "Expert (Dijkstra)", CnnOptions::FULL),
 ];
 
 /// The generated sizes (the columns before MovingAI).
@@ -100,7 +132,13 @@ pub struct Row {
     pub cells: [[Entry; 4]; 2],
 }
 
-fn run_row(kind: PolicyKind, name: &'static str, options: CnnOptions, cfg: &ResultsConfig) -> Row {
+fn run_row(spec: RowSpec, cfg: &ResultsConfig) -> Row {
+    let RowSpec {
+        policy: kind,
+        name,
+        options,
+        route,
+    } = spec;
     let make = policy_maker_with(kind, None, None, options, None);
     let mut cells: [[Entry; 4]; 2] = Default::default();
     for (t, unknown) in [false, true].into_iter().enumerate() {
@@ -117,6 +155,7 @@ fn run_row(kind: PolicyKind, name: &'static str, options: CnnOptions, cfg: &Resu
                         rule: CornerRule::Cut,
                         budget: cfg.budget,
                         unknown,
+                        route,
                         jobs: cfg.jobs,
                     };
                     match generated(n, count, cfg.seed, &settings, &**make) {
@@ -135,7 +174,12 @@ fn run_row(kind: PolicyKind, name: &'static str, options: CnnOptions, cfg: &Resu
             (_, None) => Entry::Skipped("MovingAI maps not found".into()),
             (Ok(_), Some(_)) if kind == PolicyKind::Vin && unknown => Entry::Skipped(
                 "not run: the value iteration over the whole map runs again at almost every \
-                 step (see the scalability bench)"
+                 step (its time against the side: docs/benchmarks.md)"
+                    .into(),
+            ),
+            (Ok(_), Some(_)) if kind == PolicyKind::Vin && route.is_some() => Entry::Skipped(
+                "not run: the value iteration over the whole 512² map runs again at every \
+                 waypoint (its time against the side: docs/benchmarks.md)"
                     .into(),
             ),
             (Ok(make), Some(dir)) => {
@@ -150,6 +194,7 @@ fn run_row(kind: PolicyKind, name: &'static str, options: CnnOptions, cfg: &Resu
                     rule: CornerRule::NoCut,
                     budget: cfg.budget,
                     unknown,
+                    route,
                     jobs: cfg.jobs,
                 };
                 match movingai(dir, None, per_map, &settings, &**make) {
@@ -181,7 +226,7 @@ pub fn run(cfg: &ResultsConfig) -> Vec<Row> {
     std::thread::scope(|s| {
         let handles: Vec<_> = ROWS
             .iter()
-            .map(|&(kind, name, options)| s.spawn(move || run_row(kind, name, options, cfg)))
+            .map(|&spec| s.spawn(move || run_row(spec, cfg)))
             .collect();
         handles
             .into_iter()
@@ -227,18 +272,22 @@ pub fn markdown(rows: &[Row], cfg: &ResultsConfig, command: &str) -> String {
          optimum over the successful episodes <sub>(episodes)</sub>. Step budget {}× the \
          optimal number of moves. Generated worlds: VIN-style, seed {} (not used in \
          training), {} per size, corner cutting (VIN's rule). MovingAI: the sample maps of \
-         `../shared/data/movingai`, {} scenarios per map spread across the buckets, no corner \
+         `data/movingai`, {} scenarios per map spread across the buckets, no corner \
          cutting. Unknown terrain: the robot starts knowing nothing (unknown = free), a laser \
          (±50° around the heading, 100 cells) reveals the map, every policy plans on what it \
          has seen; a move into an unseen obstacle is a bump (the step is spent, the cell \
          learned); there every policy runs {} scenarios per MovingAI map (the expert plans \
-         again over the whole map at almost every step).{}\n\n",
+         again over the whole map at almost every step).{} Route + …: the policy drives to \
+         waypoints every {} cells along a shortest route on the map the robot knows, re-laid \
+         when an edit or a newly seen wall cuts it; the other rows are the paper's pure mode, \
+         the policy driving for the goal itself.\n\n",
         cfg.budget,
         cfg.seed,
         cfg.count,
         cfg.per_map,
         cfg.unknown_per_map,
         vin_sets(cfg),
+        crate::route::DEFAULT_SPACING,
     ));
     for (t, title) in ["Known terrain", "Unknown terrain"].iter().enumerate() {
         out.push_str(&format!("## {title}\n\n"));
@@ -259,10 +308,10 @@ pub fn markdown(rows: &[Row], cfg: &ResultsConfig, command: &str) -> String {
     out
 }
 
-/// The MovingAI folder: `$GOSELO_MOVINGAI`, else `../shared/data/movingai` from the current
-/// folder or from this crate.
+/// The MovingAI folder: `$GOSELO_MOVINGAI`, else the sample maps the project carries,
+/// `data/movingai`, from the current folder or from this crate.
 pub fn default_maps() -> Option<PathBuf> {
-    let rel = PathBuf::from("../shared/data/movingai");
+    let rel = PathBuf::from("data/movingai");
     let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(&rel);
     let env = std::env::var_os("GOSELO_MOVINGAI").map(PathBuf::from);
     env.into_iter().chain([rel, here]).find(|p| p.is_dir())

@@ -6,7 +6,7 @@
 //! A plain summed-area table answers a box sum in four reads but costs O(W·H) to update after
 //! one cell changes, and the visit map changes every step. Up to [`FLAT_MAX`] prefix sums that
 //! is cheap, and one read per prefix sum made the wasm encoding 24-43 % faster on 32² and 128²
-//! maps (README, "Decision time").
+//! maps (docs/experiments/log.md, "Decision time").
 //!
 //! Banded, the prefix sum `I(x, y) = Σ_{x'<x, y'<y} v(x', y')` is two reads: the prefix sum at
 //! the top row of `y`'s band, `tops[y / B][x]`, and the sum within the band above `y`,

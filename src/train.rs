@@ -4,7 +4,7 @@
 //! each round.
 
 use crate::average::WeightAverage;
-use crate::dataset::{collect, MapMix, MixKind, Samples};
+use crate::dataset::{collect, Driving, MapMix, MixKind, Samples};
 use crate::encoder::InputKind;
 use crate::eval::{vin_worlds_success, Summary};
 use crate::generate::rng;
@@ -23,7 +23,7 @@ type Train = Autodiff<Cpu>;
 
 /// The decay per batch of [`TrainConfig::average`]'s moving average (a memory of about 3 300
 /// batches, most of the last round's 4 000 or so). Chosen over 0.999 and the plain mean of
-/// the round on the tuning worlds of seed 9000 (weights/README.md).
+/// the round on the tuning worlds of seed 9000 (docs/experiments/weights-log.md).
 pub const AVERAGE_DECAY: f32 = 0.9997;
 
 /// Training settings; every field is printed on the weights' card.
@@ -54,15 +54,34 @@ pub struct TrainConfig {
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub average: bool,
     pub validation_episodes: usize,
+    /// Route-guided expert episodes on [`MapMix::routes`] in round 0, each step labelled
+    /// toward the waypoint driven to ([`crate::route`]; 0: none).
+    pub route_episodes: u64,
+    /// Route-guided episodes each DAgger round adds, the network driving with the route on.
+    pub route_dagger_episodes: u64,
+    /// The waypoint spacing of the route-guided episodes.
+    pub route_spacing: u32,
+    /// Route-guided expert episodes in round 0 in unknown terrain: the robot sees with its
+    /// laser, the label is the expert's on what it has seen (0: none).
+    pub unknown_route_episodes: u64,
+    /// The same, each DAgger round, the network driving.
+    pub unknown_route_dagger_episodes: u64,
 }
+
+/// The route-guided episodes are drawn from a stream of their own, `seed ^ ROUTE_STREAM`, so
+/// that the pure-mode episodes stay those of the same seed without them.
+pub const ROUTE_STREAM: u64 = 0x524F_5554_4500_0000;
+
+/// The unknown-terrain route-guided episodes' stream is `seed ^ ROUTE_STREAM ^ UNKNOWN_STREAM`.
+pub const UNKNOWN_STREAM: u64 = 0x0000_0000_554E_4B4E;
 
 impl Default for TrainConfig {
     fn default() -> Self {
         TrainConfig {
-            // The shipped weights' seed, kept from the mix before the 192² cave, whose seed 1
-            // missed 99 % at 16² on one test seed by one world; with the 192² cave seed 1
-            // meets it and reaches 770 MovingAI scenarios against 774 (weights/README.md).
-            seed: 2,
+            // The shipped weights' seed: of seeds 1 and 2 with the route-guided episodes, the
+            // one whose pure-mode figures keep those of the weights before on every set
+            // (docs/experiments/route-guided.md).
+            seed: 1,
             input: crate::model::SHIPPED_INPUT,
             mix: MixKind::default(),
             // 3 000 and 1 000 episodes on the standard mix's 22 maps, scaled to the small
@@ -78,6 +97,11 @@ impl Default for TrainConfig {
             full_rollout: false,
             average: false,
             validation_episodes: 100,
+            route_episodes: 1200,
+            route_dagger_episodes: 600,
+            route_spacing: crate::route::DEFAULT_SPACING,
+            unknown_route_episodes: 1500,
+            unknown_route_dagger_episodes: 800,
         }
     }
 }
@@ -253,8 +277,43 @@ pub fn train(
         size,
         cfg.input,
         1.0,
+        Driving::default(),
         None,
     );
+    let routes = MapMix::routes();
+    let route = Some(cfg.route_spacing);
+    // Route-guided episodes in known terrain, then in unknown terrain (a stream of their own).
+    let streams = [
+        (
+            Driving {
+                route,
+                unknown: false,
+            },
+            cfg.route_episodes,
+            cfg.route_dagger_episodes,
+            cfg.seed ^ ROUTE_STREAM,
+        ),
+        (
+            Driving {
+                route,
+                unknown: true,
+            },
+            cfg.unknown_route_episodes,
+            cfg.unknown_route_dagger_episodes,
+            cfg.seed ^ ROUTE_STREAM ^ UNKNOWN_STREAM,
+        ),
+    ];
+    for (driving, n, _, seed) in streams {
+        if n > 0 {
+            let terrain = if driving.unknown { "unknown" } else { "known" };
+            say(format!(
+                "collecting {n} route-guided expert episodes in {terrain} terrain"
+            ));
+            data.extend(collect(
+                &routes, seed, 0, n, size, cfg.input, 1.0, driving, None,
+            ));
+        }
+    }
     // Validation samples: expert episodes from another seed.
     let val = collect(
         &mix,
@@ -264,6 +323,7 @@ pub fn train(
         size,
         cfg.input,
         1.0,
+        Driving::default(),
         None,
     );
     say(format!(
@@ -291,6 +351,7 @@ pub fn train(
                 size,
                 cfg.input,
                 2.0,
+                Driving::default(),
                 Some(&mut make),
             );
             next_episode += cfg.dagger_episodes;
@@ -299,6 +360,29 @@ pub fn train(
                 extra.len()
             ));
             data.extend(extra);
+            for (driving, expert, n, seed) in streams {
+                if n == 0 {
+                    continue;
+                }
+                let first = expert + (round as u64 - 1) * n;
+                let extra = collect(
+                    &routes,
+                    seed,
+                    first,
+                    n,
+                    size,
+                    cfg.input,
+                    2.0,
+                    driving,
+                    Some(&mut make),
+                );
+                let terrain = if driving.unknown { "unknown" } else { "known" };
+                say(format!(
+                    "round {round}: {} samples from its route-guided trajectories in {terrain} terrain",
+                    extra.len()
+                ));
+                data.extend(extra);
+            }
         }
         let mut order: Vec<usize> = (0..data.len()).collect();
         let mut loss_sum = 0.0;
@@ -414,7 +498,7 @@ mod tests {
 
     #[test]
     fn the_defaults_are_the_shipped_weights_settings() {
-        // `goselo train` (README) must be the run the shipped card records.
+        // `goselo train` (weights/README.md) must be the run the shipped card records.
         let card: serde_json::Value = serde_json::from_str(include_str!("../weights/goselo.json"))
             .expect("the shipped card is JSON");
         let defaults = serde_json::to_value(TrainConfig::default()).unwrap();
@@ -428,6 +512,8 @@ mod tests {
             dagger_rounds: 0,
             epochs_per_round: 1,
             validation_episodes: 1,
+            route_episodes: 2,
+            unknown_route_episodes: 2,
             ..Default::default()
         };
         let net_cfg = crate::model::config_for(cfg.input)
@@ -440,7 +526,7 @@ mod tests {
         let bytes = |c: &TrainConfig| train(c, &net_cfg, true).0.to_bytes();
         let (last, average) = (bytes(&cfg), bytes(&averaged));
         assert_eq!(last.len(), average.len());
-        // More than the 13-character parameter ids burn draws at random (weights/README.md).
+        // More than the 13-character parameter ids burn draws at random (docs/experiments/weights-log.md).
         let differ = last.iter().zip(&average).filter(|(a, b)| a != b).count();
         assert!(differ > 200, "{differ} bytes differ");
         let card = |c: &TrainConfig| serde_json::to_value(c).unwrap();

@@ -104,7 +104,7 @@ impl<B: Backend> Vin<B> {
     /// cell, cells row-major. It runs the recurrence and the last layer in plain Rust
     /// ([`value_iteration`]) rather than as `k` burn convolutions of one channel each. The
     /// same numbers up to float rounding (test `the_plain_iteration_gives_burns_logits`), at
-    /// a fraction of the time (README, "The scalability table"). Inference only: training
+    /// a fraction of the time (docs/experiments/log.md, "The scalability table"). Inference only: training
     /// needs burn's graph.
     pub fn plan_dense(&self, x: Tensor<B, 4>, k: usize) -> Vec<f32> {
         let [_, _, h, w] = x.dims();

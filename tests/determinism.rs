@@ -15,7 +15,7 @@ fn the_simd_kernels_never_dispatch_to_avx512() {
 }
 
 /// A small training run's mean loss, to the last bit, as measured on 2026-12-18 on a machine
-/// without AVX-512 (weights/README.md, "the corner rule shown to the network"). The same
+/// without AVX-512 (docs/experiments/weights-log.md, "the corner rule shown to the network"). The same
 /// build with macerator's AVX-512 backend, on an AVX-512 machine, gave 1.3127248329775674.
 #[test]
 fn a_small_training_gives_the_loss_measured_on_another_machine() {
@@ -36,6 +36,11 @@ fn a_small_training_gives_the_loss_measured_on_another_machine() {
         dagger_episodes: 1545,
         batch: 128,
         learning_rate: 2e-3,
+        route_episodes: 0,
+        route_dagger_episodes: 0,
+        route_spacing: 16,
+        unknown_route_episodes: 0,
+        unknown_route_dagger_episodes: 0,
     };
     let net = goselo::model::config_for(cfg.input);
     let (_, report) = train(&cfg, &net, true);

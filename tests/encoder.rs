@@ -213,12 +213,15 @@ fn golden_local_view_is_stable() {
 
 #[test]
 fn generated_maps_match_their_fingerprints() {
-    let got: Vec<(&str, u64)> = common::GENERATED_40X30_SEED7
+    // Every generator, so that a new one is fingerprinted too.
+    let got: Vec<(&str, u64)> = MapKind::ALL
         .iter()
-        .map(|&(name, _)| {
-            let kind: goselo::generate::MapKind = name.parse().unwrap();
+        .map(|&kind| {
             let g = goselo::generate::generate(kind, 40, 30, 7).unwrap();
-            (name, common::map_fingerprint(g.cells().iter().copied()))
+            (
+                kind.name(),
+                common::map_fingerprint(g.cells().iter().copied()),
+            )
         })
         .collect();
     assert_eq!(got, common::GENERATED_40X30_SEED7, "{got:#x?}");

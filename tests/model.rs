@@ -1,6 +1,8 @@
 //! The shipped network: it loads, it drives, and its training data is labelled right.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+
 use goselo::dataset::{collect, mirror_bits, mirror_class, MapMix};
 use goselo::encoder::InputKind;
 use goselo::evalcli::{generated, policy_maker, Settings};
@@ -43,7 +45,17 @@ fn cnn_reaches_the_floor_on_fixed_worlds() {
 fn expert_labels_are_sets_of_optimal_moves() {
     // Samples from expert episodes: every label is a non-empty set of optimal classes.
     let mix = MapMix::default();
-    let data = collect(&mix, 5, 0, 20, 16, InputKind::Goselo, 1.0, None);
+    let data = collect(
+        &mix,
+        5,
+        0,
+        20,
+        16,
+        InputKind::Goselo,
+        1.0,
+        Default::default(),
+        None,
+    );
     assert!(data.len() > 50);
     // Mirroring twice is the identity, and mirrored labels stay in range.
     let mut a = vec![0.0; 6 * 16 * 16];
@@ -132,7 +144,8 @@ fn results_table_has_every_row_and_both_terrains() {
     };
     let rows = goselo::results::run(&cfg);
     let md = goselo::results::markdown(&rows, &cfg, "goselo results --count 3");
-    for (_, name, _) in goselo::results::ROWS {
+    for spec in goselo::results::ROWS {
+        let name = spec.name;
         assert_eq!(
             md.matches(&format!("| {name} |")).count(),
             2,
@@ -141,9 +154,19 @@ fn results_table_has_every_row_and_both_terrains() {
     }
     assert!(md.contains("## Known terrain") && md.contains("## Unknown terrain"));
     assert!(md.contains("MovingAI maps not found"));
-    // Every generated cell ran: three worlds each (VIN unknown: two).
-    assert_eq!(md.matches("<sub>(3)</sub>").count(), 6 * 3 * 2 - 3);
-    assert_eq!(md.matches("<sub>(2)</sub>").count(), 3);
+    // Every generated cell ran: three worlds each (VIN unknown, with or without the route: two).
+    let rows = goselo::results::ROWS.len();
+    let vins = goselo::results::ROWS
+        .iter()
+        .filter(|r| r.policy == goselo::PolicyKind::Vin)
+        .count();
+    assert_eq!(vins, 2);
+    assert_eq!(
+        md.matches("<sub>(3)</sub>").count(),
+        rows * 3 * 2 - vins * 3
+    );
+    assert_eq!(md.matches("<sub>(2)</sub>").count(), vins * 3);
+    assert!(md.contains("| Route + GOSELO |") && md.contains("| GOSELO |"));
 }
 
 /// Mirror averaging makes the network exactly mirror-equivariant: on a world mirrored about the
@@ -449,6 +472,9 @@ fn train_average_takes_an_optional_value() {
                 "1",
             ])
             .args(["--channels", "2,2,2", "--hidden", "4"])
+            .args(["--route-episodes", "0", "--route-dagger-episodes", "0"])
+            .args(["--unknown-route-episodes", "0"])
+            .args(["--unknown-route-dagger-episodes", "0"])
             .args(flag)
             .arg("--out")
             .arg(&out_file)
@@ -462,4 +488,11 @@ fn train_average_takes_an_optional_value() {
         assert_eq!(average.unwrap_or(false), on, "{flag:?}: {}", card["config"]);
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_route_guided_episode_is_the_one_recorded_for_wasm_to_repeat() {
+    let (status, steps, print) = common::route_episode();
+    assert_eq!((status, steps, print), common::ROUTE_EPISODE, "{print:#x}");
+    assert!(steps > 32, "a task of some length: {steps} steps");
 }

@@ -9,9 +9,7 @@ use std::path::PathBuf;
 fn data_dir() -> PathBuf {
     std::env::var_os("GOSELO_MOVINGAI")
         .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data/movingai")
-        })
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/movingai"))
 }
 
 /// The `.scen` files print lengths with six significant digits, cut rather than rounded
@@ -121,4 +119,30 @@ fn eval_by_length_and_detour_split_the_scenarios_into_bands() {
         }
         assert_eq!(episodes, 30, "{key}");
     }
+}
+
+/// Route-guided driving on the room map, where the pure mode loses most scenarios: the shipped
+/// CNN between waypoints 16 cells apart reaches most of 20 scenarios spread across the buckets,
+/// and the greedy step at the same spacing far fewer (the network, not the route, drives).
+#[test]
+fn route_guided_goselo_crosses_the_rooms_where_greedy_at_its_spacing_does_not() {
+    use goselo::evalcli::{movingai, policy_maker, Settings};
+    use goselo::PolicyKind;
+    let map = data_dir().join("8room_000.map");
+    let settings = Settings {
+        route: Some(goselo::route::DEFAULT_SPACING),
+        jobs: 2,
+        ..Settings::new(CornerRule::NoCut)
+    };
+    let run = |kind| {
+        let make = policy_maker(kind, None, None).unwrap();
+        movingai(&map, None, 20, &settings, &*make).unwrap()
+    };
+    let (cnn, greedy) = (run(PolicyKind::Cnn), run(PolicyKind::Greedy));
+    assert_eq!(cnn.episodes, 20);
+    assert!(cnn.success_rate >= 0.75, "route + GOSELO: {cnn:?}");
+    assert!(
+        greedy.success_rate + 0.3 <= cnn.success_rate,
+        "route + greedy {greedy:?} against route + GOSELO {cnn:?}"
+    );
 }

@@ -43,7 +43,7 @@ pub enum MixKind {
     Standard,
     /// Standard plus mazes of 128², caves of 48²–384² and rooms and noise of 256² and 512²
     /// (MovingAI-sized maps), long episodes kept at about 100 samples per path. Measured in
-    /// weights/README.md: no better on the MovingAI maps, slightly worse on VIN-style worlds.
+    /// docs/experiments/weights-log.md: no better on the MovingAI maps, slightly worse on VIN-style worlds.
     Large,
     /// Standard with VIN-style worlds of 12²–28² four times as often: in the standard mix
     /// they give about 4 % of the expert samples (their episodes are short), so the sizes the
@@ -54,35 +54,35 @@ pub enum MixKind {
     Small,
     /// Small plus office grids ([`MapKind::Offices`]: rooms of 5–11 cells, one-cell doors) of
     /// [`OFFICE_SIZES`], where a far goal leaves the robot's own room under a pixel of the
-    /// GOSELO crops. Tried for the MovingAI room maps (weights/README.md).
+    /// GOSELO crops. Tried for the MovingAI room maps (docs/experiments/weights-log.md).
     Offices,
     /// Small's maps, with every other episode's task the one of [`DETOUR_TRIES`] drawn whose
     /// optimal path strays farthest from the straight line: in the small mix about three in
     /// four expert samples lie on ways within 1.25 times the straight line, where the MovingAI
-    /// scenarios are lost beyond it. Tried in weights/README.md.
+    /// scenarios are lost beyond it. Tried in docs/experiments/weights-log.md.
     Detours,
     /// Small's maps, with every other episode on a VIN-style world given the task, of
     /// [`SQUEEZE_TRIES`] drawn, whose optimal path squeezes most often diagonally between two
     /// walls: 14 % of the 16² test worlds' expert paths squeeze, and they held most of the 16²
-    /// misses (weights/README.md, "Where the misses lie"). Tried in weights/README.md.
+    /// misses (docs/experiments/weights-log.md, "Where the misses lie"). Tried in docs/experiments/weights-log.md.
     Squeezes,
     /// Standard with VIN-style worlds of 12²–28² eight times as often
     /// ([`SMALL8_EXTRA_COPIES`]): the small mix's four times took 16² from 98.7 to 99.0, 98.0
     /// to 99.1 and 97.9 to 99.5 % on three test seeds, and those worlds still give about 3 %
     /// of its expert samples. Run with 50/22 of the standard mix's episode counts, so that the
-    /// other maps keep their number of samples. Tried in weights/README.md.
+    /// other maps keep their number of samples. Tried in docs/experiments/weights-log.md.
     Small8,
     /// Small's maps, with every other episode on a VIN-style world larger than
     /// [`RULES_NOCUT_ABOVE`]² driven without corner cutting: for the `goselo-rule` input, which
     /// tells the network the rule, so that the no-cut rule is not learnt from rooms, noise
     /// and mazes alone (the VIN benchmark's sizes keep corner cutting). Tried in
-    /// weights/README.md.
+    /// docs/experiments/weights-log.md.
     Rules,
     /// Small plus cellular-automaton caves ([`MapKind::Caves`]) of [`CAVE_SIZES`]: the
     /// MovingAI game maps (den312d, lak303d, AR0011SR) are caverns joined by narrow passages,
     /// which no map of the small mix is, and the small mix's network turned back at such
     /// passages. The shipped weights' mix since 2026-12-21, run with 39/34 of the small mix's
-    /// episode counts, so that its maps keep their number of samples (weights/README.md).
+    /// episode counts, so that its maps keep their number of samples (docs/experiments/weights-log.md).
     #[default]
     Caves,
 }
@@ -224,6 +224,45 @@ impl MapMix {
         MapMix {
             maps,
             samples_per_path: Some(100),
+            detour_tries: 0,
+            squeeze_tries: 0,
+            nocut_vin_above: 0,
+        }
+    }
+}
+
+/// The maps of the route-guided episodes ([`MapMix::routes`]): real-map structure at the
+/// sizes where the route hands the network tasks of a spacing: rooms with one-cell doors
+/// (offices) and wider ones (rooms), one-cell corridors, dense clutter, caves and mazes of
+/// wider corridors.
+pub const ROUTE_MAPS: [(MapKind, u32); 14] = [
+    (MapKind::Offices, 96),
+    (MapKind::Offices, 128),
+    (MapKind::Offices, 192),
+    (MapKind::Offices, 256),
+    (MapKind::Rooms, 128),
+    (MapKind::Rooms, 256),
+    (MapKind::Corridors, 64),
+    (MapKind::Corridors, 128),
+    (MapKind::Corridors, 192),
+    (MapKind::Clutter, 64),
+    (MapKind::Clutter, 128),
+    (MapKind::Caves, 192),
+    (MapKind::Caves, 256),
+    (MapKind::Maze, 256),
+];
+
+/// About how many samples a route-guided episode keeps.
+pub const ROUTE_SAMPLES_PER_PATH: usize = 80;
+
+impl MapMix {
+    /// The route-guided episodes' maps ([`ROUTE_MAPS`]), long episodes thinned to about
+    /// [`ROUTE_SAMPLES_PER_PATH`] samples (their paths run to several hundred moves, whose
+    /// neighbouring steps look alike).
+    pub fn routes() -> MapMix {
+        MapMix {
+            maps: ROUTE_MAPS.to_vec(),
+            samples_per_path: Some(ROUTE_SAMPLES_PER_PATH),
             detour_tries: 0,
             squeeze_tries: 0,
             nocut_vin_above: 0,

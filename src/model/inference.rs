@@ -13,7 +13,7 @@ use std::sync::Arc;
 ///   its weights, reshaped once to `[O, 9C]`, by the columns of the whole batch; bias, ReLU
 ///   and layout on the host. In wasm under node burn's direct stride-2 convolution made one
 ///   mirrored decision's network pass 1.4-2.2 ms, the im2col of burn's strided views
-///   1.0-1.6 ms (README, "Decision time"); the host im2col skips their copies.
+///   1.0-1.6 ms (docs/experiments/log.md, "Decision time"); the host im2col skips their copies.
 /// * The two fully connected layers are matrix-vector products on the host, with their
 ///   weights copied out once. For a batch of two, burn's matrix product (matrixmultiply's
 ///   8x8 tiles) computed four times the sums it kept; one mirrored decision took 14 % less

@@ -7,7 +7,7 @@ use crate::grid::{Cell, CornerRule, Dir, Grid};
 /// move leads onto a cell stood on at least this many times, the robot takes instead, among the
 /// [`LOOP_TOP`] best-scored legal moves, the one onto the least visited cell. A deterministic
 /// network in a state it has seen before would otherwise repeat itself. 1 (any cell already
-/// stood on) was chosen over 2 and 3 by measurement on tuning worlds (README, "Loop escape").
+/// stood on) was chosen over 2 and 3 by measurement on tuning worlds (docs/experiments/log.md, "Loop escape").
 pub const LOOP_VISITS: u32 = 1;
 
 /// How many of the best-scored moves loop escape chooses among.

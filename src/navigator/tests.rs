@@ -4,6 +4,7 @@ use crate::policy::{ExpertPolicy, GreedyPolicy};
 
 mod edits;
 mod resume;
+mod route;
 mod unknown;
 
 pub(super) fn open(w: u32, h: u32) -> Grid {

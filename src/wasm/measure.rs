@@ -82,6 +82,7 @@ impl WasmNavigator {
             start: self.nav.agent(),
             goal: self.nav.goal(),
             unknown: self.nav.unknown_terrain(),
+            route: self.nav.route().map(|r| r.spacing()),
         };
         let mut now = page_clock();
         let runs = crate::eval::compare(

@@ -92,7 +92,7 @@ pub struct WasmNavigator {
     /// The true map's cost-to-go field to the goal, kept while the true map, the goal and the
     /// rule stay the same: `optimalLength`, `budgetSteps` and `expertPath`, which the page asks
     /// for together, each ran a Dijkstra of its own (the three 3.0–3.6 s on a 2048² open map in node,
-    /// 1.0–1.4 s with the field shared: README, "Benchmarks").
+    /// 1.0–1.4 s with the field shared: docs/experiments/log.md, "Benchmarks").
     goal_field: RefCell<Option<(measure::FieldKey, Rc<CostField>)>>,
 }
 
@@ -115,6 +115,12 @@ struct State {
     map_version: u64,
     unknown_terrain: bool,
     custom_weights: bool,
+    /// The waypoint spacing when route-guided, `None` in the paper's pure mode.
+    route: Option<u32>,
+    /// The cell the policy drives to: the current waypoint, else the goal.
+    target: Cell,
+    /// The waypoints still ahead, the current one first and the goal last.
+    waypoints: Vec<Cell>,
 }
 
 impl WasmNavigator {
@@ -130,6 +136,8 @@ impl WasmNavigator {
         )
         .map_err(js_err)?;
         nav.keep_encoding(true);
+        nav.set_route(Some(crate::route::DEFAULT_SPACING))
+            .map_err(js_err)?;
         Ok(WasmNavigator {
             nav,
             policy,
@@ -248,6 +256,27 @@ impl WasmNavigator {
     #[wasm_bindgen(js_name = setUnknownTerrain)]
     pub fn set_unknown_terrain(&mut self, on: bool) {
         self.nav.set_unknown_terrain(on);
+    }
+
+    /// Route-guided driving (on, the default: the policy drives to waypoints `spacing` cells
+    /// apart along a shortest route on the map the robot knows, 16 when omitted) or the
+    /// paper's pure mode (off: the policy drives for the goal itself). The episode goes on. A
+    /// spacing that is not a whole number from 1 to 4096 is refused and nothing changes.
+    #[wasm_bindgen(js_name = setRoute)]
+    pub fn set_route(&mut self, on: bool, spacing: Option<f64>) -> Result<(), JsError> {
+        let spacing = match spacing {
+            Some(s) => crate::route::Route::check_spacing(s).map_err(js_err)?,
+            None => crate::route::DEFAULT_SPACING,
+        };
+        self.nav.set_route(on.then_some(spacing)).map_err(js_err)
+    }
+
+    /// Brings the route up to date with the map, robot and goal and returns the cell the
+    /// policy drives to (the next step does this first anyway: calling it after an edit shows
+    /// the new waypoints at once, and times the route's upkeep apart from the decision).
+    #[wasm_bindgen(js_name = updateRoute, unchecked_return_type = "Cell")]
+    pub fn update_route(&mut self) -> Result<JsValue, JsError> {
+        to_js(&self.nav.update_route())
     }
 
     /// In unknown terrain, what the robot knows of each cell, row-major: 0 unseen, 1 seen
@@ -428,6 +457,9 @@ impl WasmNavigator {
             map_version: n.map_version() + n.truth_version(),
             unknown_terrain: n.unknown_terrain(),
             custom_weights: self.weights.is_some(),
+            route: n.route().map(|r| r.spacing()),
+            target: n.target(),
+            waypoints: n.waypoints(),
         })
     }
 

@@ -18,6 +18,14 @@ export interface NavState {
   unknownTerrain: boolean;
   /** The `cnn` policy drives with weights given to `setWeights`, not the shipped ones. */
   customWeights: boolean;
+  /** Route-guided driving (`setRoute`): the waypoint spacing in cells; null in the paper's
+   * pure mode, where the policy drives for the goal itself. */
+  route: number | null;
+  /** The cell the policy drives to: the current waypoint, else the goal. */
+  target: Cell;
+  /** The waypoints still ahead, the current one first and the goal last (empty in the pure
+   * mode, or where the goal cannot be reached on the map the robot knows). */
+  waypoints: Cell[];
 }
 /** One line of a MovingAI `.scen` file (`Navigator.parseScenarios`): the map it was made for
  * (its path as written and its size), start, goal and the optimal length with no corner

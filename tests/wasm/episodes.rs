@@ -323,3 +323,43 @@ fn the_laser_fan_comes_in_unknown_terrain_only() {
         .chunks(2)
         .all(|p| (0.0..=6.0).contains(&p[0]) && (0.0..=4.0).contains(&p[1])));
 }
+
+#[wasm_bindgen_test]
+fn route_guided_driving_is_the_default_and_the_pure_mode_one_call_away() {
+    let mut n = WasmNavigator::from_builtin(js("maze64")).unwrap();
+    let s = state(&n);
+    assert_eq!(s["route"], 16, "{s}");
+    let target = json(&n.update_route().unwrap());
+    let s = state(&n);
+    let waypoints = s["waypoints"].as_array().unwrap().clone();
+    assert!(waypoints.len() >= 2, "{s}");
+    assert_eq!(waypoints[0], target);
+    assert_eq!(s["target"], target);
+    assert_eq!(*waypoints.last().unwrap(), s["goal"]);
+    // A wall on the next waypoint cuts the route: another one at once.
+    let (x, y) = (target["x"].as_f64().unwrap(), target["y"].as_f64().unwrap());
+    assert!(n.set_cell(x, y, true).unwrap());
+    let again = json(&n.update_route().unwrap());
+    assert_ne!(again, target);
+    assert_eq!(state(&n)["waypoints"][0], again);
+    // A spacing out of range is refused and changes nothing.
+    for bad in [0.0, 2.5, f64::NAN, 5000.0] {
+        let m = message(n.set_route(true, Some(bad)).err().unwrap());
+        assert!(
+            m.starts_with("the waypoint spacing must be a whole number of cells from 1 to 4096"),
+            "{m}"
+        );
+        assert_eq!(state(&n)["route"], 16);
+    }
+    n.set_route(true, Some(4.0)).unwrap();
+    assert_eq!(state(&n)["route"], 4);
+    // The paper's pure mode: the policy drives for the goal itself.
+    n.set_route(false, None).unwrap();
+    n.step().unwrap();
+    let s = state(&n);
+    assert_eq!(s["route"], serde_json::Value::Null);
+    assert_eq!(s["waypoints"], serde_json::json!([]));
+    assert_eq!(s["target"], s["goal"]);
+    n.set_route(true, None).unwrap();
+    assert_eq!(state(&n)["route"], 16);
+}

@@ -93,3 +93,8 @@ fn random_goals_equal_the_native_ones_and_a_walled_in_robot_gets_an_error() {
     assert_eq!(m, "no free cell is connected to the robot's cell (4, 2)");
     assert_eq!(state(&n)["goal"], goal);
 }
+
+#[wasm_bindgen_test]
+fn a_route_guided_episode_is_the_native_one() {
+    assert_eq!(common::route_episode(), common::ROUTE_EPISODE);
+}

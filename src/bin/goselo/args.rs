@@ -32,6 +32,19 @@ fn input_side(s: &str) -> Result<usize, String> {
     }
 }
 
+/// A waypoint spacing in cells, as the wasm binding takes it.
+fn spacing(s: &str) -> Result<u32, String> {
+    let max = goselo::route::MAX_SPACING;
+    s.parse::<f64>()
+        .ok()
+        .and_then(|n| goselo::route::Route::check_spacing(n).ok())
+        .ok_or_else(|| {
+            format!(
+                "the waypoint spacing must be a whole number of cells from 1 to {max}, not '{s}'"
+            )
+        })
+}
+
 /// A step budget in times the optimal number of moves, as the wasm binding takes it.
 fn budget_times(s: &str) -> Result<f64, String> {
     match s.parse::<f64>() {
@@ -102,6 +115,25 @@ pub enum Command {
         /// shipped network's, 32; the demo's page encodes only that side).
         #[arg(long, value_parser = input_side)]
         input_side: Option<usize>,
+        /// Route-guided expert episodes in round 0 on maps of real-map structure (rooms with
+        /// one-cell doors, one-cell corridors, dense clutter, caves, mazes), each step labelled
+        /// toward the waypoint driven to (0: none).
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().route_episodes)]
+        route_episodes: u64,
+        /// Route-guided episodes each DAgger round adds, the network driving with the route on.
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().route_dagger_episodes)]
+        route_dagger_episodes: u64,
+        /// Route-guided expert episodes in round 0 in unknown terrain, on the same maps: the
+        /// robot sees with its laser, each step labelled by the expert on what it has seen.
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().unknown_route_episodes)]
+        unknown_route_episodes: u64,
+        /// The same each DAgger round adds, the network driving.
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().unknown_route_dagger_episodes)]
+        unknown_route_dagger_episodes: u64,
+        /// The waypoint spacing of the route-guided episodes (1 to 4096 cells).
+        #[arg(long, default_value_t = goselo::train::TrainConfig::default().route_spacing,
+              value_parser = spacing)]
+        route_spacing: u32,
         /// Where to write the weights (the card goes beside them, `.json`); default
         /// `weights/<input>.bin`.
         #[arg(long)]
@@ -152,6 +184,15 @@ pub enum Command {
         /// (±50°, 100 cells); every policy plans on what it has seen.
         #[arg(long)]
         unknown: bool,
+        /// Route-guided: the policy drives to waypoints along a shortest route on the map the
+        /// robot knows (every --spacing cells), the next one taken within a cell of the
+        /// current; without it, the paper's pure mode (the policy drives for the goal).
+        #[arg(long)]
+        route: bool,
+        /// Cells along the route between waypoints (1 to 4096), with --route.
+        #[arg(long, requires = "route", default_value_t = goselo::route::DEFAULT_SPACING,
+              value_parser = spacing)]
+        spacing: u32,
         /// Weights to load instead of the shipped ones (the network's shape is read from
         /// the card beside them, `FILE.json`, when there is one).
         #[arg(long)]
@@ -201,12 +242,31 @@ pub enum Command {
         /// Seed of the generated worlds (not used in training or tuning).
         #[arg(long, default_value_t = goselo::results::ResultsConfig::default().seed)]
         seed: u64,
-        /// MovingAI maps folder (default ../shared/data/movingai).
+        /// MovingAI maps folder (default data/movingai, the sample maps the project carries).
         #[arg(long)]
         maps: Option<std::path::PathBuf>,
         #[arg(long, default_value = "docs/results.md")]
         out: std::path::PathBuf,
         /// Episodes run at once, as for `eval` (the table's decision times share the cores).
+        #[arg(long, default_value_t = 1)]
+        jobs: usize,
+    },
+    /// The horizon curve: success on the MovingAI sample maps against the waypoint spacing,
+    /// route + GOSELO beside route + greedy, and the pure mode; writes a Markdown table and an
+    /// SVG plot beside it.
+    Horizon {
+        /// Waypoint spacings in cells (the pure mode is measured after them).
+        #[arg(long, value_delimiter = ',', default_values_t = goselo::horizon::SPACINGS, value_parser = spacing)]
+        spacings: Vec<u32>,
+        #[arg(long, default_value_t = 200)]
+        per_map: usize,
+        /// MovingAI maps folder (default data/movingai, the sample maps the project carries).
+        #[arg(long)]
+        maps: Option<std::path::PathBuf>,
+        /// The table; the plot goes beside it (`.svg`).
+        #[arg(long, default_value = "docs/horizon.md")]
+        out: std::path::PathBuf,
+        /// Episodes run at once, as for `eval`.
         #[arg(long, default_value_t = 1)]
         jobs: usize,
     },
@@ -239,7 +299,13 @@ pub enum Command {
         #[arg(long)]
         json: bool,
         /// Time one decision instead: GOSELO, VIN and expert replanning.
-        #[arg(long)]
+        #[arg(long, conflicts_with = "routes")]
         decisions: bool,
+        /// Time the route planners instead, on an office grid and a cave of each size: the
+        /// project's cost field, pathfinding's A* and HPA* (hierarchical_pathfinding), a first
+        /// route and a route again after one cell of it is blocked, and each route's length
+        /// against the optimum.
+        #[arg(long)]
+        routes: bool,
     },
 }

@@ -90,7 +90,7 @@ mod cli {
 
     /// Decisions one at a time (eval, results, bench): matrixmultiply's own threads, which
     /// split the hidden layer's product of a batch of two, cost more than they save there
-    /// (README, "Decision time"), so they are turned off unless `MATMUL_NUM_THREADS` says
+    /// (docs/experiments/log.md, "Decision time"), so they are turned off unless `MATMUL_NUM_THREADS` says
     /// otherwise. Training, whose batches they do speed up, keeps them. Call before any
     /// tensor work: matrixmultiply reads the variable once.
     fn one_matmul_thread() {
@@ -103,7 +103,10 @@ mod cli {
         let args = Args::parse();
         if matches!(
             args.command,
-            Command::Eval { .. } | Command::Results { .. } | Command::Bench { .. }
+            Command::Eval { .. }
+                | Command::Results { .. }
+                | Command::Bench { .. }
+                | Command::Horizon { .. }
         ) {
             one_matmul_thread();
         }
@@ -123,6 +126,11 @@ mod cli {
                 channels,
                 hidden,
                 input_side,
+                route_episodes,
+                route_dagger_episodes,
+                route_spacing,
+                unknown_route_episodes,
+                unknown_route_dagger_episodes,
                 out,
             } => {
                 let out = out.unwrap_or_else(|| goselo::model::weights_path(input));
@@ -139,6 +147,11 @@ mod cli {
                     anneal,
                     full_rollout,
                     average,
+                    route_episodes,
+                    route_dagger_episodes,
+                    route_spacing,
+                    unknown_route_episodes,
+                    unknown_route_dagger_episodes,
                     ..Default::default()
                 };
                 let mut net_cfg = goselo::model::config_for(input);
@@ -200,6 +213,8 @@ mod cli {
                 corner,
                 budget,
                 unknown,
+                route,
+                spacing,
                 weights,
                 input,
                 no_mirror,
@@ -255,6 +270,7 @@ mod cli {
                     rule: corner,
                     budget,
                     unknown,
+                    route: route.then_some(spacing),
                     jobs: threads(jobs),
                 };
                 let outcomes = if let Some(n) = size {
@@ -376,6 +392,43 @@ mod cli {
                     t.elapsed().as_secs_f64()
                 );
             }
+            Command::Horizon {
+                spacings,
+                per_map,
+                maps,
+                out,
+                jobs,
+            } => {
+                check_writable(&out);
+                let maps = maps
+                    .or_else(goselo::results::default_maps)
+                    .unwrap_or_else(|| fail("no MovingAI maps: give --maps"));
+                let t = std::time::Instant::now();
+                let points = goselo::horizon::run(&maps, per_map, &spacings, threads(jobs))
+                    .unwrap_or_else(|e| fail(e));
+                let command = std::env::args()
+                    .skip(1)
+                    .fold("goselo".to_string(), |a, b| a + " " + &b);
+                let svg = out.with_extension("svg");
+                let name = svg
+                    .file_name()
+                    .map_or("horizon.svg".into(), |n| n.to_string_lossy().into_owned());
+                let md = goselo::horizon::markdown(&points, per_map, &command, &name);
+                if let Some(dir) = out.parent() {
+                    let _ = std::fs::create_dir_all(dir);
+                }
+                for (path, text) in [(&out, md.clone()), (&svg, goselo::horizon::svg(&points))] {
+                    std::fs::write(path, text)
+                        .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", path.display())));
+                }
+                print!("{md}");
+                eprintln!(
+                    "wrote {} and {} in {:.0} s",
+                    out.display(),
+                    svg.display(),
+                    t.elapsed().as_secs_f64()
+                );
+            }
             Command::Compare { first, second } => {
                 let read = |p: &std::path::Path| {
                     std::fs::read(p)
@@ -405,6 +458,7 @@ mod cli {
                 with_crate,
                 json,
                 decisions,
+                routes,
             } => {
                 for &n in &sizes {
                     if let Err(e) = goselo::grid::Grid::check_size(n, n) {
@@ -417,6 +471,36 @@ mod cli {
                         goselo::encoder::MAX_SIZE
                     );
                     std::process::exit(2);
+                }
+                if routes {
+                    if !json {
+                        println!("native, corner cutting, median of {reps}: one route from the robot to the goal, and again after one cell of it is blocked");
+                        println!(
+                            "{:>6} {:>8} {:>32} {:>10} {:>10} {:>11} {:>7}",
+                            "map", "kind", "planner", "first ms", "(build)", "reroute ms", "length"
+                        );
+                    }
+                    let mut clock = goselo::eval::system_clock();
+                    for &n in &sizes {
+                        for r in goselo::route_bench::run(&[n], reps, &mut clock) {
+                            if json {
+                                println!("{}", serde_json::to_string(&r).expect("serialisable"));
+                            } else {
+                                let build = r.build_ms.map_or("".into(), |b| format!("({b:.2})"));
+                                println!(
+                                    "{:>5}² {:>8} {:>32} {:>10.3} {:>10} {:>11.3} {:>7.3}",
+                                    r.side,
+                                    r.map,
+                                    r.planner,
+                                    r.first_ms,
+                                    build,
+                                    r.reroute_ms,
+                                    r.length_ratio
+                                );
+                            }
+                        }
+                    }
+                    return;
                 }
                 if decisions {
                     if !json {
