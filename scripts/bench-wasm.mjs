@@ -1,5 +1,7 @@
 // Benchmark of the wasm build under node: median time of one GOSELO encoding and one expert
-// replan (Dijkstra over the whole map + path) on generated maps. Needs pkg/ (scripts/build-wasm.sh).
+// replan (Dijkstra over the whole map + path) on generated maps; `--decisions`: one decision of
+// each policy against the map's side; `--route`: route-guided GOSELO on the 512² sample maps,
+// the route's upkeep and a re-route after an edit timed apart. Needs pkg/ (scripts/build-wasm.sh).
 import { readFile } from 'node:fs/promises';
 import { performance } from 'node:perf_hooks';
 import { initSync, Navigator } from '../pkg/goselo.js';
@@ -7,6 +9,7 @@ import { initSync, Navigator } from '../pkg/goselo.js';
 initSync({ module: await readFile(new URL('../pkg/goselo_bg.wasm', import.meta.url)) });
 
 const decisionsOnly = process.argv.includes('--decisions');
+const routeOnly = process.argv.includes('--route');
 const sizes = (process.argv.slice(2).find((a) => !a.startsWith('--')) ?? '32,128,512,1024').split(',').map(Number);
 const median = (xs) => xs.sort((a, b) => a - b)[xs.length >> 1];
 const time = (f) => { const t = performance.now(); f(); return performance.now() - t; };
@@ -22,6 +25,45 @@ function stepTimes(nav, start, warm, n) {
   return times;
 }
 
+if (routeOnly) {
+  // Route-guided GOSELO (the default mode) on the 512² sample maps: one decision, and the
+  // route's upkeep before it timed apart (updateRoute, which the step would do first), over
+  // 300 steps of the file's longest task; then one route laid again after an edit that cuts it
+  // (a wall on the next waypoint), 10 times.
+  const dir = new URL('../www/maps/', import.meta.url);
+  const names = ['8room_000.map', 'AR0011SR.map', 'maze512-32-0.map', 'random512-10-0.map'];
+  console.log('wasm in node', process.version, ': route + GOSELO on 512² maps, ms');
+  console.log('              map  decision (median)  upkeep (mean of 300)  first route  re-route after an edit (median, max)');
+  for (const name of names) {
+    const nav = Navigator.fromMovingAi(await readFile(new URL(name, dir), 'utf8'));
+    const tasks = Navigator.parseScenarios(await readFile(new URL(`${name}.scen`, dir), 'utf8'));
+    const task = tasks.reduce((a, b) => (b.optimal > a.optimal ? b : a));
+    nav.setTask(task.start.x, task.start.y, task.goal.x, task.goal.y);
+    const decision = [], upkeep = [];
+    for (let i = 0; i < 300; i++) {
+      upkeep.push(time(() => nav.updateRoute()));
+      let r;
+      decision.push(time(() => { r = nav.step(); }));
+      if (r.status === 'arrived' || r.status === 'boxed') nav.setRobot(task.start.x, task.start.y);
+    }
+    const reroute = [];
+    // From the task's start again, the whole route ahead.
+    nav.setRobot(task.start.x, task.start.y);
+    nav.updateRoute();
+    for (let k = 0; k < 10; k++) {
+      const w = nav.state().waypoints;
+      if (w.length < 2) break;
+      nav.setCell(w[0].x, w[0].y, true);
+      reroute.push(time(() => nav.updateRoute()));
+    }
+    const mean = upkeep.reduce((a, b) => a + b, 0) / upkeep.length;
+    const max = (xs) => Math.max(...xs);
+    console.log(`${name.padStart(17)}  ${median(decision).toFixed(3).padStart(17)}  ${mean.toFixed(3).padStart(20)}  ${upkeep[0].toFixed(2).padStart(11)}  ${median(reroute).toFixed(2).padStart(30)}, ${max(reroute).toFixed(2)}`);
+    nav.free();
+  }
+  process.exit(0);
+}
+
 if (decisionsOnly) {
   // The scalability table: one decision of GOSELO (over 200 steps), and of VIN and the
   // expert right after a map edit (which makes them plan again), on VIN-style maps.
@@ -30,6 +72,7 @@ if (decisionsOnly) {
   for (const n of sizes) {
     const nav = Navigator.generate('vin', n, n, 42);
     nav.setCornerRule('cut');
+    nav.setRoute(false); // the paper's pure mode: the route's figures are --route's
     const start = nav.state().agent;
     // GOSELO over 200 steps (after 10 to warm up), back to the start on arrival; then the same
     // in unknown terrain (a laser scan first, what it finds into the known map).
@@ -83,10 +126,11 @@ for (const n of sizes) {
 }
 
 // One decision (encode + CNN + forced avoidance + move) with the shipped network.
-console.log('\ndecision with the GOSELO CNN (median of 300 steps)');
+console.log('\ndecision with the GOSELO CNN, pure mode (median of 300 steps)');
 for (const n of sizes) {
   const nav = Navigator.generate('vin', n, n, 42);
   nav.setPolicy('cnn');
+  nav.setRoute(false);
   const times = stepTimes(nav, nav.state().agent, 20, 300);
   console.log(`${String(n).padStart(5)}²   ${median(times).toFixed(3)} ms`);
   nav.free();

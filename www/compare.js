@@ -40,8 +40,8 @@ export function stopComparison() {
 export const POLICIES = ['cnn', 'expert', 'greedy', 'vin'];
 
 /**
- * Runs every policy of POLICIES on `task` ({ text: MovingAI map, robot, goal, corner, unknown,
- * budget, weights: the CNN's when not the shipped ones }), a fresh robot each from
+ * Runs every policy of POLICIES on `task` ({ text: MovingAI map, robot, goal, corner, route:
+ * { on, spacing }, unknown, budget, weights: the CNN's when not the shipped ones }), a fresh robot each from
  * `task.robot`, one after another; calls `progress(runs, next)` before each (`next`: the
  * label of the policy about to run) and after the last (`next` null). Resolves to the
  * Navigator.compare records.
@@ -49,7 +49,7 @@ export const POLICIES = ['cnn', 'expert', 'greedy', 'vin'];
 export async function compareTask(task, progress = () => {}) {
   await call('load', {
     source: { kind: 'movingai', text: task.text }, policy: 'expert',
-    robot: task.robot, goal: task.goal, corner: task.corner, unknown: task.unknown, weights: task.weights,
+    robot: task.robot, goal: task.goal, corner: task.corner, route: task.route, unknown: task.unknown, weights: task.weights,
   });
   const runs = [];
   for (const p of POLICIES) {
@@ -71,7 +71,8 @@ export function showComparison(table, runs, task) {
     ms(r.totalMs),
   ].map(cell).join('')}</tr>`);
   const [optimal, budget] = runs.length ? [runs[0].optimal.toFixed(1), runs[0].budgetSteps] : ['–', '–'];
-  table.innerHTML = `<caption>(${task.robot.x}, ${task.robot.y}) → (${task.goal.x}, ${task.goal.y}): optimal ${optimal}, at most ${budget} moves${task.unknown ? ', unknown terrain' : ''}</caption>`
+  const route = task.route?.on ? `, route-guided (waypoints every ${task.route.spacing} cells)` : task.route ? ", the paper's pure mode" : '';
+  table.innerHTML = `<caption>(${task.robot.x}, ${task.robot.y}) → (${task.goal.x}, ${task.goal.y}): optimal ${optimal}, at most ${budget} moves${route}${task.unknown ? ', unknown terrain' : ''}</caption>`
     + '<thead><tr><th>policy</th><th>reached</th><th>length</th><th>ratio</th><th title="median per decision">ms/step</th><th title="all decisions together">ms total</th></tr></thead>'
     + `<tbody>${rows.join('')}</tbody>`;
   table.hidden = false;

@@ -22,8 +22,8 @@ const SLOW_MS = 1000;
 /** The calls that stop a slow decision when they wait behind it (made while it was still
  * under SLOW_MS): each replaces what the decision was for. Those in `RESUMING` go on with
  * the episode (a policy, corner rule or weights changed); the others start a new one. */
-const STOPPING = ['policy', 'corner', 'weights', 'shippedWeights', 'unknown', 'reset', 'load', 'task', 'randomGoal'];
-const RESUMING = new Set(['policy', 'corner', 'weights', 'shippedWeights']);
+const STOPPING = ['policy', 'corner', 'route', 'weights', 'shippedWeights', 'unknown', 'reset', 'load', 'task', 'randomGoal'];
+const RESUMING = new Set(['policy', 'corner', 'route', 'weights', 'shippedWeights']);
 
 let snap = null;          // the worker's latest view
 let cells = null, known = null;
@@ -156,9 +156,33 @@ function onFree(cs, move) {
   if (c) move(c).catch(() => {});
 }
 
-/** The page's policy, corner rule, terrain and weights, as a map load gives them the worker. */
+/** The page's policy, corner rule, route, terrain and weights, as a map load gives them the
+ * worker. */
 function settings() {
-  return { policy: $('policy').value, corner: $('corner').value, unknown: $('unknown').checked, weights: workerWeights() };
+  return { policy: $('policy').value, corner: $('corner').value, route: routeSetting(), unknown: $('unknown').checked, weights: workerWeights() };
+}
+
+/** The route switch and spacing field as the worker takes them ({ on, spacing }); the spacing
+ * field holds a whole number from 1 to 4096 (`setSpacing` checks what is typed). */
+function routeSetting() {
+  return { on: $('route').checked, spacing: Number($('spacing').value) };
+}
+
+/** Names the driving mode beside the route switch. */
+function showRouteMode() {
+  $('route-mode').textContent = $('route').checked ? 'route-guided: the policy drives between waypoints' : "the paper's pure mode: the policy drives for the goal";
+}
+
+/** The spacing as typed: sent to the worker, or refused with its range and put back. */
+let spacing = 16;
+function setSpacing() {
+  const typed = typedWhole($('spacing'), 'waypoint spacing', 1, 4096);
+  if (typed.error) {
+    $('spacing').value = spacing;
+    return showError(`${typed.error} (the spacing stays ${spacing})`);
+  }
+  spacing = typed.value;
+  if ($('route').checked) setting('route', routeSetting());
 }
 
 /** How many map loads have begun, and how many maps were picked from the list: a picked map,
@@ -273,7 +297,7 @@ function frame(now) {
     // (The view's version counts the changes to its map, visit and trail layers and size.)
     const world = [snap, view.version, expertPath, showVisits, showExpert, pose.x, pose.y, pose.angle];
     if (changed(world, drawn.world)) {
-      view.draw({ pose, goal: snap.state.goal, expertPath, showVisits, showExpert, fan: snap.fan, from: snap.state.agent });
+      view.draw({ pose, goal: snap.state.goal, waypoints: snap.state.waypoints, expertPath, showVisits, showExpert, fan: snap.fan, from: snap.state.agent });
       drawn.world = world;
     }
     if (snap.encoding !== drawn.encoding) {
@@ -329,8 +353,9 @@ function undoRedo(redo) {
  * slow decision is running (the fresh worker takes the page's settings), else sent to the
  * worker behind what it is doing. */
 async function setting(op, args, after) {
-  // A new policy or corner rule goes on with the episode; new terrain and Reset start afresh.
-  if (await dropSlowDecision({ resume: op === 'policy' || op === 'corner' })) after?.();
+  // A new policy, corner rule or route goes on with the episode; new terrain and Reset start
+  // afresh.
+  if (await dropSlowDecision({ resume: RESUMING.has(op) })) after?.();
   else edit(op, args, after);
 }
 
@@ -403,19 +428,27 @@ async function loadOrThrow(src, name) {
 
 function currentScenario() {
   const s = snap.state;
-  return scenarioJson({ width: s.width, height: s.height, cells, robot: s.agent, goal: s.goal, policy: $('policy').value, corner: $('corner').value });
+  return scenarioJson({ width: s.width, height: s.height, cells, robot: s.agent, goal: s.goal, policy: $('policy').value, corner: $('corner').value, route: $('route').checked ? spacing : null });
 }
 
 async function importScenario(text) {
   const o = parseScenario(text);
-  // The load takes the policy and corner rule from the page; they stay as they were if it fails.
-  const before = [$('policy').value, $('corner').value];
+  // The load takes the policy, corner rule and route from the page; they stay as they were if
+  // it fails.
+  const before = [$('policy').value, $('corner').value, $('route').checked, $('spacing').value];
+  const restore = () => { [$('policy').value, $('corner').value, $('route').checked, $('spacing').value] = before; showRouteMode(); };
   if (o.policy) $('policy').value = o.policy;
   if (o.corner) $('corner').value = o.corner;
+  if (o.route !== undefined) {
+    $('route').checked = o.route !== null;
+    if (o.route !== null) $('spacing').value = o.route;
+    showRouteMode();
+  }
   if (!(await load({ kind: 'movingai', text: toMovingAi(o.width, o.height, o.cells) }, { robot: o.robot, goal: o.goal }))) {
-    [$('policy').value, $('corner').value] = before;
+    restore();
     throw new Error(lastLoadError);
   }
+  spacing = Number($('spacing').value);
   say($('status'), 'scenario imported', 'ok');
 }
 
@@ -436,7 +469,7 @@ async function comparePolicies() {
     // Robot and goal from the snapshot that came with the map's text: the same map, even when
     // a load waited in the worker ahead of this call.
     const s = snap.state;
-    const task = { text, robot: { x: snap.path[0], y: snap.path[1] }, goal: s.goal, corner: $('corner').value, unknown: $('unknown').checked, weights: workerWeights() };
+    const task = { text, robot: { x: snap.path[0], y: snap.path[1] }, goal: s.goal, corner: $('corner').value, route: routeSetting(), unknown: $('unknown').checked, weights: workerWeights() };
     if (cells[task.robot.y * s.width + task.robot.x]) {
       throw new Error(`this episode's start (${task.robot.x}, ${task.robot.y}) has been painted over since; Reset starts an episode where the robot stands`);
     }
@@ -511,6 +544,8 @@ async function main() {
   $('show-expert').onchange = refreshExpertPath;
   $('unknown').onchange = () => setting('unknown', { on: $('unknown').checked }, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
   $('corner').onchange = () => setting('corner', { name: $('corner').value }, refreshOptimal);
+  $('route').onchange = () => { showRouteMode(); setting('route', routeSetting()); };
+  $('spacing').onchange = setSpacing;
   $('compare').onclick = comparePolicies;
   $('play').onclick = () => setPlaying(!playing);
   $('step').onclick = () => { setPlaying(false); step(); };

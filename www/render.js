@@ -104,7 +104,7 @@ export class WorldView {
 
   /** `fan`: in unknown terrain, the ends of the laser's rays from cell `from` ([x0, y0, …],
    * cells), drawn as its field of view. */
-  draw({ pose, goal, expertPath, showVisits, showExpert, fan, from }) {
+  draw({ pose, goal, waypoints, expertPath, showVisits, showExpert, fan, from }) {
     const { ctx, cell } = this;
     ctx.imageSmoothingEnabled = false;
     ctx.drawImage(this.mapLayer, 0, 0, this.width * cell, this.height * cell);
@@ -112,9 +112,33 @@ export class WorldView {
     if (fan?.length && from) drawFan(ctx, from, fan, cell);
     if (showExpert && expertPath?.length > 2) polyline(ctx, expertPath, cell, '#2a9d8f', [cell * 0.8, cell * 0.5]);
     ctx.drawImage(this.trailLayer, 0, 0);
+    if (waypoints?.length > 1 && pose) drawWaypoints(ctx, pose, waypoints, cell);
     if (goal) drawGoal(ctx, goal, cell, this.canvas);
     if (pose) drawRobot(ctx, pose, cell, this.canvas);
   }
+}
+
+/** The route's waypoints ahead (the goal last, drawn as the goal): a thin dashed line from the
+ * robot through them and a dot on each, the one driven to ringed. */
+function drawWaypoints(ctx, pose, waypoints, cell) {
+  const at = (c) => [(c.x + 0.5) * cell, (c.y + 0.5) * cell];
+  const r = Math.max(cell * 0.45, 3);
+  ctx.save();
+  ctx.strokeStyle = 'rgba(234, 88, 12, 0.7)';
+  ctx.lineWidth = Math.max(1, cell * 0.12);
+  ctx.setLineDash([Math.max(3, cell * 0.6), Math.max(3, cell * 0.6)]);
+  ctx.beginPath();
+  ctx.moveTo(...at(pose));
+  for (const w of waypoints) ctx.lineTo(...at(w));
+  ctx.stroke();
+  ctx.setLineDash([]);
+  ctx.fillStyle = '#ea580c';
+  waypoints.slice(0, -1).forEach((w, i) => {
+    const [x, y] = at(w);
+    ctx.beginPath(); ctx.arc(x, y, r, 0, Math.PI * 2); ctx.fill();
+    if (i === 0) { ctx.beginPath(); ctx.arc(x, y, r * 1.9, 0, Math.PI * 2); ctx.stroke(); }
+  });
+  ctx.restore();
 }
 
 function drawFan(ctx, from, fan, cell) {

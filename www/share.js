@@ -6,6 +6,8 @@ export const MAX_SIDE = 2048;
 /** The policies and corner rules a scenario may name: the page's choices. */
 export const POLICIES = ['cnn', 'vin', 'expert', 'greedy'];
 export const CORNERS = ['nocut', 'cut'];
+/** The widest waypoint spacing (the crate's `route::MAX_SPACING`). */
+export const MAX_SPACING = 4096;
 
 /** Run-length encoding of row-major 0/1 cells: base-36 run lengths, free run first. */
 export function encodeCells(cells) {
@@ -42,8 +44,9 @@ export function toMovingAi(width, height, cells) {
   return s;
 }
 
-export function scenarioJson({ width, height, cells, robot, goal, policy, corner }) {
-  return JSON.stringify({ format: FORMAT, version: 1, width, height, cells: encodeCells(cells), robot, goal, policy, corner });
+/** `route`: the waypoint spacing when route-guided, null in the paper's pure mode. */
+export function scenarioJson({ width, height, cells, robot, goal, policy, corner, route }) {
+  return JSON.stringify({ format: FORMAT, version: 1, width, height, cells: encodeCells(cells), robot, goal, policy, corner, route });
 }
 
 /** Parses scenario JSON; throws an Error that says what is wrong. */
@@ -61,6 +64,10 @@ export function parseScenario(text) {
   for (const k of ['robot', 'goal']) { whole(o[k]?.x, `${k}.x`); whole(o[k]?.y, `${k}.y`); }
   for (const [k, names] of [['policy', POLICIES], ['corner', CORNERS]]) {
     if (o[k] !== undefined && !names.includes(o[k])) throw new Error(`${k} must be one of ${names.join(', ')}, got ${JSON.stringify(o[k])}`);
+  }
+  const r = o.route;
+  if (r !== undefined && r !== null && !(Number.isInteger(r) && r >= 1 && r <= MAX_SPACING)) {
+    throw new Error(`route must be a waypoint spacing from 1 to ${MAX_SPACING} or null (the paper's pure mode), got ${JSON.stringify(r)}`);
   }
   const cells = decodeCells(o.cells, o.width * o.height);
   return { ...o, cells };

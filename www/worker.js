@@ -29,12 +29,13 @@ function make(source) {
 }
 
 const ops = {
-  load({ source, robot, goal, policy, corner, unknown, weights, map }) {
+  load({ source, robot, goal, policy, corner, unknown, route, weights, map }) {
     const next = make(source);
     try {
       if (weights) next.setWeights(weights.bytes, weights.card ?? undefined);
       if (policy) next.setPolicy(policy);
       if (corner) next.setCornerRule(corner);
+      if (route) next.setRoute(route.on, route.spacing);
       if (goal) next.setGoal(goal.x, goal.y);
       if (robot) next.setRobot(robot.x, robot.y);
       if (unknown) next.setUnknownTerrain(true);
@@ -69,6 +70,9 @@ const ops = {
   shippedWeights() { nav.useShippedWeights(); },
   corner({ name }) { nav.setCornerRule(name); },
   unknown({ on }) { nav.setUnknownTerrain(on); },
+  // Route-guided driving with waypoints `spacing` cells apart, or the paper's pure mode; the
+  // episode goes on.
+  route({ on, spacing }) { nav.setRoute(on, spacing); },
   reset() { nav.newEpisode(); },
   // A new task (a MovingAI scenario): robot and goal at once, or neither.
   task({ start, goal, map }) { aimed(map); nav.setTask(start.x, start.y, goal.x, goal.y); },
@@ -88,6 +92,9 @@ const ops = {
 
 function snapshot() {
   if (!nav) return null;
+  // The route as of this map, robot and goal (the next step would lay it first anyway), so
+  // that the waypoints drawn follow an edit or a new task at once.
+  nav.updateRoute();
   const state = nav.state();
   // The path: whole on a new map or episode, otherwise its cells from `pathFrom` on.
   const pathFrom = state.episode === sentEpisode ? sentCells : 0;

@@ -1,7 +1,8 @@
 // Drives a robot to the goal on a MovingAI map with the GOSELO CNN, from the npm package.
-// Usage: node drive.mjs [--weights FILE.bin] path/to/map.map [policy] [path/to/file.scen [n]]
+// Usage: node drive.mjs [--pure] [--weights FILE.bin] path/to/map.map [policy] [path/to/file.scen [n]]
 // (with a MovingAI scenario file, its n-th scenario, 1 by default, is the task; --weights: the
-// CNN's weights from `goselo train`, with the card FILE.json beside them when there is one).
+// CNN's weights from `goselo train`, with the card FILE.json beside them when there is one;
+// --pure: the paper's pure mode, the policy driving for the goal, not between waypoints).
 // In this folder, after `bash scripts/build-wasm.sh` and `npm install` (package.json takes the
 // package from ../../pkg): node drive.mjs ../../www/maps/arena.map
 import { readFileSync, existsSync } from 'node:fs';
@@ -14,11 +15,14 @@ const require = createRequire(import.meta.url);
 initSync({ module: readFileSync(require.resolve('goselo/goselo_bg.wasm')) });
 
 const args = process.argv.slice(2);
+const p = args.indexOf('--pure');
+if (p >= 0) args.splice(p, 1);
 const w = args.indexOf('--weights');
 const weightsFile = w >= 0 ? args.splice(w, 2)[1] : null;
 const [file, policy = 'cnn', scenFile, n = '1'] = args;
-if (!file || (w >= 0 && !weightsFile)) { console.error('usage: node drive.mjs [--weights FILE.bin] map.map [cnn|vin|expert|greedy] [file.scen [n]]'); process.exit(2); }
+if (!file || (w >= 0 && !weightsFile)) { console.error('usage: node drive.mjs [--pure] [--weights FILE.bin] map.map [cnn|vin|expert|greedy] [file.scen [n]]'); process.exit(2); }
 const nav = Navigator.fromMovingAi(readFileSync(file, 'utf8'));
+if (p >= 0) nav.setRoute(false);
 let weights;
 if (weightsFile) {
   const card = weightsFile.replace(/\.bin$/i, '.json');
@@ -47,7 +51,7 @@ for (let i = 0; i < budget && s.status !== 'arrived' && s.status !== 'boxed'; i+
   s = nav.state();
 }
 console.log(JSON.stringify({
-  map: file, policy, ...(weights && { weights }), start: start.agent, goal: s.goal, status: s.status,
+  map: file, policy, route: s.route, ...(weights && { weights }), start: start.agent, goal: s.goal, status: s.status,
   steps: s.steps, pathLength: Number(s.pathLength.toFixed(3)), optimalMoves: optimal,
   ...(scenario && { scenario: Number(n), optimalByFile: scenario.optimal }),
 }));

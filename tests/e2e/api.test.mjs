@@ -37,7 +37,7 @@ function calls(seed) {
     paint: () => [num(), num(), num(), any()], randomGoal: () => [num()],
     resume: () => [path(), pick([null, undefined, new Uint8Array(5), 'x', 5])],
     setCell: () => [num(), num(), any()], setCornerRule: () => [any()], setGoal: () => [num(), num()],
-    setPolicy: () => [any()], setRobot: () => [num(), num()], setTask: () => [num(), num(), num(), num()],
+    setPolicy: () => [any()], setRobot: () => [num(), num()], setTask: () => [num(), num(), num(), num()], setRoute: () => [any(), num()], updateRoute: () => [],
     setUnknownTerrain: () => [any()], setWeights: () => [bytes(), pick([null, undefined, '{}', 'nope', 4, {}])],
     state: () => [], step: () => [], toMovingAi: () => [], useShippedWeights: () => [],
   };

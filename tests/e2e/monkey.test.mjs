@@ -42,9 +42,9 @@ function actions(page, rnd) {
       const values = await page.evaluate((id) => [...document.getElementById(id).options].map((o) => o.value), id);
       await page.selectOption(`#${id}`, pick(values));
     },
-    async () => page.click(`#${pick(['unknown', 'tour', 'show-visits', 'show-expert'])}`, { timeout: 300 }).catch(() => {}),
+    async () => page.click(`#${pick(['unknown', 'route', 'tour', 'show-visits', 'show-expert'])}`, { timeout: 300 }).catch(() => {}),
     async () => {
-      const id = pick(['gen-size', 'gen-seed', 'goal-seed', 'scen-n', 'scen-bucket']);
+      const id = pick(['gen-size', 'gen-seed', 'goal-seed', 'scen-n', 'scen-bucket', 'spacing']);
       if (!(await page.isVisible(`#${id}`))) return;
       await page.fill(`#${id}`, pick(['0', '-3', '8', '16', '40', '99999', '1.5', '', '1e9']), { timeout: 300 }).catch(() => {});
       await page.press(`#${id}`, 'Enter').catch(() => {});

@@ -28,6 +28,9 @@ test('npm pack, install into a fresh folder, drive to the goal on a MovingAI map
   const res = JSON.parse(execFileSync('node', ['drive.mjs', map, 'cnn'], { cwd: dir }).toString());
   console.log(JSON.stringify(res));
   assert.equal(res.status, 'arrived');
+  assert.equal(res.route, 16, 'route-guided by default');
+  const pure = JSON.parse(execFileSync('node', ['drive.mjs', '--pure', map, 'cnn'], { cwd: dir }).toString());
+  assert.equal(pure.route, null, "--pure: the paper's pure mode");
   assert.ok(existsSync(join(dir, 'node_modules/goselo/LICENSE')), 'the licence ships');
   // Weights from goselo train (here the shipped file and its card), and a file that is not one.
   const own = JSON.parse(execFileSync('node', ['drive.mjs', '--weights', join(root, 'weights/goselo.bin'), map, 'cnn'], { cwd: dir }).toString());

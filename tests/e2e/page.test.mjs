@@ -1,6 +1,7 @@
 // End-to-end tests of the demo page in headless Chromium: the page: loading, driving, painting, dragging, undo, and what it shows.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { existsSync } from 'node:fs';
 import { start, open, state, path, cellPoint, waitFor, setSpeed, openMap, uploadText, drag, mapRows, OUT } from './helpers.mjs';
 import { cellsAfter } from '../../www/input.js';
 
@@ -100,31 +101,125 @@ test('the robot reaches the goal on the default map', async () => {
   await page.close();
 });
 
-test('a wall painted across its route while it drives makes it go around', async () => {
-  // With the expert: this tests that edits reach the running robot. (The shipped CNN gets
-  // trapped behind this 30-cell wall: a known weakness, see the README.)
-  const { page } = await open(env);
-  await page.selectOption('#policy', 'expert');
+/** Paints, with the mouse, a wall of `half` cells either side of the route's next waypoint,
+ * across the way from the robot to it, the robot paused meanwhile; returns the state before. */
+async function wallAcrossRoute(page, half) {
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  await page.waitForTimeout(300);
+  const s = await state(page);
+  const w = s.waypoints[0];
+  // Across the robot's heading to the waypoint: along x when the way runs more up or down.
+  const across = Math.abs(w.y - s.agent.y) >= Math.abs(w.x - s.agent.x);
+  const clamp = (v, n) => Math.min(Math.max(v, 1), n - 2);
+  const a = across ? [clamp(w.x - half, s.width), w.y] : [w.x, clamp(w.y - half, s.height)];
+  const b = across ? [clamp(w.x + half, s.width), w.y] : [w.x, clamp(w.y + half, s.height)];
+  await drag(page, await cellPoint(page, ...a), await cellPoint(page, ...b), 4 * half);
+  await page.waitForFunction((v) => window.goselo.snap.state.mapVersion > v, s.mapVersion, { timeout: 5000 });
+  return s;
+}
+
+test('a wall painted across the way on the default map is driven round in the default mode: GOSELO between waypoints', async () => {
+  const { page, errors } = await open(env);
+  const s0 = await waitFor(page, (s) => s.steps >= 2 && s.waypoints.length >= 2);
+  assert.equal(s0.policy, 'cnn');
+  assert.equal(s0.route, 16, 'route-guided by default');
+  assert.equal(await page.textContent('#route-mode'), 'route-guided: the policy drives between waypoints');
+  const walls = async () => (await mapRows(page)).join('').split('@').length;
+  const unpainted = await walls();
+  const before = await wallAcrossRoute(page, 4);
+  const cut = await waitFor(page, (s) => s.mapVersion > before.mapVersion);
+  assert.ok((await walls()) - unpainted >= 9, 'a wall of nine cells or more');
+  assert.equal(cut.status, 'moving', 'the goal is still reachable');
+  assert.notDeepEqual(cut.waypoints[0], before.waypoints[0], 'the route laid again round the wall');
+  await page.screenshot({ path: `${OUT}/wall-route.png` });
+  await page.evaluate(() => window.goselo.setPlaying(true));
+  await setSpeed(page, 60);
+  const s = await waitFor(page, (s) => s.status === 'arrived', 60000);
+  assert.deepEqual(s.agent, s.goal);
+  assert.equal(s.policy, 'cnn');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a wall painted across the way on a 512² sample map is driven round in the default mode', { skip: !existsSync(new URL('../../www/maps/AR0011SR.map', import.meta.url)) && 'no sample maps in www/maps' }, async () => {
+  const { page, errors } = await open(env);
+  await page.selectOption('#map', 'movingai:AR0011SR.map');
+  await page.waitForSelector('#scen-row:not([hidden])', { timeout: 20000 });
+  const first = (await waitFor(page, (s) => s.width === 512)).goal;
+  // A task of the map's scenario file some 200 cells long (bucket 50).
+  await page.fill('#scen-bucket', '50');
+  await page.dispatchEvent('#scen-bucket', 'change');
+  const moved = (s) => s.goal.x !== first.x || s.goal.y !== first.y;
+  const s0 = await waitFor(page, (s) => moved(s) && s.steps >= 2 && s.waypoints.length >= 3, 20000);
+  const before = await wallAcrossRoute(page, 6);
+  const cut = await waitFor(page, (s) => s.mapVersion > before.mapVersion);
+  assert.equal(cut.status, 'moving', 'the goal is still reachable');
+  assert.notDeepEqual(cut.waypoints[0], before.waypoints[0], 'the route laid again round the wall');
+  await page.evaluate(() => window.goselo.setPlaying(true));
+  await setSpeed(page, 60);
+  const s = await waitFor(page, (s) => s.status === 'arrived', 90000);
+  await page.screenshot({ path: `${OUT}/wall-route-512.png` });
+  assert.deepEqual(s.agent, s0.goal);
+  assert.equal(s.policy, 'cnn');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('the goal dragged behind a wall is reached in the default mode, round the wall\'s end', async () => {
+  const { page, errors } = await open(env);
   await uploadText(page, 'open.map', openMap(40));
   await waitFor(page, (s) => s.width === 40);
-  await setSpeed(page, 10);
-  await waitFor(page, (s) => s.steps >= 3);
-  // A wall across the map at y = 20 from the left border to x = 30, drawn with the mouse,
-  // the robot driving on at 1 step/s (at 10 it had passed row 19 once, on a loaded machine,
-  // before the 60 mouse moves were done).
-  await setSpeed(page, 1);
-  const a = await cellPoint(page, 1, 20), b = await cellPoint(page, 30, 20);
-  await drag(page, a, b, 60);
-  const before = await state(page);
-  assert.ok(before.agent.y < 19, 'the wall lies ahead of the robot');
+  await page.evaluate(() => window.goselo.setPlaying(false));
+  // A wall across the map at y = 20 from the left border to x = 30.
+  await drag(page, await cellPoint(page, 1, 20), await cellPoint(page, 30, 20), 60);
+  await waitFor(page, (s) => s.mapVersion > 0);
+  const s0 = await state(page);
+  assert.ok(s0.agent.y < 19, 'the robot starts above the wall');
+  // The goal dragged below the wall, at its left end.
+  await drag(page, await cellPoint(page, s0.goal.x, s0.goal.y), await cellPoint(page, 4, 34), 20);
+  await waitFor(page, (s) => s.goal.x === 4 && s.goal.y === 34, 5000);
+  await page.evaluate(() => window.goselo.setPlaying(true));
   await setSpeed(page, 60);
   const s = await waitFor(page, (s) => s.status === 'arrived', 40000);
+  assert.deepEqual(s.agent, { x: 4, y: 34 });
   const p = await path(page);
-  await page.screenshot({ path: `${OUT}/wall-detour.png` });
   const crossings = [];
   for (let i = 0; i < p.length; i += 2) if (p[i + 1] === 20) crossings.push(p[i]);
   assert.ok(crossings.length > 0 && crossings.every((x) => x > 30), `crossed row 20 at ${crossings}`);
-  assert.deepEqual(s.agent, s.goal);
+  assert.equal(s.policy, 'cnn');
+  await page.screenshot({ path: `${OUT}/goal-behind-wall.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('the route switch: the paper\'s pure mode one click away and named, the spacing checked as typed, kept by a new map and a link', async () => {
+  const { page, errors } = await open(env);
+  await waitFor(page, (s) => s.steps >= 1 && s.waypoints.length >= 1);
+  await page.click('#route');
+  let s = await waitFor(page, (s) => s.route === null);
+  assert.deepEqual(s.waypoints, []);
+  assert.equal(await page.textContent('#route-mode'), "the paper's pure mode: the policy drives for the goal");
+  await page.click('#route');
+  await waitFor(page, (s) => s.route === 16 && s.waypoints.length >= 1);
+  await page.fill('#spacing', '2.5');
+  await page.dispatchEvent('#spacing', 'change');
+  await page.waitForSelector('#error:not([hidden])');
+  assert.match(await page.textContent('#error'), /waypoint spacing "2\.5" is not a whole number from 1 to 4096.*stays 16/);
+  assert.equal(await page.inputValue('#spacing'), '16');
+  await page.click('#error');
+  await page.fill('#spacing', '8');
+  await page.dispatchEvent('#spacing', 'change');
+  await waitFor(page, (s) => s.route === 8);
+  // A new map keeps the page's route setting; a link carries it.
+  await uploadText(page, 'open.map', openMap(40));
+  s = await waitFor(page, (s) => s.width === 40 && s.route === 8);
+  await page.click('#share');
+  const hash = await page.evaluate(() => location.hash);
+  const other = await open(env, hash);
+  assert.equal((await waitFor(other.page, (s) => s.width === 40)).route, 8);
+  assert.equal(await other.page.inputValue('#spacing'), '8');
+  await other.page.close();
+  assert.deepEqual(errors, []);
   await page.close();
 });
 

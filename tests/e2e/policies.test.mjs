@@ -215,7 +215,8 @@ test('compare runs every policy from this episode\'s start, and an unreachable g
   assert.ok(Number(rows[0].cells[3]) > 0, 'the network\'s decisions are timed');
   const caption = await page.textContent('#comparison caption');
   assert.ok(caption.startsWith(`(${start[0]}, ${start[1]}) → `), caption);
-  assert.match(caption, /optimal \d+\.\d, at most \d+ moves$/);
+  // The default mode: every policy route-guided, and the caption says so.
+  assert.match(caption, /optimal \d+\.\d, at most \d+ moves, route-guided \(waypoints every 16 cells\)$/);
   await page.screenshot({ path: `${OUT}/comparison.png`, fullPage: true });
   assert.ok((await state(page)).steps > 3, 'the robot drove on');
   // A goal walled in: the comparison says why it cannot run; the page keeps going.

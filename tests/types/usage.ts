@@ -15,6 +15,12 @@ export async function drive(mapText: string, scenText: string): Promise<number> 
   const first: MovingAiScenario | undefined = tasks[0];
   if (first) nav.setTask(first.start.x, first.start.y, first.goal.x, first.goal.y);
   const goal: Cell = nav.randomGoal(7);
+  nav.setRoute(true, 16);
+  nav.setRoute(false);
+  nav.setRoute(true);
+  const target: Cell = nav.updateRoute();
+  const spacing: number | null = nav.state().route;
+  const ahead: Cell[] = nav.state().waypoints;
   const budget: number | undefined = nav.budgetSteps(2);
   let s: NavState = nav.state();
   while (s.status === 'moving' && s.steps < (budget ?? 1000)) {
@@ -40,8 +46,13 @@ export async function drive(mapText: string, scenText: string): Promise<number> 
   nav.budgetSteps('2');
   // @ts-expect-error: weights are bytes, not a path
   nav.setWeights('weights/goselo.bin');
+  // @ts-expect-error: the route switch is a boolean
+  nav.setRoute('on', 16);
+  // @ts-expect-error: a waypoint is a cell, not a number
+  const wrong: number = ahead[0];
   // @ts-expect-error: parseScenarios is static
   nav.parseScenarios(scenText);
   fromCanvas.free();
-  return path.length + enc.length + (ratio ?? 0) + goal.x + parameters + (custom ? 1 : 0);
+  return path.length + enc.length + (ratio ?? 0) + goal.x + parameters + (custom ? 1 : 0)
+    + target.x + (spacing ?? 0) + ahead.length + wrong;
 }
