@@ -405,15 +405,20 @@ mod tests {
         );
     }
 
-    #[test]
-    fn long_episodes_are_thinned_to_about_samples_per_path() {
-        let every = MapMix {
-            maps: vec![(MapKind::Noise, 200)],
+    /// A mix of one map kind and side, every sample kept.
+    fn only(kind: MapKind, side: u32) -> MapMix {
+        MapMix {
+            maps: vec![(kind, side)],
             samples_per_path: None,
             detour_tries: 0,
             squeeze_tries: 0,
             nocut_vin_above: 0,
-        };
+        }
+    }
+
+    #[test]
+    fn long_episodes_are_thinned_to_about_samples_per_path() {
+        let every = only(MapKind::Noise, 200);
         let thin = MapMix {
             samples_per_path: Some(10),
             ..every.clone()
@@ -447,13 +452,7 @@ mod tests {
 
     #[test]
     fn route_guided_episodes_in_either_terrain_give_labelled_samples() {
-        let mix = MapMix {
-            maps: vec![(MapKind::Offices, 64)],
-            samples_per_path: None,
-            detour_tries: 0,
-            squeeze_tries: 0,
-            nocut_vin_above: 0,
-        };
+        let mix = only(MapKind::Offices, 64);
         let input = InputKind::GoseloRule;
         for unknown in [false, true] {
             let driving = Driving {
