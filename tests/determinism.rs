@@ -1,5 +1,5 @@
 //! Training computes the same numbers on every x86-64 machine with AVX2, with or without
-//! AVX-512 (ARCHITECTURE.md, "The same numbers on every machine").
+//! AVX-512 (ARCHITECTURE.md, "Training repeats to the bit").
 #![cfg(not(target_arch = "wasm32"))]
 
 /// burn-ndarray's SIMD kernels dispatch through macerator, which would pick its AVX-512
