@@ -3,7 +3,8 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 /// burn-ndarray's SIMD kernels dispatch through macerator, which would pick its AVX-512
-/// backend on a CPU that has it; the vendored copy (vendor/macerator) leaves that backend out.
+/// backend on a CPU that has it; it is taken without its `avx512` feature, which leaves that
+/// backend out (vendor/burn-ndarray/Cargo.toml).
 #[cfg(target_arch = "x86_64")]
 #[test]
 fn the_simd_kernels_never_dispatch_to_avx512() {
