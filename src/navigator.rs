@@ -61,6 +61,10 @@ pub struct StepReport {
     pub bumped: bool,
     /// The robot's cell after the step.
     pub at: Cell,
+    /// The moves that were not legal where the robot decided, one per [`Dir`] in index
+    /// order: on the map it knew then, under the corner rule (the page's move rose greys
+    /// them out).
+    pub blocked: [bool; 8],
 }
 
 pub use avoid::{AVOIDANCE_ORDER, LOOP_TOP, LOOP_VISITS};
@@ -449,9 +453,11 @@ impl Navigator {
                 avoided: false,
                 bumped: false,
                 at: self.agent,
+                blocked: self.blocked_moves(),
             };
         }
         self.sense();
+        let blocked = self.blocked_moves();
         let ai = self.grid.index(self.agent);
         self.visits[ai] = self.visits[ai].saturating_add(1);
         self.encoder.set_visits(self.agent, self.visits[ai]);
@@ -515,7 +521,14 @@ impl Navigator {
             avoided,
             bumped,
             at: self.agent,
+            blocked,
         }
+    }
+
+    /// Which of the eight moves from the robot's cell the known map and the corner rule
+    /// refuse, in [`Dir`] index order.
+    fn blocked_moves(&self) -> [bool; 8] {
+        Dir::ALL.map(|d| self.grid.step(self.agent, d, self.rule).is_none())
     }
 
     /// Runs until arrival or `max_steps` steps; returns the final status.

@@ -27,7 +27,7 @@ const RESUMING = new Set(['policy', 'corner', 'route', 'weights', 'shippedWeight
 
 let snap = null;          // the worker's latest view
 let cells = null, known = null;
-let prev = null, cur = null, lastStepAt = 0, stepDueAt = 0, lastDir = null, lastMs = null, decidedAt = null;
+let prev = null, cur = null, lastStepAt = 0, stepDueAt = 0, lastDir = null, lastMs = null, blockedAt = null;
 let playing = true, inFlight = false, optimal = 0, expertPath = null;
 /** Twice the optimal number of moves from the episode's start (the benchmarks' budget). */
 let budget = null;
@@ -230,9 +230,9 @@ async function step(n = 1) {
   if (inFlight || rebuilding || !snap) return;
   inFlight = true;
   try {
-    const at = snap.state.agent;
     const r = await call('step', { n });
-    decidedAt = n === 1 ? at : null;
+    // The moves the navigator found blocked where it decided (one step's only).
+    blockedAt = n === 1 ? r.blocked : null;
     prev = prev ? { ...prev, ...cur } : null;
     lastMs = r.ms;
     lastDir = r.dir == null ? null : DIRS.indexOf(r.dir);
@@ -252,19 +252,6 @@ function stopAtGoal() { setPlaying(false); stoppedAtGoal = true; }
 /** A new map or policy starts a new series of decision times. */
 function resetTiming() { plot.clear(); lastMs = null; }
 
-const OFFSETS = [[1, 0], [1, 1], [0, 1], [-1, 1], [-1, 0], [-1, -1], [0, -1], [1, -1]];
-
-/** Which of the eight moves were blocked where the last decision was made (`decidedAt`: the
- * robot's cell before its last step), on the map the robot plans on, under the corner rule. */
-function blockedAtDecision() {
-  const s = snap.state;
-  if (!cells || !decidedAt || s.steps === 0) return [];
-  const { x, y } = decidedAt;
-  const wall = (cx, cy) => cx < 0 || cy < 0 || cx >= s.width || cy >= s.height
-    || (known?.length ? known[cy * s.width + cx] === 2 : cells[cy * s.width + cx] === 1);
-  const nocut = s.cornerRule === 'nocut';
-  return OFFSETS.map(([dx, dy]) => wall(x + dx, y + dy) || (nocut && dx !== 0 && dy !== 0 && (wall(x + dx, y) || wall(x, y + dy))));
-}
 
 /** Plays or pauses. A pause that came from reaching the goal (`stoppedAtGoal`) ends with the
  * next map: a new map drives at once unless the user paused. */
@@ -304,11 +291,11 @@ function frame(now) {
       drawChannels(channelCanvases, snap.encoding, snap.encodingSize);
       drawn.encoding = snap.encoding;
     }
-    const rose = [snap, lastDir, decidedAt];
+    const rose = [snap, lastDir, blockedAt];
     if (changed(rose, drawn.rose)) {
       // Before the first step of an episode there are no scores to show.
       const stepped = snap.state.steps > 0;
-      drawRose($('rose').getContext('2d'), stepped ? snap.state.scores : Array(8).fill(-Infinity), stepped ? lastDir : null, { probabilities: ['cnn', 'vin'].includes(snap.state.policy), blocked: blockedAtDecision() });
+      drawRose($('rose').getContext('2d'), stepped ? snap.state.scores : Array(8).fill(-Infinity), stepped ? lastDir : null, { probabilities: ['cnn', 'vin'].includes(snap.state.policy), blocked: stepped && blockedAt ? blockedAt : [] });
       drawn.rose = rose;
     }
     showStats($('stats'), snap.state, { optimal, budget, ms: lastMs, medianMs: plot.median() });
@@ -497,7 +484,9 @@ async function main() {
     $('channels').append(cv);
     channelCanvases.push(cv);
   }
-  for (const name of ['default', 'vin16', 'vin28', 'vin64', 'rooms64', 'maze64', 'noise64']) $('map').append(new Option(name, `builtin:${name}`));
+  // The built-in maps the module has, first in the list; the sample maps after them.
+  for (const name of await call('builtinNames')) $('map').append(new Option(name, `builtin:${name}`));
+  for (const kind of await call('mapKinds')) $('gen-kind').append(new Option(kind));
   fetch('www/maps/index.json').then((r) => (r.ok ? r.json() : [])).then((names) => {
     for (const n of names) $('map').append(new Option(`MovingAI: ${n}`, `movingai:${n}`));
   }).catch(() => {});

@@ -53,7 +53,7 @@ const ops = {
       last = nav.step();
       if (last.status === 'arrived') break;
     }
-    return { ms: (performance.now() - t) / n, dir: last?.dir ?? null, avoided: last?.avoided ?? false, bumped: last?.bumped ?? false };
+    return { ms: (performance.now() - t) / n, dir: last?.dir ?? null, avoided: last?.avoided ?? false, bumped: last?.bumped ?? false, blocked: last?.blocked ?? [] };
   },
   // The edits name the map they were aimed at (`map`, see `aimed`).
   // Paints (or erases) discs of `radius` around each of `cells` ([{x, y}, ...], a stroke's
@@ -79,6 +79,10 @@ const ops = {
   // A random goal connected to the robot, from a seed (the tour, Random goal); a new episode.
   randomGoal({ seed }) { return nav.randomGoal(seed); },
   scenarios({ text }) { return Navigator.parseScenarios(text); },
+  // The names `load` takes for a built-in map (the map list offers them).
+  builtinNames() { return Navigator.builtinNames(); },
+  // The map kinds `generate` takes (the generator's list offers them).
+  mapKinds() { return Navigator.mapKinds(); },
   // Takes up an episode from its path ([x0, y0, ...]) and, in unknown terrain, what was seen.
   resume({ path, known }) { nav.resume(path, known ?? undefined); },
   // The whole path (snapshots carry only the cells the page lacks).

@@ -228,3 +228,35 @@ fn loop_escape_turns_away_from_a_cell_already_stood_on() {
     visits[grid.index(Cell::new(3, 2))] = LOOP_VISITS - 1;
     assert_eq!(decide(&visits, &scores, true), (Some(Dir::E), false));
 }
+
+/// The step report names the moves the map and the corner rule refused where the robot
+/// decided: a wall east of it, and without corner cutting the two diagonals beside that wall.
+#[test]
+fn a_step_reports_the_moves_blocked_where_the_robot_decided() {
+    let mut g = open(8, 8);
+    g.set_blocked(Cell::new(4, 3), true);
+    let start = Cell::new(3, 3);
+    let blocked_under = |rule| {
+        let mut nav = Navigator::new(
+            g.clone(),
+            start,
+            Cell::new(3, 6),
+            rule,
+            Box::new(ExpertPolicy::new()),
+            16,
+        )
+        .unwrap();
+        let r = nav.step();
+        assert_ne!(r.at, start, "the robot moved on");
+        r.blocked
+    };
+    // Dir index order: E, SE, S, SW, W, NW, N, NE.
+    let mut nocut = [false; 8];
+    for d in [Dir::E, Dir::SE, Dir::NE] {
+        nocut[d as usize] = true;
+    }
+    assert_eq!(blocked_under(CornerRule::NoCut), nocut);
+    let mut cut = [false; 8];
+    cut[Dir::E as usize] = true;
+    assert_eq!(blocked_under(CornerRule::Cut), cut);
+}

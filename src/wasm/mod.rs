@@ -161,6 +161,12 @@ impl WasmNavigator {
         builtin::NAMES.iter().map(|s| s.to_string()).collect()
     }
 
+    /// Names of the map kinds `generate` takes, in the generator's order.
+    #[wasm_bindgen(js_name = mapKinds)]
+    pub fn map_kinds() -> Vec<String> {
+        MapKind::ALL.iter().map(|k| k.name().to_string()).collect()
+    }
+
     /// A navigator on a built-in map.
     #[wasm_bindgen(js_name = fromBuiltin)]
     pub fn from_builtin(
@@ -201,7 +207,7 @@ impl WasmNavigator {
         Self::on_grid(formats::grid_from_rgba(w, h, &rgba).map_err(js_err)?)
     }
 
-    /// A navigator on a generated map (`vin`, `rooms`, `maze`, `noise`, `caves` or `offices`).
+    /// A navigator on a generated map of a kind `mapKinds` names.
     #[wasm_bindgen(js_name = generate)]
     pub fn generate_map(
         #[wasm_bindgen(unchecked_param_type = "string")] kind: JsValue,

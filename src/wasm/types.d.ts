@@ -5,7 +5,9 @@ export type Status = "moving" | "arrived" | "no_path" | "boxed";
 /** A move: E, SE, S, SW, W, NW, N, NE (image coordinates, y down). */
 export type Dir = "E" | "SE" | "S" | "SW" | "W" | "NW" | "N" | "NE";
 /** What one step did. */
-export interface StepReport { status: Status; dir: Dir | null; avoided: boolean; bumped: boolean; at: Cell }
+/** `blocked`: the moves not legal where the robot decided, one per direction in the order
+ * E, SE, S, SW, W, NW, N, NE (on the map it knew then, under the corner rule). */
+export interface StepReport { status: Status; dir: Dir | null; avoided: boolean; bumped: boolean; at: Cell; blocked: boolean[] }
 /** The navigator's state. `heading` is a direction index (0 = E, 2 = S, 6 = N); `scores` are
  * the policy's last scores of the eight world directions (higher is better). */
 export interface NavState {

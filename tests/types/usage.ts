@@ -26,7 +26,8 @@ export async function drive(mapText: string, scenText: string): Promise<number> 
   while (s.status === 'moving' && s.steps < (budget ?? 1000)) {
     const r: StepReport = nav.step();
     const dir: Dir | null = r.dir;
-    if (dir === 'N' && r.bumped) break;
+    const refused: boolean[] = r.blocked;
+    if (dir === 'N' && (r.bumped || refused[6])) break;
     s = nav.state();
   }
   const parameters: number = nav.setWeights(new Uint8Array(0), '{"network": {}}');

@@ -363,3 +363,24 @@ fn route_guided_driving_is_the_default_and_the_pure_mode_one_call_away() {
     n.set_route(true, None).unwrap();
     assert_eq!(state(&n)["route"], 16);
 }
+
+/// The step report carries the moves refused where the robot decided, as the native grid
+/// gives them: the built-in default map's start, under the page's default rule (no cutting).
+#[wasm_bindgen_test]
+fn a_step_reports_the_moves_blocked_where_the_robot_decided() {
+    let (grid, start, _) = goselo::builtin::builtin("default").unwrap();
+    let want: Vec<bool> = Dir::ALL
+        .iter()
+        .map(|&d| grid.step(start, d, CornerRule::NoCut).is_none())
+        .collect();
+    let mut n = WasmNavigator::from_builtin(js("default")).unwrap();
+    assert_eq!(state(&n)["cornerRule"], "nocut");
+    let r = json(&n.step().unwrap());
+    let got: Vec<bool> = r["blocked"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|b| b.as_bool().unwrap())
+        .collect();
+    assert_eq!(got, want);
+}

@@ -183,3 +183,20 @@ fn a_scen_file_is_parsed_and_its_task_set_or_refused_whole() {
         assert_eq!(state(&n)["goal"], list[1]["goal"]);
     }
 }
+
+/// Every map kind the module names (the page's generator list) generates a map, and the
+/// names are the generator's own.
+#[wasm_bindgen_test]
+fn every_map_kind_named_generates_a_map() {
+    let kinds = WasmNavigator::map_kinds();
+    let want: Vec<&str> = goselo::generate::MapKind::ALL
+        .iter()
+        .map(|k| k.name())
+        .collect();
+    assert_eq!(kinds, want);
+    for kind in kinds {
+        let n = WasmNavigator::generate_map(js(&kind), 32.0, 32.0, 1.0)
+            .unwrap_or_else(|e| panic!("{kind}: {}", message(e)));
+        assert_eq!(n.width(), 32, "{kind}");
+    }
+}
