@@ -5,10 +5,11 @@ use crate::eval::{run_episode, summarise, Episode, Outcome, Summary};
 use crate::formats::{parse_movingai_map, parse_movingai_scen, Scenario};
 use crate::generate::{generate, rng, MapKind};
 use crate::grid::CornerRule;
-use crate::model::{CnnPolicy, GoseloNet};
-use crate::policy::{ExpertPolicy, GreedyPolicy, Policy, PolicyKind};
+use crate::model::GoseloNet;
+pub use crate::policy::CnnOptions;
+use crate::policy::{FactoryError, Policy, PolicyFactory, PolicyKind, Weights};
 use crate::scenarios::random_task;
-use crate::vin::{Vin, VinConfig, VinPolicy};
+use crate::vin::{Vin, VinConfig};
 use std::path::Path;
 
 /// Makes a fresh policy per episode (from any thread: see [`Settings::jobs`]).
@@ -138,36 +139,9 @@ pub fn cnn_input(
     }
 }
 
-/// How the CNN policies decide (both on by default; off gives the paper's rollout).
-#[derive(Clone, Copy, Debug)]
-pub struct CnnOptions {
-    /// [`CnnPolicy::with_mirror_average`].
-    pub mirror: bool,
-    /// [`CnnPolicy::with_loop_escape`].
-    pub escape: bool,
-}
-
-impl CnnOptions {
-    /// Mirror averaging and loop escape (the default).
-    pub const FULL: CnnOptions = CnnOptions {
-        mirror: true,
-        escape: true,
-    };
-    /// The paper's rollout: one forward pass, no loop escape.
-    pub const PAPER: CnnOptions = CnnOptions {
-        mirror: false,
-        escape: false,
-    };
-}
-
-impl Default for CnnOptions {
-    fn default() -> Self {
-        CnnOptions::FULL
-    }
-}
-
 /// [`policy_maker`] with the CNN policies' `options`; `network` is the shape of the CNN
-/// `weights` (default: the shipped shape for the input).
+/// `weights` (default: the shipped shape for the input). The policies come from the core's
+/// [`PolicyFactory`]; what is `goselo eval`'s own is reading `--weights` and `--input`.
 pub fn policy_maker_with(
     kind: PolicyKind,
     weights: Option<&[u8]>,
@@ -175,52 +149,39 @@ pub fn policy_maker_with(
     options: CnnOptions,
     network: Option<crate::model::GoseloNetConfig>,
 ) -> Result<PolicyMaker, String> {
-    // (Before, the expert and greedy ran without a word of the weights they were given.)
-    let planner = matches!(kind, PolicyKind::Expert | PolicyKind::Greedy);
-    if planner && weights.is_some() {
-        return Err(format!("the {} policy has no weights to load", kind.name()));
-    }
-    if (planner || kind == PolicyKind::Vin) && input.is_some() {
+    let own_input = kind.cnn_input();
+    if own_input.is_none() && input.is_some() {
         return Err(format!(
             "the {} policy has no CNN input to choose (--input is for cnn, novisits and reactive)",
             kind.name()
         ));
     }
-    Ok(match kind {
-        PolicyKind::Expert => Box::new(|| Box::new(ExpertPolicy::new())),
-        PolicyKind::Greedy => Box::new(|| Box::new(GreedyPolicy)),
-        PolicyKind::Cnn | PolicyKind::NoVisits | PolicyKind::Reactive => {
-            let input = input.unwrap_or(match kind {
-                PolicyKind::NoVisits => InputKind::NoVisits,
-                PolicyKind::Reactive => InputKind::Reactive,
-                _ => crate::model::SHIPPED_INPUT,
-            });
-            let (cfg, bytes) = match weights {
-                Some(b) => (
-                    network.unwrap_or_else(|| crate::model::config_for(input)),
-                    b.to_vec(),
-                ),
-                None => crate::model::load_weights(input)?,
-            };
-            let net =
-                GoseloNet::<crate::model::Cpu>::from_bytes(&cfg, &bytes, &Default::default())?;
-            // Made once and cloned per episode: making it copies the weights out of burn's
-            // tensors (`model::Inference::new`).
-            let policy = CnnPolicy::with_input(net, Default::default(), input)
-                .with_mirror_average(options.mirror)
-                .with_loop_escape(options.escape);
-            Box::new(move || Box::new(policy.clone()))
+    let given = match (weights, own_input) {
+        (Some(_), None) if kind != PolicyKind::Vin => {
+            return Err(FactoryError::NoWeights(kind).to_string())
         }
-        PolicyKind::Vin => {
-            let bytes = weights.unwrap_or(crate::vin::SHIPPED_VIN_WEIGHTS);
-            let net = Vin::<crate::model::Cpu>::from_bytes(
-                &VinConfig::new(),
-                bytes,
-                &Default::default(),
-            )?;
-            Box::new(move || Box::new(VinPolicy::new(net.clone(), Default::default())))
+        (Some(b), None) => Some(Weights::Vin(Vin::from_bytes(
+            &VinConfig::new(),
+            b,
+            &Default::default(),
+        )?)),
+        (Some(b), Some(own)) => {
+            let input = input.unwrap_or(own);
+            let cfg = network.unwrap_or_else(|| crate::model::config_for(input));
+            let net = GoseloNet::from_bytes(&cfg, b, &Default::default())?;
+            Some(Weights::Cnn(net, input))
         }
-    })
+        // Another input's weights from `weights/` (`--input` without `--weights`).
+        (None, Some(own)) if input.is_some_and(|i| i != own) => {
+            let input = input.expect("just checked");
+            let (cfg, bytes) = crate::model::load_weights(input)?;
+            let net = GoseloNet::from_bytes(&cfg, &bytes, &Default::default())?;
+            Some(Weights::Cnn(net, input))
+        }
+        (None, _) => None,
+    };
+    let factory = PolicyFactory::new(kind, given, options).map_err(|e| e.to_string())?;
+    Ok(Box::new(move || factory.make()))
 }
 
 fn encoding_size() -> usize {

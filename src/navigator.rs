@@ -14,9 +14,11 @@ use crate::policy::{Observation, Policy};
 use crate::route::{Known, Route, SpacingError};
 use crate::sensor::Unknown;
 use serde::{Deserialize, Serialize};
+use std::rc::Rc;
 
 mod avoid;
 mod edit;
+mod measure;
 mod resume;
 
 pub use edit::{EditError, TaskError, RANDOM_GOAL_SPREAD};
@@ -97,6 +99,9 @@ pub struct Navigator {
     /// Route-guided driving: the policy's goal is the route's next waypoint; `None` drives
     /// straight for the goal (the paper's pure mode).
     route: Option<Route>,
+    /// The true map's cost-to-go field to the goal and what it was computed for (`measure`;
+    /// a cell, so that the measuring calls, which take `&self`, can keep it).
+    goal_field: std::cell::RefCell<Option<(measure::FieldKey, Rc<planner::CostField>)>>,
 }
 
 impl Navigator {
@@ -139,6 +144,7 @@ impl Navigator {
             unknown: None,
             truth_version: 0,
             route: None,
+            goal_field: Default::default(),
         };
         nav.heading = nav.initial_heading();
         nav.status = nav.current_status();

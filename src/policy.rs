@@ -2,12 +2,16 @@
 //! higher is better). The navigator takes the best and applies forced avoidance.
 //!
 //! Here: the expert (Dijkstra from the goal, replanned when the map, goal or corner rule
-//! changes) and a greedy straight-to-goal policy. The CNN policy lives in `model`.
+//! changes) and a greedy straight-to-goal policy. The CNN policy lives in `model`, VIN's in
+//! `vin`; [`PolicyFactory`] makes any of them.
 
 use crate::encoder::{Encoding, InputKind};
 use crate::grid::{Cell, CornerRule, Dir, Grid};
 use crate::planner::CostField;
 use serde::{Deserialize, Serialize};
+
+mod factory;
+pub use factory::{CnnOptions, FactoryError, PolicyFactory, Weights};
 
 /// What a policy sees at one step.
 pub struct Observation<'a> {

@@ -260,3 +260,44 @@ fn a_step_reports_the_moves_blocked_where_the_robot_decided() {
     cut[Dir::E as usize] = true;
     assert_eq!(blocked_under(CornerRule::Cut), cut);
 }
+
+/// The optimal length, the budget and the expert's path come from one field of the true map,
+/// kept until the map, the goal or the rule changes; measured from the episode's start.
+#[test]
+fn one_kept_field_measures_the_episode_from_its_start() {
+    let g = open(20, 10);
+    let (start, goal) = (Cell::new(1, 5), Cell::new(18, 5));
+    let mut nav = Navigator::new(
+        g,
+        start,
+        goal,
+        CornerRule::NoCut,
+        Box::new(ExpertPolicy::new()),
+        16,
+    )
+    .unwrap();
+    assert_eq!(nav.optimal_length(), Some(17.0));
+    assert_eq!(nav.budget_steps(2.0), Some(34));
+    let field = nav.goal_field();
+    for _ in 0..3 {
+        nav.step();
+    }
+    // From the episode's start still, the field the same one.
+    assert_eq!(nav.optimal_length(), Some(17.0));
+    assert!(Rc::ptr_eq(&field, &nav.goal_field()));
+    let path = nav.expert_path().unwrap();
+    assert_eq!(path.first(), Some(&nav.agent()));
+    assert_eq!(path.last(), Some(&goal));
+    // A wall across the way: a new field, a longer way.
+    for y in 0..9 {
+        nav.set_cell(Cell::new(10, y), true).unwrap();
+    }
+    assert!(!Rc::ptr_eq(&field, &nav.goal_field()));
+    assert!(nav.optimal_length().unwrap() > 17.0);
+    for y in 0..10 {
+        nav.set_cell(Cell::new(10, y), true).unwrap();
+    }
+    assert_eq!(nav.optimal_length(), None);
+    assert_eq!(nav.budget_steps(2.0), None);
+    assert_eq!(nav.expert_path(), None);
+}

@@ -1,42 +1,11 @@
-//! What a run on the page is measured against: the expert's path, the optimal length and the
-//! step budget from the episode's start (all three from one cost-to-go field to the goal,
-//! kept while the true map, goal and rule stay), and the comparison of every policy on the
-//! task.
+//! What a run on the page is measured against (the expert's path, the optimal length and the
+//! step budget: the navigator's, `navigator/measure.rs`) and the comparison of every policy
+//! on the task.
 
 use super::args::{check_budget, js_strings, page_clock, to_js};
 use super::{make_policy, web_policy, WasmNavigator, PAGE_ENCODING_SIZE, WEB_POLICIES};
-use crate::grid::{Cell, CornerRule};
-use crate::planner::CostField;
 use crate::policy::PolicyKind;
-use std::rc::Rc;
 use wasm_bindgen::prelude::*;
-
-/// What a goal field was computed for: the true map's version, the goal and the rule.
-pub(super) type FieldKey = ((bool, u64), Cell, CornerRule);
-
-impl WasmNavigator {
-    /// The cost-to-go field of the true map to the goal under the current rule, computed
-    /// once for each version of the true map, goal and rule.
-    fn goal_field(&self) -> Rc<CostField> {
-        let key = (self.nav.truth_key(), self.nav.goal(), self.nav.rule());
-        let mut kept = self.goal_field.borrow_mut();
-        match &*kept {
-            Some((k, f)) if *k == key => f.clone(),
-            _ => {
-                let f = Rc::new(CostField::new(self.nav.truth(), key.1, key.2));
-                *kept = Some((key, f.clone()));
-                f
-            }
-        }
-    }
-
-    /// Where this episode started, and the cost-to-go field of the true map to the goal
-    /// under the current rule.
-    fn episode_start_field(&self) -> (Cell, Rc<CostField>) {
-        let start = self.nav.path().first().copied().unwrap_or(self.nav.agent());
-        (start, self.goal_field())
-    }
-}
 
 #[wasm_bindgen(js_class = Navigator)]
 impl WasmNavigator {
@@ -44,8 +13,8 @@ impl WasmNavigator {
     /// empty when there is none.
     #[wasm_bindgen(js_name = expertPath)]
     pub fn expert_path(&self) -> Vec<u32> {
-        self.goal_field()
-            .path(self.nav.truth(), self.nav.agent())
+        self.nav
+            .expert_path()
             .unwrap_or_default()
             .iter()
             .flat_map(|c| [c.x, c.y])
@@ -102,8 +71,7 @@ impl WasmNavigator {
     /// cannot be reached from there.
     #[wasm_bindgen(js_name = optimalLength)]
     pub fn optimal_length(&self) -> Option<f64> {
-        let (start, f) = self.episode_start_field();
-        f.reachable(start).then(|| f.distance(start))
+        self.nav.optimal_length()
     }
 
     /// The most moves this episode may take by the benchmarks' rule: `budget` times the
@@ -113,8 +81,6 @@ impl WasmNavigator {
     #[wasm_bindgen(js_name = budgetSteps)]
     pub fn budget_steps(&self, budget: f64) -> Result<Option<f64>, JsError> {
         check_budget(budget)?;
-        let (start, f) = self.episode_start_field();
-        Ok(f.path(self.nav.truth(), start)
-            .map(|p| crate::eval::budget_steps(p.len() - 1, budget) as f64))
+        Ok(self.nav.budget_steps(budget).map(|n| n as f64))
     }
 }

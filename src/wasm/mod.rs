@@ -7,14 +7,11 @@ use crate::encoder::InputKind;
 use crate::formats;
 use crate::generate::{generate, MapKind};
 use crate::grid::{Cell, CornerRule, Grid, MAX_SIDE};
-use crate::model::{CnnPolicy, Cpu, GoseloNet};
+use crate::model::{Cpu, GoseloNet};
 use crate::navigator::Navigator;
-use crate::planner::CostField;
-use crate::policy::{ExpertPolicy, GreedyPolicy, Policy, PolicyKind};
+use crate::policy::{CnnOptions, Policy, PolicyFactory, PolicyKind, Weights};
 use crate::scenarios::far_pair;
 use serde::Serialize;
-use std::cell::RefCell;
-use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
 mod args;
@@ -34,25 +31,25 @@ pub fn start() {
     console_error_panic_hook::set_once();
 }
 
-/// A policy of the web build; `weights`: the network the `cnn` policy drives with, when not
-/// the shipped one.
+/// A policy of the web build, from the core's [`PolicyFactory`]; `weights`: the network the
+/// `cnn` policy drives with, when not the shipped one.
 fn make_policy(
     kind: PolicyKind,
     weights: Option<&(GoseloNet<Cpu>, InputKind)>,
 ) -> Result<Box<dyn Policy>, JsError> {
-    match kind {
-        PolicyKind::Expert => Ok(Box::new(ExpertPolicy::new())),
-        PolicyKind::Greedy => Ok(Box::new(GreedyPolicy)),
-        PolicyKind::Cnn => Ok(Box::new(match weights {
-            Some((net, input)) => CnnPolicy::with_input(net.clone(), Default::default(), *input),
-            None => CnnPolicy::shipped().map_err(js_err)?,
-        })),
-        PolicyKind::Vin => Ok(Box::new(crate::vin::VinPolicy::shipped().map_err(js_err)?)),
-        PolicyKind::NoVisits | PolicyKind::Reactive => Err(JsError::new(
+    if !WEB_POLICIES.contains(&kind) {
+        return Err(JsError::new(&format!(
             "the baselines 'novisits' and 'reactive' run in `goselo eval`, not in the web build \
-             (policies here: cnn, vin, expert, greedy)",
-        )),
+             (policies here: {})",
+            WEB_POLICIES.map(PolicyKind::name).join(", ")
+        )));
     }
+    let given = match (kind, weights) {
+        (PolicyKind::Cnn, Some((net, input))) => Some(Weights::Cnn(net.clone(), *input)),
+        _ => None,
+    };
+    let factory = PolicyFactory::new(kind, given, CnnOptions::FULL).map_err(js_err)?;
+    Ok(factory.make())
 }
 
 /// The policies of the web build, in the order a comparison lists them.
@@ -89,11 +86,6 @@ pub struct WasmNavigator {
     policy: PolicyKind,
     /// The network of the `cnn` policy when not the shipped one ([`WasmNavigator::set_weights`]).
     weights: Option<(GoseloNet<Cpu>, InputKind)>,
-    /// The true map's cost-to-go field to the goal, kept while the true map, the goal and the
-    /// rule stay the same: `optimalLength`, `budgetSteps` and `expertPath`, which the page asks
-    /// for together, each ran a Dijkstra of its own (the three 3.0–3.6 s on a 2048² open map in node,
-    /// 1.0–1.4 s with the field shared: docs/experiments/log.md, "Benchmarks").
-    goal_field: RefCell<Option<(measure::FieldKey, Rc<CostField>)>>,
 }
 
 #[derive(Serialize)]
@@ -142,7 +134,6 @@ impl WasmNavigator {
             nav,
             policy,
             weights: None,
-            goal_field: RefCell::new(None),
         })
     }
 
