@@ -383,6 +383,17 @@ pub fn rotate_cell_cw(c: Cell, height: u32) -> Cell {
     Cell::new(height - 1 - c.y, c.x)
 }
 
+/// A tests' fixture: a `width`×`height` open map with a wall down column `x` from the top,
+/// `length` cells long (`length == height` splits the map in two).
+#[cfg(test)]
+pub(crate) fn walled_map(width: u32, height: u32, x: u32, length: u32) -> Grid {
+    let mut g = Grid::new(width, height).unwrap();
+    for y in 0..length {
+        g.set_blocked(Cell::new(x, y), true);
+    }
+    g
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

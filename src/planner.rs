@@ -467,11 +467,7 @@ mod tests {
 
     fn wall_grid() -> Grid {
         // A wall with one gap at the bottom.
-        let mut g = Grid::new(7, 7).unwrap();
-        for y in 0..6 {
-            g.set_blocked(Cell::new(3, y), true);
-        }
-        g
+        crate::grid::walled_map(7, 7, 3, 6)
     }
 
     #[test]

@@ -124,11 +124,7 @@ mod tests {
 
     /// A 20×10 map split by a full wall at x = 10: the left half cannot reach the right.
     fn halves() -> Grid {
-        let mut g = Grid::new(20, 10).unwrap();
-        for y in 0..10 {
-            g.set_blocked(Cell::new(10, y), true);
-        }
-        g
+        crate::grid::walled_map(20, 10, 10, 10)
     }
 
     #[test]

@@ -10,14 +10,15 @@ fn known(grid: &Grid, map_version: u64, agent: Cell, goal: Cell) -> Known<'_> {
     }
 }
 
+/// Brings `r` up to date for a robot at `agent` on `g` (map version 0); the cell it drives to.
+fn at(r: &mut Route, g: &Grid, agent: Cell, goal: Cell) -> Cell {
+    r.update(&known(g, 0, agent, goal))
+}
+
 /// A 40×20 map with a wall down x = 20 from the top to y = 17: the way from the left half to
 /// the right one goes round its foot.
 fn walled() -> Grid {
-    let mut g = Grid::new(40, 20).unwrap();
-    for y in 0..18 {
-        g.set_blocked(Cell::new(20, y), true);
-    }
-    g
+    crate::grid::walled_map(40, 20, 20, 18)
 }
 
 #[test]
@@ -26,7 +27,7 @@ fn waypoints_lie_on_the_route_at_least_a_spacing_apart_and_end_at_the_goal() {
     let (a, goal) = (Cell::new(2, 2), Cell::new(37, 2));
     for spacing in [1, 2, 4, 8, 16, 32, 100] {
         let mut r = Route::new(spacing).unwrap();
-        let first = r.update(&known(&g, 0, a, goal));
+        let first = at(&mut r, &g, a, goal);
         let w = r.waypoints();
         assert_eq!(first, w[0]);
         assert_eq!(*w.last().unwrap(), goal, "spacing {spacing}");
@@ -59,25 +60,13 @@ fn the_next_waypoint_is_taken_within_a_cell_of_the_current_one() {
     let g = Grid::new(64, 8).unwrap();
     let goal = Cell::new(63, 0);
     let mut r = Route::new(16).unwrap();
-    assert_eq!(
-        r.update(&known(&g, 0, Cell::new(0, 0), goal)),
-        Cell::new(16, 0)
-    );
+    assert_eq!(at(&mut r, &g, Cell::new(0, 0), goal), Cell::new(16, 0));
     // Two cells short, beside the route: still the first.
-    assert_eq!(
-        r.update(&known(&g, 0, Cell::new(14, 2), goal)),
-        Cell::new(16, 0)
-    );
+    assert_eq!(at(&mut r, &g, Cell::new(14, 2), goal), Cell::new(16, 0));
     // Within one cell: the second.
-    assert_eq!(
-        r.update(&known(&g, 0, Cell::new(15, 1), goal)),
-        Cell::new(32, 0)
-    );
+    assert_eq!(at(&mut r, &g, Cell::new(15, 1), goal), Cell::new(32, 0));
     // Nearer the goal than the second, off the route: the third.
-    assert_eq!(
-        r.update(&known(&g, 0, Cell::new(40, 6), goal)),
-        Cell::new(48, 0)
-    );
+    assert_eq!(at(&mut r, &g, Cell::new(40, 6), goal), Cell::new(48, 0));
     assert_eq!(r.waypoints(), [Cell::new(48, 0), goal]);
     assert_eq!(
         r.counts(),
@@ -93,7 +82,7 @@ fn an_edit_that_cuts_the_route_routes_again_and_one_beside_it_does_not() {
     let mut g = walled();
     let (a, goal) = (Cell::new(2, 2), Cell::new(37, 2));
     let mut r = Route::new(8).unwrap();
-    r.update(&known(&g, 0, a, goal));
+    at(&mut r, &g, a, goal);
     let path = r.plan.as_ref().unwrap().path.clone();
     // A wall far from the route.
     g.set_blocked(Cell::new(5, 15), true);
@@ -133,12 +122,9 @@ fn a_robot_that_strays_is_routed_again_from_where_it_stands_without_a_search() {
     let g = Grid::new(100, 100).unwrap();
     let goal = Cell::new(90, 50);
     let mut r = Route::new(8).unwrap();
-    assert_eq!(
-        r.update(&known(&g, 0, Cell::new(10, 50), goal)),
-        Cell::new(18, 50)
-    );
+    assert_eq!(at(&mut r, &g, Cell::new(10, 50), goal), Cell::new(18, 50));
     // Far back from the first waypoint: more than two spacings of cost-to-go behind it.
-    let t = r.update(&known(&g, 0, Cell::new(1, 50), goal));
+    let t = at(&mut r, &g, Cell::new(1, 50), goal);
     assert_eq!(t, Cell::new(9, 50));
     assert_eq!(
         r.counts(),
@@ -150,10 +136,7 @@ fn a_robot_that_strays_is_routed_again_from_where_it_stands_without_a_search() {
     // A robot that moved (a new episode) is routed from its cell.
     r.forget();
     // Down the diagonal: six moves make the first spacing.
-    assert_eq!(
-        r.update(&known(&g, 0, Cell::new(50, 10), goal)),
-        Cell::new(56, 16)
-    );
+    assert_eq!(at(&mut r, &g, Cell::new(50, 10), goal), Cell::new(56, 16));
     assert_eq!(
         r.counts(),
         RouteCounts {
@@ -171,7 +154,7 @@ fn a_robot_on_a_cell_freed_since_the_field_was_made_gets_a_new_one() {
     let mut g = walled();
     let goal = Cell::new(37, 2);
     let mut r = Route::new(8).unwrap();
-    r.update(&known(&g, 0, Cell::new(2, 2), goal));
+    at(&mut r, &g, Cell::new(2, 2), goal);
     g.set_blocked(Cell::new(20, 5), false);
     // The robot dragged onto the freed cell; the route forgotten as a new episode does.
     r.forget();
