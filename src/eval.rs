@@ -74,10 +74,6 @@ pub fn run_episode_timed(
     encoding_size: usize,
     now: &mut dyn FnMut() -> f64,
 ) -> Option<Outcome> {
-    let field = CostField::new(ep.grid, ep.goal, rule);
-    let path = field.path(ep.grid, ep.start)?;
-    let optimal = field.distance(ep.start);
-    let max_steps = budget_steps(path.len() - 1, budget);
     let mut nav = Navigator::new(
         ep.grid.clone(),
         ep.start,
@@ -89,6 +85,10 @@ pub fn run_episode_timed(
     .ok()?;
     nav.set_unknown_terrain(ep.unknown);
     nav.set_route(ep.route).ok()?;
+    // The episode's measures as the page takes them: the navigator's, from one field.
+    let path = nav.expert_path()?;
+    let optimal = nav.optimal_length()?;
+    let max_steps = nav.budget_steps(budget)?;
     let mut decision_ms = Vec::with_capacity(max_steps as usize);
     for _ in 0..max_steps {
         let t = now();
