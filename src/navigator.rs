@@ -11,7 +11,7 @@ use crate::encoder::{Encoder, Encoding, InputKind, SizeError};
 use crate::grid::{Cell, CornerRule, Dir, Grid};
 use crate::planner;
 use crate::policy::{Observation, Policy};
-use crate::route::{Known, Route, SpacingError};
+use crate::route::Route;
 use crate::sensor::Unknown;
 use serde::{Deserialize, Serialize};
 use std::rc::Rc;
@@ -20,6 +20,8 @@ mod avoid;
 mod edit;
 mod measure;
 mod resume;
+mod route;
+mod unknown;
 
 pub use edit::{EditError, TaskError, RANDOM_GOAL_SPREAD};
 pub use resume::ResumeError;
@@ -263,54 +265,6 @@ impl Navigator {
             .encode_as(kind, self.agent, self.target(), self.heading, self.rule)
     }
 
-    /// Route-guided driving with waypoints `spacing` cells apart along the route
-    /// ([`crate::route`]), or with `None` the paper's pure mode: the policy drives for the
-    /// goal itself. The episode goes on; a spacing out of range is refused and changes nothing.
-    pub fn set_route(&mut self, spacing: Option<u32>) -> Result<(), SpacingError> {
-        self.route = match spacing {
-            None => None,
-            Some(s) if self.route.as_ref().is_some_and(|r| r.spacing() == s) => return Ok(()),
-            Some(s) => Some(Route::new(s)?),
-        };
-        Ok(())
-    }
-
-    /// The route layer, when driving route-guided.
-    pub fn route(&self) -> Option<&Route> {
-        self.route.as_ref()
-    }
-
-    /// The cell the policy drives to: the route's current waypoint (as of the last step or
-    /// [`Navigator::update_route`]), else the goal.
-    pub fn target(&self) -> Cell {
-        self.route
-            .as_ref()
-            .and_then(Route::target)
-            .unwrap_or(self.goal)
-    }
-
-    /// The waypoints still ahead, the one driven to first and the goal last (empty in the
-    /// pure mode, or where the goal cannot be reached on the known map).
-    pub fn waypoints(&self) -> Vec<Cell> {
-        self.route.as_ref().map_or_else(Vec::new, Route::waypoints)
-    }
-
-    /// Brings the route up to date with the map, robot and goal ([`Route::update`]) and
-    /// returns the cell the policy drives to; each step does this first, so calling it
-    /// before a step only moves that work out of the step (the route's upkeep, timed apart).
-    pub fn update_route(&mut self) -> Cell {
-        match self.route.as_mut() {
-            None => self.goal,
-            Some(route) => route.update(&Known {
-                grid: &self.grid,
-                map_version: self.map_version,
-                agent: self.agent,
-                goal: self.goal,
-                rule: self.rule,
-            }),
-        }
-    }
-
     /// Drives with `policy` from the next step; an error, and the policy unchanged, if it
     /// cannot take this navigator's encodings.
     pub fn set_policy(&mut self, policy: Box<dyn Policy>) -> Result<(), NavigatorError> {
@@ -324,67 +278,6 @@ impl Navigator {
     pub fn set_rule(&mut self, rule: CornerRule) {
         self.rule = rule;
         self.status = self.current_status();
-    }
-
-    /// Switches unknown terrain on (the robot forgets the map and starts seeing it with its
-    /// laser; a new episode) or off (it knows the true map again).
-    pub fn set_unknown_terrain(&mut self, on: bool) {
-        if on == self.unknown.is_some() {
-            return;
-        }
-        let size = self.encoder.size();
-        if on {
-            let u = Unknown::new(self.grid.clone());
-            self.grid = u.blank();
-            self.unknown = Some(u);
-        } else if let Some(u) = self.unknown.take() {
-            self.grid = u.truth;
-        }
-        self.visits.fill(0);
-        self.encoder = Encoder::new(&self.grid, &self.visits, size).expect("size already valid");
-        self.map_version += 1;
-        self.truth_version += 1;
-        self.new_episode();
-        self.sense();
-        self.status = self.current_status();
-    }
-
-    /// Unknown terrain: the laser scan the next step begins with, taken now, so that what it
-    /// reveals is on the known map before the step (training labels what the step will see).
-    /// The step's own scan then reveals nothing more: the robot has not moved or turned.
-    pub fn look(&mut self) {
-        self.sense();
-    }
-
-    /// Unknown terrain: one laser scan from the robot; what it reveals goes into the known map.
-    fn sense(&mut self) {
-        let Some(u) = self.unknown.as_mut() else {
-            return;
-        };
-        let hits = u.laser.scan(&u.truth, self.agent, self.heading.degrees());
-        let here = self.grid.index(self.agent);
-        u.seen[here] = true;
-        for (c, blocked) in hits {
-            u.seen[self.grid.index(c)] = true;
-            if self.grid.set_blocked(c, blocked) {
-                self.encoder.set_blocked(c, blocked);
-                self.map_version += 1;
-            }
-        }
-    }
-
-    /// Unknown terrain: the robot learns cell `c` (it bumped into it).
-    fn learn(&mut self, c: Cell) {
-        let Some(u) = self.unknown.as_mut() else {
-            return;
-        };
-        let i = self.grid.index(c);
-        u.seen[i] = true;
-        let blocked = u.truth.is_blocked(c);
-        if self.grid.set_blocked(c, blocked) {
-            self.encoder.set_blocked(c, blocked);
-            self.map_version += 1;
-        }
     }
 
     /// Clears the visits and the path; the robot stays where it is.
