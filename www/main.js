@@ -3,7 +3,7 @@ import { WorldView, drawChannels, drawRose } from './render.js';
 import { attachInput } from './input.js';
 import { say, showStats, Plot, pace, typedWhole } from './ui.js';
 import { compareTask, showComparison, stopComparison } from './compare.js';
-import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from './share.js';
+import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash, MAX_SPACING } from './share.js';
 import { DecisionWorker, INTERRUPTED } from './decisions.js';
 import { EditHistory } from './history.js';
 import { Tasks, MAX_SEED } from './tasks.js';
@@ -163,7 +163,7 @@ function settings() {
 }
 
 /** The route switch and spacing field as the worker takes them ({ on, spacing }); the spacing
- * field holds a whole number from 1 to 4096 (`setSpacing` checks what is typed). */
+ * field holds a whole number from 1 to MAX_SPACING (`setSpacing` checks what is typed). */
 function routeSetting() {
   return { on: $('route').checked, spacing: Number($('spacing').value) };
 }
@@ -176,7 +176,7 @@ function showRouteMode() {
 /** The spacing as typed: sent to the worker, or refused with its range and put back. */
 let spacing = 16;
 function setSpacing() {
-  const typed = typedWhole($('spacing'), 'waypoint spacing', 1, 4096);
+  const typed = typedWhole($('spacing'), 'waypoint spacing', 1, MAX_SPACING);
   if (typed.error) {
     $('spacing').value = spacing;
     return showError(`${typed.error} (the spacing stays ${spacing})`);
@@ -487,6 +487,7 @@ async function main() {
   // The built-in maps the module has, first in the list; the sample maps after them.
   for (const name of await call('builtinNames')) $('map').append(new Option(name, `builtin:${name}`));
   for (const kind of await call('mapKinds')) $('gen-kind').append(new Option(kind));
+  $('spacing').max = String(MAX_SPACING);
   fetch('www/maps/index.json').then((r) => (r.ok ? r.json() : [])).then((names) => {
     for (const n of names) $('map').append(new Option(`MovingAI: ${n}`, `movingai:${n}`));
   }).catch(() => {});

@@ -6,7 +6,8 @@ export const MAX_SIDE = 2048;
 /** The policies and corner rules a scenario may name: the page's choices. */
 export const POLICIES = ['cnn', 'vin', 'expert', 'greedy'];
 export const CORNERS = ['nocut', 'cut'];
-/** The widest waypoint spacing (the crate's `route::MAX_SPACING`). */
+/** The widest waypoint spacing: the page's one copy of the module's `Navigator.maxSpacing()`
+ * (tests/e2e/api.test.mjs holds the two equal). */
 export const MAX_SPACING = 4096;
 
 /** Run-length encoding of row-major 0/1 cells: base-36 run lengths, free run first. */

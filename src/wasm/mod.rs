@@ -152,6 +152,12 @@ impl WasmNavigator {
         builtin::NAMES.iter().map(|s| s.to_string()).collect()
     }
 
+    /// The widest waypoint spacing `setRoute` takes (the narrowest is 1).
+    #[wasm_bindgen(js_name = maxSpacing)]
+    pub fn max_spacing() -> u32 {
+        crate::route::MAX_SPACING
+    }
+
     /// Names of the map kinds `generate` takes, in the generator's order.
     #[wasm_bindgen(js_name = mapKinds)]
     pub fn map_kinds() -> Vec<String> {

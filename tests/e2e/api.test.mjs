@@ -83,3 +83,12 @@ test('any arguments from plain JS give a result or an Error that says why, and t
   for (let i = 0; i < 200 && report?.status !== 'arrived'; i++) report = nav.step();
   assert.equal(report.status, 'arrived');
 });
+
+test('the page\'s copy of the widest waypoint spacing is the module\'s', async () => {
+  const { MAX_SPACING } = await import('../../www/share.js');
+  assert.equal(MAX_SPACING, Navigator.maxSpacing());
+  const nav = Navigator.fromBuiltin('default');
+  nav.setRoute(true, MAX_SPACING);
+  assert.throws(() => nav.setRoute(true, MAX_SPACING + 1), /spacing/);
+  nav.free();
+});
