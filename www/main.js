@@ -3,7 +3,8 @@ import { WorldView, drawChannels, drawRose } from './render.js';
 import { attachInput } from './input.js';
 import { say, showStats, Plot, pace, typedWhole } from './ui.js';
 import { compareTask, showComparison, stopComparison } from './compare.js';
-import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash, MAX_SPACING } from './share.js';
+import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from './share.js';
+import { RouteControls } from './route.js';
 import { DecisionWorker, INTERRUPTED } from './decisions.js';
 import { EditHistory } from './history.js';
 import { Tasks, MAX_SEED } from './tasks.js';
@@ -14,6 +15,7 @@ const $ = (id) => document.getElementById(id);
 const DIRS = ['E', 'SE', 'S', 'SW', 'W', 'NW', 'N', 'NE'];
 const view = new WorldView($('world'));
 const plot = new Plot($('plot'));
+const route = new RouteControls();
 const channelCanvases = [];
 /** A decision running longer than this (VIN on a big map) is dropped when the user changes the
  * policy, the map, the corner rule or the terrain, or resets, instead of being waited for: at
@@ -159,30 +161,14 @@ function onFree(cs, move) {
 /** The page's policy, corner rule, route, terrain and weights, as a map load gives them the
  * worker. */
 function settings() {
-  return { policy: $('policy').value, corner: $('corner').value, route: routeSetting(), unknown: $('unknown').checked, weights: workerWeights() };
-}
-
-/** The route switch and spacing field as the worker takes them ({ on, spacing }); the spacing
- * field holds a whole number from 1 to MAX_SPACING (`setSpacing` checks what is typed). */
-function routeSetting() {
-  return { on: $('route').checked, spacing: Number($('spacing').value) };
-}
-
-/** Names the driving mode beside the route switch. */
-function showRouteMode() {
-  $('route-mode').textContent = $('route').checked ? 'route-guided: the policy drives between waypoints' : "the paper's pure mode: the policy drives for the goal";
+  return { policy: $('policy').value, corner: $('corner').value, route: route.setting(), unknown: $('unknown').checked, weights: workerWeights() };
 }
 
 /** The spacing as typed: sent to the worker, or refused with its range and put back. */
-let spacing = 16;
 function setSpacing() {
-  const typed = typedWhole($('spacing'), 'waypoint spacing', 1, MAX_SPACING);
-  if (typed.error) {
-    $('spacing').value = spacing;
-    return showError(`${typed.error} (the spacing stays ${spacing})`);
-  }
-  spacing = typed.value;
-  if ($('route').checked) setting('route', routeSetting());
+  const refused = route.take();
+  if (refused) return showError(refused);
+  if ($('route').checked) setting('route', route.setting());
 }
 
 /** How many map loads have begun, and how many maps were picked from the list: a picked map,
@@ -415,7 +401,7 @@ async function loadOrThrow(src, name) {
 
 function currentScenario() {
   const s = snap.state;
-  return scenarioJson({ width: s.width, height: s.height, cells, robot: s.agent, goal: s.goal, policy: $('policy').value, corner: $('corner').value, route: $('route').checked ? spacing : null });
+  return scenarioJson({ width: s.width, height: s.height, cells, robot: s.agent, goal: s.goal, policy: $('policy').value, corner: $('corner').value, route: route.shared() });
 }
 
 async function importScenario(text) {
@@ -423,19 +409,19 @@ async function importScenario(text) {
   // The load takes the policy, corner rule and route from the page; they stay as they were if
   // it fails.
   const before = [$('policy').value, $('corner').value, $('route').checked, $('spacing').value];
-  const restore = () => { [$('policy').value, $('corner').value, $('route').checked, $('spacing').value] = before; showRouteMode(); };
+  const restore = () => { [$('policy').value, $('corner').value, $('route').checked, $('spacing').value] = before; route.showMode(); };
   if (o.policy) $('policy').value = o.policy;
   if (o.corner) $('corner').value = o.corner;
   if (o.route !== undefined) {
     $('route').checked = o.route !== null;
     if (o.route !== null) $('spacing').value = o.route;
-    showRouteMode();
+    route.showMode();
   }
   if (!(await load({ kind: 'movingai', text: toMovingAi(o.width, o.height, o.cells) }, { robot: o.robot, goal: o.goal }))) {
     restore();
     throw new Error(lastLoadError);
   }
-  spacing = Number($('spacing').value);
+  route.keep();
   say($('status'), 'scenario imported', 'ok');
 }
 
@@ -456,7 +442,7 @@ async function comparePolicies() {
     // Robot and goal from the snapshot that came with the map's text: the same map, even when
     // a load waited in the worker ahead of this call.
     const s = snap.state;
-    const task = { text, robot: { x: snap.path[0], y: snap.path[1] }, goal: s.goal, corner: $('corner').value, route: routeSetting(), unknown: $('unknown').checked, weights: workerWeights() };
+    const task = { text, robot: { x: snap.path[0], y: snap.path[1] }, goal: s.goal, corner: $('corner').value, route: route.setting(), unknown: $('unknown').checked, weights: workerWeights() };
     if (cells[task.robot.y * s.width + task.robot.x]) {
       throw new Error(`this episode's start (${task.robot.x}, ${task.robot.y}) has been painted over since; Reset starts an episode where the robot stands`);
     }
@@ -487,7 +473,6 @@ async function main() {
   // The built-in maps the module has, first in the list; the sample maps after them.
   for (const name of await call('builtinNames')) $('map').append(new Option(name, `builtin:${name}`));
   for (const kind of await call('mapKinds')) $('gen-kind').append(new Option(kind));
-  $('spacing').max = String(MAX_SPACING);
   fetch('www/maps/index.json').then((r) => (r.ok ? r.json() : [])).then((names) => {
     for (const n of names) $('map').append(new Option(`MovingAI: ${n}`, `movingai:${n}`));
   }).catch(() => {});
@@ -534,7 +519,7 @@ async function main() {
   $('show-expert').onchange = refreshExpertPath;
   $('unknown').onchange = () => setting('unknown', { on: $('unknown').checked }, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
   $('corner').onchange = () => setting('corner', { name: $('corner').value }, refreshOptimal);
-  $('route').onchange = () => { showRouteMode(); setting('route', routeSetting()); };
+  $('route').onchange = () => { route.showMode(); setting('route', route.setting()); };
   $('spacing').onchange = setSpacing;
   $('compare').onclick = comparePolicies;
   $('play').onclick = () => setPlaying(!playing);
