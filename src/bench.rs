@@ -2,6 +2,7 @@
 //! replan on generated maps of several sizes.
 
 use crate::encoder::Encoder;
+use crate::eval::median;
 use crate::generate::{generate, rng, MapKind};
 use crate::grid::{Cell, CornerRule, Dir};
 use crate::planner::CostField;
@@ -16,11 +17,6 @@ pub struct BenchRow {
     pub visit_update_us: f64,
     pub replan_us: f64,
     pub replan_pathfinding_us: Option<f64>,
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 fn time_us<F: FnMut()>(mut f: F) -> f64 {

@@ -137,6 +137,17 @@ pub struct Driving {
     pub unknown: bool,
 }
 
+impl Driving {
+    /// "known" or "unknown", the terrain driven in (training's progress lines).
+    pub fn terrain(self) -> &'static str {
+        if self.unknown {
+            "unknown"
+        } else {
+            "known"
+        }
+    }
+}
+
 /// Samples of `episodes` episodes starting at `first`, following `make_policy()` (the expert
 /// when `None`) for at most `budget` times the optimal number of moves (at least twice in
 /// unknown terrain, where the way is found as it is seen), labelled by the expert; the

@@ -180,6 +180,12 @@ pub fn compare(
     Some(out)
 }
 
+/// The median of `v`, its upper middle value for an even count; NaN when `v` is empty.
+pub fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+}
+
 /// The figures of a set of episodes.
 #[derive(Clone, Debug, Serialize, PartialEq)]
 pub struct Summary {
@@ -216,11 +222,10 @@ pub fn summarise(outcomes: &[Outcome]) -> Summary {
             .sum::<f64>()
             / wins.len() as f64
     };
-    let mut ms: Vec<f64> = outcomes
+    let ms: Vec<f64> = outcomes
         .iter()
         .flat_map(|o| o.decision_ms.iter().copied())
         .collect();
-    ms.sort_by(f64::total_cmp);
     Summary {
         episodes: n,
         success_rate: if n == 0 {
@@ -229,7 +234,7 @@ pub fn summarise(outcomes: &[Outcome]) -> Summary {
             wins.len() as f64 / n as f64
         },
         mean_path_ratio: ratio,
-        median_ms_per_decision: ms.get(ms.len() / 2).copied().unwrap_or(f64::NAN),
+        median_ms_per_decision: median(ms),
     }
 }
 

@@ -11,6 +11,7 @@
 //! ([`CornerRule::Cut`]) on the same maps; the route layer itself plans under either rule.
 //! The clock is passed in (milliseconds from any origin), as [`crate::eval`] takes it.
 
+use crate::eval::median;
 use crate::generate::{generate, MapKind};
 use crate::grid::{Cell, CornerRule, Grid};
 use crate::planner::{astar, path_length, CostField};
@@ -37,11 +38,6 @@ pub struct PlannerRow {
     pub reroute_ms: f64,
     /// The first route's length over the optimal length.
     pub length_ratio: f64,
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 /// Times `f` by `now`.

@@ -305,7 +305,7 @@ pub fn train(
     ];
     for (driving, n, _, seed) in streams {
         if n > 0 {
-            let terrain = if driving.unknown { "unknown" } else { "known" };
+            let terrain = driving.terrain();
             say(format!(
                 "collecting {n} route-guided expert episodes in {terrain} terrain"
             ));
@@ -376,7 +376,7 @@ pub fn train(
                     driving,
                     Some(&mut make),
                 );
-                let terrain = if driving.unknown { "unknown" } else { "known" };
+                let terrain = driving.terrain();
                 say(format!(
                     "round {round}: {} samples from its route-guided trajectories in {terrain} terrain",
                     extra.len()
