@@ -1,5 +1,5 @@
 // The demo page: wires the controls to the decision worker and draws what it sends back.
-import { WorldView, drawChannels, drawRose } from './render.js';
+import { WorldView, channelCanvases, drawChannels, drawRose } from './render.js';
 import { attachInput } from './input.js';
 import { say, showStats, Plot, pace, typedWhole } from './ui.js';
 import { compareTask, showComparison, stopComparison } from './compare.js';
@@ -9,14 +9,18 @@ import { DecisionWorker, INTERRUPTED } from './decisions.js';
 import { EditHistory } from './history.js';
 import { Tasks, MAX_SEED } from './tasks.js';
 import { unsupported } from './support.js';
-import { readWeights } from './weights.js';
+import { WeightsControl } from './weights.js';
+import { attachKeys } from './keys.js';
+import { MapPicker } from './maps.js';
+import { readUpload, download } from './upload.js';
 
 const $ = (id) => document.getElementById(id);
 const DIRS = ['E', 'SE', 'S', 'SW', 'W', 'NW', 'N', 'NE'];
 const view = new WorldView($('world'));
 const plot = new Plot($('plot'));
 const route = new RouteControls();
-const channelCanvases = [];
+/** The canvases of the encoding's channels (made once the page starts). */
+let channels = [];
 /** A decision running longer than this (VIN on a big map) is dropped when the user changes the
  * policy, the map, the corner rule or the terrain, or resets, instead of being waited for: at
  * once if it has run this long already, else as soon as it has (see `STOPPING`). */
@@ -37,8 +41,6 @@ let source = { kind: 'builtin', name: 'default' };
 let lastLoadError = '';
 let rebuilding = false;
 let stoppedAtGoal = false;
-/** Weights the user gave the GOSELO CNN ({ name, bytes, card, parameters }); null: the shipped ones. */
-let weights = null;
 const edits = new EditHistory();
 let stroke = null;        // the stroke being painted: the cells before it and its paint calls
 /** A notice the status line keeps for a few seconds over "driving to the goal". */
@@ -52,11 +54,20 @@ const changed = (now, last) => !last || now.some((v, i) => v !== last[i]);
 
 const worker = new DecisionWorker({ onView: accept, onError: (m) => showError(`The decision worker failed: ${m}`) });
 const call = (op, args) => worker.call(op, args);
+const weights = new WeightsControl({
+  call, beforeChange: () => dropSlowDecision({ resume: true }), failed: showError,
+  changed: (message) => {
+    resetTiming();
+    if (message) { $('error').hidden = true; say($('status'), message, 'ok'); }
+  },
+});
+const workerWeights = () => weights.forWorker();
 const tasks = new Tasks({
   call, dropSlowDecision, showError, snap: () => snap, budget: () => budget,
   started: async () => { prev = null; view.resetVisits(); await refreshOptimal(); setPlaying(true); },
   play: () => setPlaying(true), stopAtGoal,
 });
+const maps = new MapPicker({ load, tasks, showError, play: () => setPlaying(true) });
 
 function accept(v) {
   snap = v;
@@ -171,11 +182,6 @@ function setSpacing() {
   if ($('route').checked) setting('route', route.setting());
 }
 
-/** How many map loads have begun, and how many maps were picked from the list: a picked map,
- * which loads after its file arrives and then fetches its scenario file, goes no further once
- * another map was picked or another load has begun. */
-let loads = 0, picks = 0;
-
 /** The last id given to a map (`load`'s `map`; the worker's snapshots say which it holds).
  * The edits name the map the page showed when the user made them: one that reaches the
  * worker after a load has replaced that map is dropped there (worker.js, `aimed`). */
@@ -186,7 +192,7 @@ let mapIds = 0;
  * after a dropped decision (`dropSlowDecision`), the same map again. (Not "while
  * `rebuilding`": a map the user loads during a rebuild is a new map.) */
 async function load(src, extra = {}, { rebuild = false, keepScenarios = rebuild } = {}) {
-  if (!rebuild) loads++; // (a dropped decision's rebuild, inside a load or not, is no new map)
+  if (!rebuild) maps.began(); // (a dropped decision's rebuild, inside a load or not, is no new map)
   try {
     if (!rebuild) await dropSlowDecision();
     // A rebuild after a dropped decision is the same map: the edits aimed at it still apply.
@@ -274,7 +280,7 @@ function frame(now) {
       drawn.world = world;
     }
     if (snap.encoding !== drawn.encoding) {
-      drawChannels(channelCanvases, snap.encoding, snap.encodingSize);
+      drawChannels(channels, snap.encoding, snap.encodingSize);
       drawn.encoding = snap.encoding;
     }
     const rose = [snap, lastDir, blockedAt];
@@ -334,63 +340,14 @@ async function setting(op, args, after) {
 
 async function upload(file) {
   try {
-    if (/\.scen$/i.test(file.name)) {
-      tasks.show(await tasks.fromFile(file.name, await file.text()));
+    const got = await readUpload(file);
+    if (got.scen !== undefined) {
+      tasks.show(await tasks.fromFile(file.name, got.scen));
       say($('status'), `loaded ${file.name}`, 'ok');
-    } else if (/\.png$/i.test(file.name) || file.type === 'image/png') {
-      const bmp = await createImageBitmap(file);
-      const c = document.createElement('canvas');
-      c.width = bmp.width; c.height = bmp.height;
-      const g = c.getContext('2d');
-      g.drawImage(bmp, 0, 0);
-      const rgba = new Uint8Array(g.getImageData(0, 0, c.width, c.height).data.buffer);
-      await loadOrThrow({ kind: 'rgba', width: c.width, height: c.height, rgba }, file.name);
-    } else if (/\.json$/i.test(file.name)) {
-      await importScenario(await file.text());
-    } else {
-      await loadOrThrow({ kind: 'movingai', text: await file.text() }, file.name);
-    }
+    } else if (got.scenario !== undefined) await importScenario(got.scenario);
+    else await loadOrThrow(got.source, file.name);
   } catch (e) {
     showError(`${file.name}: ${e.message} (the current map is unchanged)`);
-  }
-}
-
-/** The user's weights as the workers take them, or null. */
-function workerWeights() { return weights && { bytes: weights.bytes, card: weights.card }; }
-
-function showWeights() {
-  $('weights-name').textContent = weights ? `${weights.name} (${weights.parameters.toLocaleString('en')} parameters)` : 'shipped';
-  $('weights-shipped').hidden = !weights;
-}
-
-/** Weights files chosen by the user: the GOSELO CNN drives with them from here on (and in
- * every map and comparison after), or the page says why not and keeps the ones it has. */
-async function loadWeights(files) {
-  let name = 'the weights';
-  try {
-    const w = await readWeights(files);
-    name = w.name;
-    await dropSlowDecision({ resume: true });
-    const parameters = await call('weights', { bytes: w.bytes, card: w.card });
-    weights = { ...w, parameters };
-    showWeights();
-    resetTiming();
-    $('error').hidden = true;
-    say($('status'), $('policy').value === 'cnn' ? `the GOSELO CNN drives with ${w.name}` : `loaded ${w.name}: the GOSELO CNN drives with them once chosen`, 'ok');
-  } catch (e) {
-    if (e.message !== INTERRUPTED) showError(`${name}: ${e.message} (the CNN keeps the weights it had)`);
-  }
-}
-
-async function shippedWeights() {
-  try {
-    await dropSlowDecision({ resume: true });
-    await call('shippedWeights');
-    weights = null;
-    showWeights();
-    resetTiming();
-  } catch (e) {
-    if (e.message !== INTERRUPTED) showError(e.message);
   }
 }
 
@@ -462,42 +419,9 @@ async function comparePolicies() {
 async function main() {
   const missing = unsupported();
   if (missing) throw new Error(missing);
-  const titles = ['obstacles, L+4', 'obstacles, 4L', 'obstacles, 8L', 'visits, L+4', 'visits, 4L', 'visits, 8L',
-    'corner rule (white: corners may be cut)'];
-  for (const title of titles) {
-    const cv = document.createElement('canvas');
-    cv.title = title;
-    $('channels').append(cv);
-    channelCanvases.push(cv);
-  }
-  // The built-in maps the module has, first in the list; the sample maps after them.
-  for (const name of await call('builtinNames')) $('map').append(new Option(name, `builtin:${name}`));
-  for (const kind of await call('mapKinds')) $('gen-kind').append(new Option(kind));
-  fetch('www/maps/index.json').then((r) => (r.ok ? r.json() : [])).then((names) => {
-    for (const n of names) $('map').append(new Option(`MovingAI: ${n}`, `movingai:${n}`));
-  }).catch(() => {});
-  $('map').onchange = async () => {
-    const [kind, name] = $('map').value.split(/:(.*)/s);
-    const pick = ++picks;
-    if (kind === 'builtin') await load({ kind: 'builtin', name });
-    else {
-      const before = loads;
-      const text = await (await fetch(`www/maps/${name}`)).text();
-      if (pick !== picks || loads !== before) return; // another map was picked or loaded meanwhile
-      const mine = before + 1; // the count this load makes
-      if (await load({ kind: 'movingai', text })) {
-        // Its scenario file, where the build copied one, unless another map came meanwhile.
-        const scen = await fetch(`www/maps/${name}.scen`).catch(() => null);
-        try {
-          const set = scen?.ok ? await tasks.fromFile(`${name}.scen`, await scen.text()) : null;
-          if (set && loads === mine) tasks.show(set);
-        } catch (e) {
-          if (loads === mine) showError(`${name}.scen: ${e.message}`);
-        }
-      }
-    }
-    setPlaying(true);
-  };
+  channels = channelCanvases($('channels'));
+  await maps.fill(call);
+  $('map').onchange = () => maps.pick();
   // The size and seed as typed, refused with the field's range (the size field's min and max).
   $('generate').onclick = async () => {
     const size = $('gen-size');
@@ -514,8 +438,8 @@ async function main() {
   };
   $('upload').onchange = (e) => { const f = e.target.files[0]; if (f) upload(f); e.target.value = ''; };
   $('policy').onchange = () => setting('policy', { name: $('policy').value }, resetTiming);
-  $('weights-file').onchange = (e) => { const f = Array.from(e.target.files); e.target.value = ''; if (f.length) loadWeights(f); };
-  $('weights-shipped').onclick = shippedWeights;
+  $('weights-file').onchange = (e) => { const f = Array.from(e.target.files); e.target.value = ''; if (f.length) weights.load(f); };
+  $('weights-shipped').onclick = () => weights.useShipped();
   $('show-expert').onchange = refreshExpertPath;
   $('unknown').onchange = () => setting('unknown', { on: $('unknown').checked }, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
   $('corner').onchange = () => setting('corner', { name: $('corner').value }, refreshOptimal);
@@ -526,12 +450,7 @@ async function main() {
   $('step').onclick = () => { setPlaying(false); step(); };
   $('reset').onclick = () => setting('reset', {}, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
   $('speed').oninput = () => { $('speed-v').textContent = $('speed').value; };
-  $('export').onclick = () => {
-    if (!snap) return;
-    const blob = new Blob([currentScenario()], { type: 'application/json' });
-    const a = Object.assign(document.createElement('a'), { href: URL.createObjectURL(blob), download: 'goselo-scenario.json' });
-    a.click();
-  };
+  $('export').onclick = () => { if (snap) download('goselo-scenario.json', currentScenario()); };
   $('share').onclick = async () => {
     if (!snap) return;
     const url = location.href.split('#')[0] + toUrlHash(currentScenario());
@@ -541,29 +460,7 @@ async function main() {
   $('undo').onclick = () => undoRedo(false);
   $('redo').onclick = () => undoRedo(true);
   showHistory();
-  window.addEventListener('keydown', (e) => {
-    // Keys typed into a field are the field's; a focused checkbox or slider leaves the letters
-    // to the page (and the space bar to itself).
-    const t = e.target;
-    const field = t.tagName === 'INPUT' && !['checkbox', 'radio', 'range'].includes(t.type);
-    if (field || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA') return;
-    const key = e.key.toLowerCase();
-    if ((e.ctrlKey || e.metaKey) && (key === 'z' || key === 'y')) {
-      undoRedo(key === 'y' || e.shiftKey);
-      e.preventDefault();
-    } else if (e.ctrlKey || e.metaKey || e.altKey) {
-      // The browser's own shortcuts (Ctrl+R is not Reset).
-    } else if (e.key === ' ') {
-      if (t.tagName !== 'INPUT') { $('play').click(); e.preventDefault(); }
-    }
-    else if (e.key === 's') $('step').click();
-    else if (e.key === 'r') $('reset').click();
-    else if (e.key === 'c') $('compare').click();
-    else if (e.key === 'n' && tasks.scens) $('scen-next').click();
-    else if (e.key === 'g') $('random-goal').click();
-    else if (e.key === 'e') document.querySelector('input[value=erase]').click();
-    else if (e.key === 'w') document.querySelector('input[value=wall]').click();
-  });
+  attachKeys({ undoRedo, hasScenarios: () => Boolean(tasks.scens) });
   window.addEventListener('resize', () => view.resize());
   $('error').onclick = () => { $('error').hidden = true; };
   attachInput($('world'), {

@@ -218,6 +218,20 @@ export function drawRobot(ctx, pose, cell, canvas) {
 /** Whether channel `c` holds obstacles: the three GOSELO obstacle crops and the local view's first. */
 const isObstacle = (c) => c < 3 || c === 6;
 
+/** What the encoding's channels show, one canvas each, in the encoding's order. */
+const CHANNEL_TITLES = ['obstacles, L+4', 'obstacles, 4L', 'obstacles, 8L', 'visits, L+4', 'visits, 4L', 'visits, 8L',
+  'corner rule (white: corners may be cut)'];
+
+/** One titled canvas per channel, appended to `parent`; returns them for drawChannels. */
+export function channelCanvases(parent) {
+  return CHANNEL_TITLES.map((title) => {
+    const cv = document.createElement('canvas');
+    cv.title = title;
+    parent.append(cv);
+    return cv;
+  });
+}
+
 /**
  * The encoding's channels (channel-planar Float32Array: six GOSELO channels and, for weights
  * trained on goselo-rule, the corner rule's plane) into small canvases; canvases beyond the
