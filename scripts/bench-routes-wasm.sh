@@ -5,5 +5,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner
-cargo test --release --target wasm32-unknown-unknown --features route-bench --test wasm \
+cargo test --release --target wasm32-unknown-unknown -p goselo-lab --test route_bench_wasm \
   -- --include-ignored --nocapture route_planners 2>&1 | grep '^{'

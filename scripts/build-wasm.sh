@@ -4,7 +4,8 @@
 # www/maps/ for the demo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-wasm-pack build --profile wasm-release --target web --mode no-install --out-dir pkg "$@"
+# (`-p goselo`: the runtime crate alone; the workspace's default members include the lab.)
+wasm-pack build --profile wasm-release --target web --mode no-install --out-dir pkg "$@" . -- -p goselo
 # wasm-opt from npm's binaryen (Debian's binaryen 108 produces modules that crash on load).
 if [ -x node_modules/.bin/wasm-opt ]; then
   node_modules/.bin/wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int \
@@ -25,3 +26,5 @@ if [ -d "$SAMPLES" ]; then
   done
 fi
 (IFS=,; echo "[${names[*]}]") > www/maps/index.json
+# The module's size as it is downloaded: raw, and gzipped as a static host sends it.
+echo "[build-wasm] pkg/goselo_bg.wasm: $(wc -c < pkg/goselo_bg.wasm) bytes, $(gzip -9 -c pkg/goselo_bg.wasm | wc -c) gzipped"

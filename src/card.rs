@@ -4,25 +4,70 @@
 
 use crate::encoder::InputKind;
 use crate::model::{shipped_config, Cpu, GoseloNet, GoseloNetConfig, SHIPPED_INPUT};
+use crate::weights::WeightsError;
+
+/// A card, or weights with their card, that cannot be used.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum CardError {
+    /// The card's text is not a training card (serde's reason).
+    #[error("{0}")]
+    Json(String),
+    /// A card file that is not a training card.
+    #[error("{path}: {reason}")]
+    File { path: String, reason: String },
+    /// The card given with a user's weights is not a training card.
+    #[error("cannot read the card: {0}")]
+    Given(String),
+    /// The weights were trained on an input the page's GOSELO map is not.
+    #[error("these weights were trained on the '{0}' input; here the network sees the GOSELO map")]
+    Input(InputKind),
+    /// The card's network takes other inputs than the navigator encodes.
+    #[error(
+        "the card's network takes {channels} channels of {side}×{side} pixels; the GOSELO map \
+         here is {want} of {size}×{size}"
+    )]
+    Shape {
+        channels: usize,
+        side: usize,
+        want: usize,
+        size: usize,
+    },
+    #[error("the card's network has a layer of width 0")]
+    ZeroWidth,
+    /// More parameters than [`MAX_USER_PARAMETERS`] (`None`: more than a `usize` counts).
+    #[error(
+        "the card's network has {} parameters; at most {MAX_USER_PARAMETERS} are loaded here",
+        .0.map_or("too many".to_string(), |n| n.to_string())
+    )]
+    TooLarge(Option<usize>),
+    /// The weights do not fit the card's network.
+    #[error(transparent)]
+    Weights(#[from] WeightsError),
+}
 
 /// The network shape written on a training card (`goselo train` writes `FILE.json` beside
 /// `FILE.bin`): `None` when there is no such file, an error when it cannot be read. Cards
 /// written before the shape named its input channels get them from the card's input kind.
-pub fn network_of_card(card: &std::path::Path) -> Option<Result<GoseloNetConfig, String>> {
+pub fn network_of_card(card: &std::path::Path) -> Option<Result<GoseloNetConfig, CardError>> {
     trained_on(card).map(|r| r.map(|(net, _)| net))
 }
 
 /// The network shape and the input written on a training card ([`network_of_card`], with the
 /// input the weights were trained on).
-pub fn trained_on(card: &std::path::Path) -> Option<Result<(GoseloNetConfig, InputKind), String>> {
+pub fn trained_on(
+    card: &std::path::Path,
+) -> Option<Result<(GoseloNetConfig, InputKind), CardError>> {
     let text = std::fs::read_to_string(card).ok()?;
-    Some(card_network(&text).map_err(|e| format!("{}: {e}", card.display())))
+    Some(card_network(&text).map_err(|e| CardError::File {
+        path: card.display().to_string(),
+        reason: e.to_string(),
+    }))
 }
 
 /// The network shape and the input a training card's text names (the input is GOSELO's on
 /// cards that do not say; cards written before the shape named its input channels get them
 /// from the input).
-pub fn card_network(text: &str) -> Result<(GoseloNetConfig, InputKind), String> {
+pub fn card_network(text: &str) -> Result<(GoseloNetConfig, InputKind), CardError> {
     /// The parts of a card read here; the others are left alone.
     #[derive(serde::Deserialize)]
     struct Card {
@@ -42,8 +87,8 @@ pub fn card_network(text: &str) -> Result<(GoseloNetConfig, InputKind), String> 
         #[serde(default)]
         input: InputKind,
     }
-    let card: Card =
-        serde_json::from_str(crate::formats::without_bom(text)).map_err(|e| e.to_string())?;
+    let card: Card = serde_json::from_str(crate::formats::without_bom(text))
+        .map_err(|e| CardError::Json(e.to_string()))?;
     let (net, input) = (card.network, card.config.input);
     let config = GoseloNetConfig::new()
         .with_in_channels(net.in_channels.unwrap_or(input.channels()))
@@ -66,38 +111,29 @@ pub fn user_network(
     bytes: &[u8],
     card: Option<&str>,
     size: usize,
-) -> Result<(GoseloNet<Cpu>, InputKind), String> {
+) -> Result<(GoseloNet<Cpu>, InputKind), CardError> {
     let (config, input) = match card {
-        Some(text) => card_network(text).map_err(|e| format!("cannot read the card: {e}"))?,
+        Some(text) => card_network(text).map_err(|e| CardError::Given(e.to_string()))?,
         None => (shipped_config(), SHIPPED_INPUT),
     };
     if !matches!(input, InputKind::Goselo | InputKind::GoseloRule) {
-        return Err(format!(
-            "these weights were trained on the '{}' input; here the network sees the GOSELO map",
-            input.name()
-        ));
+        return Err(CardError::Input(input));
     }
     if config.in_channels != input.channels() || config.input != size {
-        return Err(format!(
-            "the card's network takes {} channels of {}×{} pixels; the GOSELO map here is {} of {size}×{size}",
-            config.in_channels,
-            config.input,
-            config.input,
-            input.channels()
-        ));
+        return Err(CardError::Shape {
+            channels: config.in_channels,
+            side: config.input,
+            want: input.channels(),
+            size,
+        });
     }
     let [c1, c2, c3] = config.channels;
     if [c1, c2, c3, config.hidden].contains(&0) {
-        return Err("the card's network has a layer of width 0".into());
+        return Err(CardError::ZeroWidth);
     }
     match config.parameters() {
         Some(n) if n <= MAX_USER_PARAMETERS => {}
-        n => {
-            return Err(format!(
-            "the card's network has {} parameters; at most {MAX_USER_PARAMETERS} are loaded here",
-            n.map_or("too many".to_string(), |n| n.to_string())
-        ))
-        }
+        n => return Err(CardError::TooLarge(n)),
     }
     Ok((
         GoseloNet::from_bytes(&config, bytes, &Default::default())?,
@@ -213,7 +249,7 @@ mod tests {
         for (bytes, card, size, why) in cases {
             match user_network(bytes, card.as_deref(), size) {
                 Ok(_) => assert!(why.is_empty(), "accepted, expected: {why}"),
-                Err(e) => assert!(!why.is_empty() && e.contains(why), "{e}"),
+                Err(e) => assert!(!why.is_empty() && e.to_string().contains(why), "{e}"),
             }
         }
     }
@@ -255,7 +291,7 @@ mod tests {
         let net = network_of_card(&card).unwrap().unwrap();
         assert_eq!(net.in_channels, 8);
         std::fs::write(&card, r#"{"config": {}}"#).unwrap();
-        let e = network_of_card(&card).unwrap().unwrap_err();
+        let e = network_of_card(&card).unwrap().unwrap_err().to_string();
         assert!(e.contains("missing field `network`"), "{e}");
         std::fs::remove_dir_all(&dir).unwrap();
     }

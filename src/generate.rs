@@ -64,8 +64,8 @@ impl MapKind {
 }
 
 impl std::str::FromStr for MapKind {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = crate::names::UnknownName;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
         names::parse("map kind", s, &MapKind::ALL, MapKind::name)
     }
 }

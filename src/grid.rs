@@ -158,8 +158,8 @@ impl CornerRule {
 }
 
 impl std::str::FromStr for CornerRule {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = crate::names::UnknownName;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
         let (all, aliases) = (&CornerRule::ALL, &CornerRule::ALIASES);
         crate::names::parse_or_alias("corner rule", s, all, CornerRule::name, aliases)
     }

@@ -6,42 +6,29 @@
 //! [`encoder`] turns map + visits + agent + goal into the 6-channel GOSELO tensor; a
 //! [`policy::Policy`] scores the eight moves; the [`navigator::Navigator`] records visits,
 //! decides, avoids and moves; `wasm` exposes it to the page.
+//!
+//! This crate is what the page and the npm package run. What trains and measures (datasets,
+//! training, the results table, benchmarks, the `goselo` command) is the `goselo-lab` crate in
+//! `lab/`, which depends on this one.
 
-#[cfg(not(target_arch = "wasm32"))]
-pub mod average;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod bench;
 pub mod builtin;
 pub mod card;
-pub mod dataset;
 pub mod encoder;
 pub mod eval;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod evalcli;
 pub mod formats;
 pub mod generate;
 pub mod grid;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod horizon;
 pub mod model;
 pub mod names;
 pub mod navigator;
 pub mod planner;
 pub mod policy;
 pub mod pyramid;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod results;
 pub mod route;
-#[cfg(any(not(target_arch = "wasm32"), feature = "route-bench"))]
-pub mod route_bench;
 pub mod sat;
 pub mod scenarios;
 pub mod sensor;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod train;
 pub mod vin;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod vintrain;
 pub mod weights;
 
 #[cfg(target_arch = "wasm32")]

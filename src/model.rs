@@ -6,7 +6,8 @@
 //! the goal). The authors used AlexNet (58 M parameters at 224²); this one has 0.16 M.
 
 use crate::encoder::{Encoding, InputKind};
-use crate::policy::{Observation, Policy};
+use crate::policy::{EncodingMismatch, Observation, Policy};
+use crate::weights::WeightsError;
 use burn::config::Config;
 use burn::module::Module;
 use burn::nn::conv::{Conv2d, Conv2dConfig};
@@ -21,6 +22,33 @@ mod inference;
 pub use compare::{compare_weights, parameter_values, WeightsDiff};
 use inference::host_floats;
 pub use inference::Inference;
+
+/// Weights for a network could not be had or compared.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ModelError {
+    /// The weights are not a record of the network.
+    #[error(transparent)]
+    Weights(#[from] WeightsError),
+    /// A baseline's weights file could not be read.
+    #[error("cannot read {path}: {reason}")]
+    Read { path: String, reason: String },
+    /// The card beside the weights could not be read.
+    #[error(transparent)]
+    Card(#[from] crate::card::CardError),
+    /// The card says the weights were trained on another input.
+    #[error("{path} was trained on the '{trained}' input, not '{wanted}'")]
+    OtherInput {
+        path: String,
+        trained: InputKind,
+        wanted: InputKind,
+    },
+    /// One of two weights files to compare could not be read (`which`: first or second).
+    #[error("the {which} file: {source}")]
+    Compare {
+        which: &'static str,
+        source: WeightsError,
+    },
+}
 
 /// The inference backend: burn's ndarray backend on the CPU (natively and in wasm).
 pub type Cpu = burn::backend::NdArray<f32>;
@@ -142,7 +170,7 @@ impl<B: Backend> GoseloNet<B> {
         config: &GoseloNetConfig,
         bytes: &[u8],
         device: &B::Device,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, WeightsError> {
         crate::weights::load::<B, _, HalfPrecisionSettings>(
             config.init::<B>(device),
             bytes,
@@ -169,7 +197,7 @@ pub fn weights_path(input: InputKind) -> std::path::PathBuf {
 /// or this crate's (the baselines are not embedded in the web build), shaped as the card
 /// beside it says ([`crate::card::trained_on`]; [`config_for`] when there is no card), and
 /// an error when the card says they were trained on another input.
-pub fn load_weights(input: InputKind) -> Result<(GoseloNetConfig, Vec<u8>), String> {
+pub fn load_weights(input: InputKind) -> Result<(GoseloNetConfig, Vec<u8>), ModelError> {
     if input == SHIPPED_INPUT {
         return Ok((shipped_config(), SHIPPED_WEIGHTS.to_vec()));
     }
@@ -178,20 +206,21 @@ pub fn load_weights(input: InputKind) -> Result<(GoseloNetConfig, Vec<u8>), Stri
     let (path, bytes) = match std::fs::read(&rel) {
         Ok(b) => (rel, b),
         Err(_) => {
-            let b =
-                std::fs::read(&here).map_err(|e| format!("cannot read {}: {e}", here.display()))?;
+            let b = std::fs::read(&here).map_err(|e| ModelError::Read {
+                path: here.display().to_string(),
+                reason: e.to_string(),
+            })?;
             (here, b)
         }
     };
     let card = path.with_extension("json");
     let config = match crate::card::trained_on(&card).transpose()? {
         Some((_, trained)) if trained != input => {
-            return Err(format!(
-                "{} was trained on the '{}' input, not '{}'",
-                path.display(),
-                trained.name(),
-                input.name()
-            ))
+            return Err(ModelError::OtherInput {
+                path: path.display().to_string(),
+                trained,
+                wanted: input,
+            })
         }
         Some((config, _)) => config,
         None => config_for(input),
@@ -205,7 +234,7 @@ pub fn shipped_config() -> GoseloNetConfig {
 }
 
 /// The shipped network on the CPU backend.
-pub fn shipped() -> Result<GoseloNet<Cpu>, String> {
+pub fn shipped() -> Result<GoseloNet<Cpu>, WeightsError> {
     GoseloNet::from_bytes(&shipped_config(), SHIPPED_WEIGHTS, &Default::default())
 }
 
@@ -256,7 +285,7 @@ pub struct CnnPolicy<B: Backend = Cpu> {
 
 impl CnnPolicy<Cpu> {
     /// The policy with the shipped weights.
-    pub fn shipped() -> Result<Self, String> {
+    pub fn shipped() -> Result<Self, WeightsError> {
         Ok(Self::with_input(
             shipped()?,
             Default::default(),
@@ -319,7 +348,7 @@ impl<B: Backend> CnnPolicy<B> {
         both.extend(enc.data.chunks(s).flat_map(|row| row.iter().rev()));
         let v = self.inference.logits(&both, [2, c, s, s]);
         for (k, out) in l.iter_mut().enumerate() {
-            *out = 0.5 * (v[k] + v[8 + crate::dataset::mirror_class(k)]);
+            *out = 0.5 * (v[k] + v[8 + crate::encoder::mirror_class(k)]);
         }
         l
     }
@@ -346,18 +375,20 @@ impl<B: Backend> Policy for CnnPolicy<B> {
         Some(self.net.input_shape().1)
     }
 
-    fn check_encoding_size(&self, size: usize) -> Result<(), String> {
+    fn check_encoding_size(&self, size: usize) -> Result<(), EncodingMismatch> {
         let (channels, side) = self.net.input_shape();
         let want = self.input.channels();
         if channels == want && size.div_ceil(8) * 8 == side {
             return Ok(());
         }
-        Err(format!(
-            "the {} policy's network takes {channels} channels of side {} to {side}; the \
-             navigator encodes {want} channels of side {size}",
-            self.name(),
-            side.saturating_sub(7),
-        ))
+        Err(EncodingMismatch {
+            policy: self.name(),
+            channels,
+            min_side: side.saturating_sub(7),
+            side,
+            want,
+            size,
+        })
     }
 
     fn escapes_loops(&self) -> bool {

@@ -20,6 +20,16 @@ pub fn or_list<'a>(names: impl IntoIterator<Item = &'a str>) -> String {
     }
 }
 
+/// A name that no kind of its sort has: what was asked for (`what`: "map kind", "policy"),
+/// the name given and the names it takes, as a sentence lists them.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown {what} '{given}' (expected {expected})")]
+pub struct UnknownName {
+    pub what: String,
+    pub given: String,
+    pub expected: String,
+}
+
 /// The kind in `all` whose `name` is `s`, else an error naming `what` was asked for and every
 /// name it takes: the body of each named kind's `FromStr`.
 ///
@@ -28,14 +38,14 @@ pub fn or_list<'a>(names: impl IntoIterator<Item = &'a str>) -> String {
 /// use goselo::names::parse;
 /// assert_eq!(parse("map kind", "maze", &MapKind::ALL, MapKind::name), Ok(MapKind::Maze));
 /// let err = parse("map kind", "lava", &MapKind::ALL, MapKind::name).unwrap_err();
-/// assert!(err.starts_with("unknown map kind 'lava' (expected vin, rooms,"));
+/// assert!(err.to_string().starts_with("unknown map kind 'lava' (expected vin, rooms,"));
 /// ```
 pub fn parse<T: Copy>(
     what: &str,
     s: &str,
     all: &[T],
     name: fn(T) -> &'static str,
-) -> Result<T, String> {
+) -> Result<T, UnknownName> {
     parse_or_alias(what, s, all, name, &[])
 }
 
@@ -49,7 +59,8 @@ pub fn parse<T: Copy>(
 /// let p = |s| parse_or_alias("corner rule", s, &CornerRule::ALL, CornerRule::name, &aliases);
 /// assert_eq!(p("no-cut"), Ok(CornerRule::NoCut));
 /// assert_eq!(p("cut"), Ok(CornerRule::Cut));
-/// assert_eq!(p("diagonal").unwrap_err(), "unknown corner rule 'diagonal' (expected nocut or cut)");
+/// let err = p("diagonal").unwrap_err().to_string();
+/// assert_eq!(err, "unknown corner rule 'diagonal' (expected nocut or cut)");
 /// ```
 pub fn parse_or_alias<T: Copy>(
     what: &str,
@@ -57,20 +68,20 @@ pub fn parse_or_alias<T: Copy>(
     all: &[T],
     name: fn(T) -> &'static str,
     aliases: &[(&str, T)],
-) -> Result<T, String> {
+) -> Result<T, UnknownName> {
     all.iter()
         .copied()
         .find(|&k| name(k) == s)
         .or_else(|| aliases.iter().find(|(a, _)| *a == s).map(|&(_, k)| k))
-        .ok_or_else(|| {
-            let names = all.iter().map(|&k| name(k));
-            format!("unknown {what} '{s}' (expected {})", or_list(names))
+        .ok_or_else(|| UnknownName {
+            what: what.to_string(),
+            given: s.to_string(),
+            expected: or_list(all.iter().map(|&k| name(k))),
         })
 }
 
 #[cfg(test)]
 mod tests {
-    use crate::dataset::MixKind;
     use crate::encoder::InputKind;
     use crate::generate::MapKind;
     use crate::grid::CornerRule;
@@ -80,12 +91,12 @@ mod tests {
 
     fn check<T>(all: &[T], name: fn(T) -> &'static str)
     where
-        T: FromStr<Err = String> + PartialEq + Debug + Copy,
+        T: FromStr<Err = super::UnknownName> + PartialEq + Debug + Copy,
     {
         for &k in all {
             assert_eq!(name(k).parse::<T>(), Ok(k));
         }
-        let err = "no-such-kind".parse::<T>().unwrap_err();
+        let err = "no-such-kind".parse::<T>().unwrap_err().to_string();
         assert!(err.contains("'no-such-kind'"), "{err}");
         for &k in all {
             assert!(err.contains(name(k)), "{err} lacks {}", name(k));
@@ -102,7 +113,6 @@ mod tests {
 
     #[test]
     fn every_kind_parses_its_name_and_the_error_lists_every_name() {
-        check(&MixKind::ALL, MixKind::name);
         check(&MapKind::ALL, MapKind::name);
         check(&InputKind::ALL, InputKind::name);
         check(&PolicyKind::ALL, PolicyKind::name);
@@ -121,11 +131,11 @@ mod tests {
             assert_eq!(alias.parse::<CornerRule>(), Ok(kind));
         }
         assert_eq!(
-            "x".parse::<PolicyKind>().unwrap_err(),
+            "x".parse::<PolicyKind>().unwrap_err().to_string(),
             "unknown policy 'x' (expected cnn, vin, reactive, novisits, expert or greedy)"
         );
         assert_eq!(
-            "x".parse::<CornerRule>().unwrap_err(),
+            "x".parse::<CornerRule>().unwrap_err().to_string(),
             "unknown corner rule 'x' (expected nocut or cut)"
         );
     }

@@ -7,7 +7,7 @@
 //!
 //! [`step`]: Navigator::step
 
-use crate::encoder::{Encoder, Encoding, InputKind, SizeError};
+use crate::encoder::{Encoder, EncoderError, Encoding, InputKind};
 use crate::grid::{Cell, CornerRule, Dir, Grid};
 use crate::planner;
 use crate::policy::{Observation, Policy};
@@ -458,10 +458,10 @@ pub enum NavigatorError {
     #[error("{0}")]
     Edit(#[from] EditError),
     #[error("{0}")]
-    Size(#[from] SizeError),
+    Encoder(#[from] EncoderError),
     /// The policy cannot take this navigator's encodings.
     #[error("{0}")]
-    Policy(String),
+    Policy(#[from] crate::policy::EncodingMismatch),
 }
 
 fn check_free(grid: &Grid, c: Cell) -> Result<(), EditError> {

@@ -29,6 +29,24 @@ pub struct Observation<'a> {
     pub encoding: Option<&'a Encoding>,
 }
 
+/// A policy's network does not take the encodings a navigator makes.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "the {policy} policy's network takes {channels} channels of side {min_side} to {side}; \
+     the navigator encodes {want} channels of side {size}"
+)]
+pub struct EncodingMismatch {
+    pub policy: &'static str,
+    /// The channels and the largest side the network takes (a side rounded up to a multiple
+    /// of 8 from `min_side` on gives the same network).
+    pub channels: usize,
+    pub min_side: usize,
+    pub side: usize,
+    /// The channels and the side the navigator encodes.
+    pub want: usize,
+    pub size: usize,
+}
+
 /// A navigation policy.
 pub trait Policy {
     /// Short name (`expert`, `greedy`, `cnn`, ...).
@@ -47,7 +65,7 @@ pub trait Policy {
 
     /// Whether this policy can drive a navigator that encodes at side `size`, and why not
     /// if it cannot (a network made for another input side).
-    fn check_encoding_size(&self, size: usize) -> Result<(), String> {
+    fn check_encoding_size(&self, size: usize) -> Result<(), EncodingMismatch> {
         let _ = size;
         Ok(())
     }
@@ -107,8 +125,8 @@ impl PolicyKind {
 }
 
 impl std::str::FromStr for PolicyKind {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = crate::names::UnknownName;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
         let (all, aliases) = (&PolicyKind::ALL, &PolicyKind::ALIASES);
         crate::names::parse_or_alias("policy", s, all, PolicyKind::name, aliases)
     }

@@ -160,7 +160,7 @@ impl<B: Backend> Vin<B> {
         config: &VinConfig,
         bytes: &[u8],
         device: &B::Device,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, crate::weights::WeightsError> {
         crate::weights::load::<B, _, FullPrecisionSettings>(
             config.init::<B>(device),
             bytes,
@@ -269,7 +269,7 @@ pub fn input_planes(grid: &Grid, goal: Cell) -> Vec<f32> {
 }
 
 /// The shipped VIN on the CPU backend.
-pub fn shipped() -> Result<Vin<crate::model::Cpu>, String> {
+pub fn shipped() -> Result<Vin<crate::model::Cpu>, crate::weights::WeightsError> {
     Vin::from_bytes(&VinConfig::new(), SHIPPED_VIN_WEIGHTS, &Default::default())
 }
 
@@ -284,7 +284,7 @@ pub struct VinPolicy<B: Backend = crate::model::Cpu> {
 }
 
 impl VinPolicy<crate::model::Cpu> {
-    pub fn shipped() -> Result<Self, String> {
+    pub fn shipped() -> Result<Self, crate::weights::WeightsError> {
         Ok(Self::new(shipped()?, Default::default()))
     }
 }

@@ -258,20 +258,38 @@ fn check_param<E: Element>(name: &str, raw: &RawParam, want: &[usize]) -> Result
     Ok(())
 }
 
+/// Weights that could not be read: bytes that are not a record of the network, or a record
+/// of another shape (the first parameter that differs), in words.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("cannot read {what}: {reason}")]
+pub struct WeightsError {
+    /// The weights, as the error names them ("the weights", "VIN's weights").
+    pub what: String,
+    /// What is wrong with them.
+    pub reason: String,
+}
+
 /// Loads `bytes`, a binary record written with precision `S`, into `fresh`, a network of the
-/// shape the record must have. `what` names the weights in the errors: bytes that are not
-/// such a record, or a record of another shape (the first parameter that differs).
-pub fn load<B, M, S>(fresh: M, bytes: &[u8], device: &B::Device, what: &str) -> Result<M, String>
+/// shape the record must have. `what` names the weights in the errors.
+pub fn load<B, M, S>(
+    fresh: M,
+    bytes: &[u8],
+    device: &B::Device,
+    what: &str,
+) -> Result<M, WeightsError>
 where
     B: Backend,
     M: Module<B>,
     S: PrecisionSettings,
 {
-    check_record::<B, M, S::FloatElem>(&fresh, bytes)
-        .map_err(|e| format!("cannot read {what}: {e}"))?;
+    let error = |reason: String| WeightsError {
+        what: what.to_string(),
+        reason,
+    };
+    check_record::<B, M, S::FloatElem>(&fresh, bytes).map_err(error)?;
     let record = BinBytesRecorder::<S, Vec<u8>>::default()
         .load(bytes.to_vec(), device)
-        .map_err(|e| format!("cannot read {what}: {e}"))?;
+        .map_err(|e| error(e.to_string()))?;
     Ok(fresh.load_record(record))
 }
 
@@ -280,7 +298,7 @@ mod tests {
     use super::*;
     use crate::model::{shipped_config, Cpu, GoseloNet, GoseloNetConfig, SHIPPED_WEIGHTS};
 
-    fn read(config: &GoseloNetConfig, bytes: &[u8]) -> Result<GoseloNet<Cpu>, String> {
+    fn read(config: &GoseloNetConfig, bytes: &[u8]) -> Result<GoseloNet<Cpu>, WeightsError> {
         GoseloNet::from_bytes(config, bytes, &Default::default())
     }
 
@@ -307,7 +325,7 @@ mod tests {
             (&[], "(metadata: the file ends early)"),
             (&SHIPPED_WEIGHTS[..1000], "(conv1: the file ends early)"),
         ] {
-            let e = read(&config, bytes).expect_err("refused");
+            let e = read(&config, bytes).expect_err("refused").to_string();
             assert!(
                 e.starts_with("cannot read the weights: not a burn binary record of this network "),
                 "{e}"
@@ -320,7 +338,7 @@ mod tests {
         take::<BurnMetadata>(&mut rest).unwrap();
         let mut text = SHIPPED_WEIGHTS[..SHIPPED_WEIGHTS.len() - rest.len()].to_vec();
         text.extend([b' '; 600]);
-        let e = read(&config, &text).expect_err("refused");
+        let e = read(&config, &text).expect_err("refused").to_string();
         assert!(
             e.contains("(conv1: bytes that no record of these layers holds: invalid value"),
             "{e}"
@@ -332,7 +350,9 @@ mod tests {
     fn a_record_of_another_shape_is_refused_by_name() {
         let dev = Default::default();
         let narrow = GoseloNetConfig::new().with_hidden(64).init::<Cpu>(&dev);
-        let e = read(&GoseloNetConfig::new(), &narrow.to_bytes()).expect_err("refused");
+        let e = read(&GoseloNetConfig::new(), &narrow.to_bytes())
+            .expect_err("refused")
+            .to_string();
         assert!(
             e.contains("fc1.weight is [768, 64], in this network [768, 192]"),
             "{e}"
@@ -345,7 +365,7 @@ mod tests {
         assert!(vin.is_err(), "GOSELO's weights are not VIN's");
     }
 
-    fn vin(bytes: &[u8]) -> Result<crate::vin::Vin<Cpu>, String> {
+    fn vin(bytes: &[u8]) -> Result<crate::vin::Vin<Cpu>, WeightsError> {
         crate::vin::Vin::from_bytes(&crate::vin::VinConfig::new(), bytes, &Default::default())
     }
 
@@ -380,7 +400,7 @@ mod tests {
         let n = SHIPPED_WEIGHTS.len();
         let mut longer = SHIPPED_WEIGHTS.to_vec();
         longer.push(0);
-        let e = read(&config, &longer).expect_err("refused");
+        let e = read(&config, &longer).expect_err("refused").to_string();
         assert!(
             e.ends_with("a byte after the record of this network"),
             "{e}"
@@ -389,16 +409,18 @@ mod tests {
         // and 8) and its type; the last value made infinite.
         let mut inf = SHIPPED_WEIGHTS.to_vec();
         inf[n - 5..n - 3].copy_from_slice(&0x7c00u16.to_le_bytes());
-        let e = read(&config, &inf).expect_err("refused");
+        let e = read(&config, &inf).expect_err("refused").to_string();
         assert!(
             e.contains("fc2.bias holds a value that is not a finite number"),
             "{e}"
         );
-        let e = vin(SHIPPED_WEIGHTS).expect_err("refused");
+        let e = vin(SHIPPED_WEIGHTS).expect_err("refused").to_string();
         assert!(e.starts_with("cannot read the VIN weights: "), "{e}");
         // VIN's record (full precision) has the layout of GOSELO's with 342 bytes more; its
         // first parameter says what differs.
-        let e = read(&config, crate::vin::SHIPPED_VIN_WEIGHTS).expect_err("refused");
+        let e = read(&config, crate::vin::SHIPPED_VIN_WEIGHTS)
+            .expect_err("refused")
+            .to_string();
         assert!(
             e.ends_with("conv1.weight is stored as F32, this network reads F16"),
             "{e}"
@@ -439,7 +461,9 @@ mod tests {
         let bias = &mut fc2.bias.as_mut().unwrap().param;
         let short = bias.bytes[..14].to_vec();
         *bias = TensorData::from_bytes_vec(short, [8], bias.dtype);
-        let e = read(&shipped_config(), &rewrite(&raw)).expect_err("refused");
+        let e = read(&shipped_config(), &rewrite(&raw))
+            .expect_err("refused")
+            .to_string();
         assert!(
             e.ends_with("fc2.bias has 14 bytes of values, its shape [8] needs 16"),
             "{e}"

@@ -175,8 +175,24 @@ fn visit_units_are_bounded() {
 }
 
 #[test]
-fn bad_sizes_are_errors() {
+fn bad_sizes_and_visit_counts_are_errors() {
     let g = Grid::new(4, 4).unwrap();
-    assert!(Encoder::new(&g, &[0; 16], 3).is_err());
+    assert_eq!(
+        Encoder::new(&g, &[0; 16], 3).err(),
+        Some(EncoderError::Size(3))
+    );
     assert!(Encoder::new(&g, &[0; 16], MAX_SIZE + 1).is_err());
+    let short = Encoder::new(&g, &[0; 15], 16).err().unwrap();
+    assert_eq!(
+        short,
+        EncoderError::Visits {
+            cells: 16,
+            visits: 15
+        }
+    );
+    assert_eq!(
+        short.to_string(),
+        "one visit count per cell: the map has 16 cells, 15 counts were given"
+    );
+    assert!(Encoder::new(&g, &[0; 16], 16).is_ok());
 }

@@ -1,7 +1,7 @@
 //! Two weight files compared value by value ([`compare_weights`]): how `goselo compare`
 //! checks that a training wrote the shipped weights again.
 
-use super::{Cpu, GoseloNet, GoseloNetConfig};
+use super::{Cpu, GoseloNet, GoseloNetConfig, ModelError};
 use burn::module::Module;
 use burn::tensor::backend::Backend;
 use burn::tensor::Tensor;
@@ -43,12 +43,12 @@ pub fn compare_weights(
     config: &GoseloNetConfig,
     a: &[u8],
     b: &[u8],
-) -> Result<WeightsDiff, String> {
+) -> Result<WeightsDiff, ModelError> {
     let device = Default::default();
-    let load = |bytes: &[u8], which: &str| {
+    let load = |bytes: &[u8], which: &'static str| {
         GoseloNet::<Cpu>::from_bytes(config, bytes, &device)
             .map(|n| parameter_values(&n))
-            .map_err(|e| format!("the {which} file: {e}"))
+            .map_err(|source| ModelError::Compare { which, source })
     };
     let (a, b) = (load(a, "first")?, load(b, "second")?);
     let differ = a
@@ -102,7 +102,9 @@ mod tests {
         let other = GoseloNetConfig::new()
             .with_hidden(64)
             .init::<Cpu>(&Default::default());
-        let e = compare_weights(&cfg, SHIPPED_WEIGHTS, &other.to_bytes()).unwrap_err();
+        let e = compare_weights(&cfg, SHIPPED_WEIGHTS, &other.to_bytes())
+            .unwrap_err()
+            .to_string();
         assert!(e.starts_with("the second file: "), "{e}");
     }
 }

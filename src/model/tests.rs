@@ -101,7 +101,7 @@ fn each_network_loads_with_the_shape_on_its_card() {
     );
     // weights/goselo.bin is the shipped input's: another input has no weights of its own.
     if SHIPPED_INPUT != InputKind::Goselo {
-        let e = load_weights(InputKind::Goselo).unwrap_err();
+        let e = load_weights(InputKind::Goselo).unwrap_err().to_string();
         let says =
             format!("weights/goselo.bin was trained on the '{SHIPPED_INPUT}' input, not 'goselo'");
         assert!(e.ends_with(&says), "{e}");

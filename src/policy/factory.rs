@@ -4,7 +4,7 @@
 
 use super::{ExpertPolicy, GreedyPolicy, Policy, PolicyKind};
 use crate::encoder::InputKind;
-use crate::model::{CnnPolicy, Cpu, GoseloNet};
+use crate::model::{CnnPolicy, Cpu, GoseloNet, ModelError};
 use crate::vin::{Vin, VinPolicy};
 
 /// How the CNN policies decide (both on by default; off gives the paper's rollout).
@@ -45,35 +45,18 @@ pub enum Weights {
 }
 
 /// Why a policy could not be made.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum FactoryError {
     /// Weights were given to a policy that has none (the expert, greedy).
+    #[error("the {} policy has no weights to load", .0.name())]
     NoWeights(PolicyKind),
     /// Weights of the other network were given (a VIN to a CNN policy, or the reverse).
+    #[error("these are not weights of the {} policy's network", .0.name())]
     OtherNetwork(PolicyKind),
     /// The shipped weights could not be read (a baseline's file missing, say).
-    Shipped(String),
+    #[error(transparent)]
+    Shipped(#[from] ModelError),
 }
-
-impl std::fmt::Display for FactoryError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            FactoryError::NoWeights(k) => {
-                write!(f, "the {} policy has no weights to load", k.name())
-            }
-            FactoryError::OtherNetwork(k) => {
-                write!(
-                    f,
-                    "these are not weights of the {} policy's network",
-                    k.name()
-                )
-            }
-            FactoryError::Shipped(e) => f.write_str(e),
-        }
-    }
-}
-
-impl std::error::Error for FactoryError {}
 
 impl PolicyKind {
     /// The input this kind's network is shown with its shipped weights (`None`: not a CNN
@@ -128,9 +111,9 @@ impl PolicyFactory {
             (PolicyKind::Expert | PolicyKind::Greedy, Some(_)) => {
                 return Err(FactoryError::NoWeights(kind))
             }
-            (PolicyKind::Vin, None) => Made::Vin(Box::new(
-                crate::vin::shipped().map_err(FactoryError::Shipped)?,
-            )),
+            (PolicyKind::Vin, None) => {
+                Made::Vin(Box::new(crate::vin::shipped().map_err(ModelError::from)?))
+            }
             (PolicyKind::Vin, Some(Weights::Vin(net))) => Made::Vin(Box::new(net)),
             (PolicyKind::Vin, Some(Weights::Cnn(..))) => {
                 return Err(FactoryError::OtherNetwork(kind))
@@ -141,10 +124,9 @@ impl PolicyFactory {
                     Some(Weights::Cnn(net, input)) => (net, input),
                     _ => {
                         let input = kind.cnn_input().expect("a CNN policy");
-                        let (cfg, bytes) =
-                            crate::model::load_weights(input).map_err(FactoryError::Shipped)?;
+                        let (cfg, bytes) = crate::model::load_weights(input)?;
                         let net = GoseloNet::from_bytes(&cfg, &bytes, &Default::default())
-                            .map_err(FactoryError::Shipped)?;
+                            .map_err(ModelError::from)?;
                         (net, input)
                     }
                 };

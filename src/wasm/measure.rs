@@ -3,7 +3,8 @@
 //! on the task.
 
 use super::args::{check_budget, js_strings, page_clock, to_js};
-use super::{make_policy, web_policy, WasmNavigator, PAGE_ENCODING_SIZE, WEB_POLICIES};
+use super::policies::{make_policy, web_policy, WEB_POLICIES};
+use super::{WasmNavigator, PAGE_ENCODING_SIZE};
 use crate::policy::PolicyKind;
 use wasm_bindgen::prelude::*;
 

@@ -8,8 +8,6 @@ mod episodes;
 mod maps;
 mod native;
 mod policies;
-#[cfg(feature = "route-bench")]
-mod route_bench;
 
 use goselo::wasm::{encode_state, WasmNavigator};
 use goselo::{CornerRule, Dir};

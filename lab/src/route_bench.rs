@@ -1,7 +1,7 @@
 //! The route planners timed against each other (`goselo bench --routes` natively; in wasm the
 //! ignored test `route_planners` of `tests/wasm`, `scripts/bench-routes-wasm.sh`): the
 //! project's cost field ([`CostField`], a bucket-queue Dijkstra from the goal over the whole
-//! map), `pathfinding`'s A* ([`crate::planner::astar`]) and HPA* (`hierarchical_pathfinding`'s
+//! map), `pathfinding`'s A* ([`goselo::planner::astar`]) and HPA* (`hierarchical_pathfinding`'s
 //! `PathCache`, its `tiles_changed` after an edit). For each: a first route from the robot to
 //! the goal, and a route again after one cell of that route is blocked; and the route's length
 //! against the optimum (HPA* is approximate).
@@ -9,12 +9,12 @@
 //! HPA* runs with the crate's Moore neighbourhood, which lets diagonal moves cut corners and
 //! prices them as straight ones, so every planner here plans with corner cutting
 //! ([`CornerRule::Cut`]) on the same maps; the route layer itself plans under either rule.
-//! The clock is passed in (milliseconds from any origin), as [`crate::eval`] takes it.
+//! The clock is passed in (milliseconds from any origin), as [`goselo::eval`] takes it.
 
-use crate::eval::median;
-use crate::generate::{generate, MapKind};
-use crate::grid::{Cell, CornerRule, Grid};
-use crate::planner::{astar, path_length, CostField};
+use goselo::eval::median;
+use goselo::generate::{generate, MapKind};
+use goselo::grid::{Cell, CornerRule, Grid};
+use goselo::planner::{astar, path_length, CostField};
 use hierarchical_pathfinding::prelude::{MooreNeighborhood, PathCache, PathCacheConfig};
 
 /// The HPA* chunk side: 16 cells, the route's spacing (the crate's default of 8 made its

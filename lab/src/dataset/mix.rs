@@ -2,11 +2,11 @@
 //! [`MapMix`]), the corner rule each episode drives under, and the map and task of episode
 //! `(seed, index)` ([`episode_setup`]).
 
-use crate::generate::{generate, rng, MapKind};
-use crate::grid::{CornerRule, Grid};
-use crate::names;
-use crate::planner::CostField;
-use crate::scenarios::random_task;
+use goselo::generate::{generate, rng, MapKind};
+use goselo::grid::{CornerRule, Grid};
+use goselo::names;
+use goselo::planner::CostField;
+use goselo::scenarios::random_task;
 use rand::Rng;
 
 /// The kinds and sizes of maps episodes are drawn from.
@@ -142,8 +142,8 @@ impl std::fmt::Display for MixKind {
 }
 
 impl std::str::FromStr for MixKind {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = goselo::names::UnknownName;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
         names::parse("mix", s, &MixKind::ALL, MixKind::name)
     }
 }
@@ -291,7 +291,7 @@ pub fn episode_setup(
     mix: &MapMix,
     seed: u64,
     index: u64,
-) -> Option<(Grid, CornerRule, crate::scenarios::Task)> {
+) -> Option<(Grid, CornerRule, goselo::scenarios::Task)> {
     let mut r = rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ index);
     let (kind, n) = mix.maps[r.random_range(0..mix.maps.len())];
     let grid = generate(kind, n, n, r.random()).ok()?;
@@ -306,9 +306,9 @@ pub fn episode_setup(
     };
     let min_distance = (n as f64 / 4.0).max(2.0);
     let task = if mix.detour_tries > 0 && index % 2 == 1 {
-        let detour = |t: &crate::scenarios::Task| {
-            let optimal = crate::planner::CostField::new(&grid, t.goal, rule).distance(t.start);
-            crate::scenarios::detour(optimal, t.start.octile(t.goal))
+        let detour = |t: &goselo::scenarios::Task| {
+            let optimal = goselo::planner::CostField::new(&grid, t.goal, rule).distance(t.start);
+            goselo::scenarios::detour(optimal, t.start.octile(t.goal))
         };
         (0..mix.detour_tries)
             .filter_map(|_| random_task(&grid, rule, min_distance, &mut r))
@@ -316,7 +316,7 @@ pub fn episode_setup(
             .max_by(|a, b| a.0.total_cmp(&b.0))
             .map(|(_, t)| t)?
     } else if mix.squeeze_tries > 0 && index % 2 == 1 && rule == CornerRule::Cut {
-        let squeezes = |t: &crate::scenarios::Task| {
+        let squeezes = |t: &goselo::scenarios::Task| {
             CostField::new(&grid, t.goal, rule)
                 .path(&grid, t.start)
                 .map_or(0, |p| grid.squeezes_along(&p))

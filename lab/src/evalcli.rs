@@ -1,15 +1,16 @@
 //! The scenario sets behind `goselo eval`: MovingAI files and generated worlds.
 
-use crate::encoder::InputKind;
-use crate::eval::{run_episode, summarise, Episode, Outcome, Summary};
-use crate::formats::{parse_movingai_map, parse_movingai_scen, Scenario};
-use crate::generate::{generate, rng, MapKind};
-use crate::grid::CornerRule;
-use crate::model::GoseloNet;
-pub use crate::policy::CnnOptions;
-use crate::policy::{FactoryError, Policy, PolicyFactory, PolicyKind, Weights};
-use crate::scenarios::random_task;
-use crate::vin::{Vin, VinConfig};
+use crate::summary::{summarise, Summary};
+use goselo::encoder::InputKind;
+use goselo::eval::{run_episode, Episode, Outcome};
+use goselo::formats::{parse_movingai_map, parse_movingai_scen, Scenario};
+use goselo::generate::{generate, rng, MapKind};
+use goselo::grid::CornerRule;
+use goselo::model::GoseloNet;
+pub use goselo::policy::CnnOptions;
+use goselo::policy::{FactoryError, Policy, PolicyFactory, PolicyKind, Weights};
+use goselo::scenarios::random_task;
+use goselo::vin::{Vin, VinConfig};
 use std::path::Path;
 
 /// Makes a fresh policy per episode (from any thread: see [`Settings::jobs`]).
@@ -23,7 +24,7 @@ pub struct Settings {
     pub budget: f64,
     /// Unknown terrain: the robot starts knowing nothing and sees with its laser.
     pub unknown: bool,
-    /// Route-guided driving: the waypoint spacing ([`crate::route`]); `None`: pure mode.
+    /// Route-guided driving: the waypoint spacing ([`goselo::route`]); `None`: pure mode.
     pub route: Option<u32>,
     /// Episodes run at once, each on a thread of its own (at least 1). The outcomes do not
     /// depend on it; the decision times do, when the threads share cores.
@@ -94,13 +95,65 @@ pub fn on_own_pool<T: Send>(f: impl FnOnce() -> T + Send) -> T {
     }
 }
 
+/// Why `goselo eval`'s policy or scenarios could not be had.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum EvalError {
+    #[error(transparent)]
+    Weights(#[from] goselo::weights::WeightsError),
+    #[error(transparent)]
+    Model(#[from] goselo::model::ModelError),
+    #[error(transparent)]
+    Factory(#[from] FactoryError),
+    #[error(transparent)]
+    Grid(#[from] goselo::grid::GridError),
+    /// `--input` asks for another input than the weights' card says they were trained on.
+    #[error("{file} was trained on the '{trained}' input (its card says so), not '{asked}'")]
+    OtherInput {
+        file: String,
+        trained: InputKind,
+        asked: InputKind,
+    },
+    /// A baseline's own input is not the one its weights were trained on.
+    #[error(
+        "the {} policy sees the '{own}' input, and {file} was trained on the '{trained}' input \
+         (its card says so)",
+        .policy.name()
+    )]
+    PolicyInput {
+        policy: PolicyKind,
+        own: InputKind,
+        file: String,
+        trained: InputKind,
+    },
+    /// `--input` for a policy that is not a CNN.
+    #[error(
+        "the {} policy has no CNN input to choose (--input is for cnn, novisits and reactive)",
+        .0.name()
+    )]
+    NoInput(PolicyKind),
+    #[error("cannot read {path}: {reason}")]
+    Read { path: String, reason: String },
+    /// A MovingAI file that is not one (the line and the reason).
+    #[error("{path}: {error}")]
+    Format {
+        path: String,
+        error: goselo::formats::FormatError,
+    },
+    #[error("{0} is not a .map file (--maps takes a MovingAI .map file or a folder of them)")]
+    NotAMap(String),
+    #[error("{0} holds no .map files")]
+    NoMaps(String),
+    #[error("the scenario files hold no scenario")]
+    NoScenarios,
+}
+
 /// A maker for `kind`; `weights` replaces the shipped CNN weights.
 /// `input` replaces the CNN policy's input (for weights trained on another input).
 pub fn policy_maker(
     kind: PolicyKind,
     weights: Option<&[u8]>,
     input: Option<InputKind>,
-) -> Result<PolicyMaker, String> {
+) -> Result<PolicyMaker, EvalError> {
     policy_maker_with(kind, weights, input, CnnOptions::default(), None)
 }
 
@@ -114,7 +167,7 @@ pub fn cnn_input(
     asked: Option<InputKind>,
     trained: Option<InputKind>,
     file: &str,
-) -> Result<Option<InputKind>, String> {
+) -> Result<Option<InputKind>, EvalError> {
     let Some(t) = trained else {
         return Ok(asked);
     };
@@ -124,17 +177,17 @@ pub fn cnn_input(
         _ => None,
     };
     match (asked, own) {
-        (Some(a), _) if a != t => Err(format!(
-            "{file} was trained on the '{}' input (its card says so), not '{}'",
-            t.name(),
-            a.name()
-        )),
-        (None, Some(o)) if o != t => Err(format!(
-            "the {} policy sees the '{}' input, and {file} was trained on the '{}' input (its card says so)",
-            kind.name(),
-            o.name(),
-            t.name()
-        )),
+        (Some(a), _) if a != t => Err(EvalError::OtherInput {
+            file: file.to_string(),
+            trained: t,
+            asked: a,
+        }),
+        (None, Some(o)) if o != t => Err(EvalError::PolicyInput {
+            policy: kind,
+            own: o,
+            file: file.to_string(),
+            trained: t,
+        }),
         _ => Ok(Some(t)),
     }
 }
@@ -147,18 +200,15 @@ pub fn policy_maker_with(
     weights: Option<&[u8]>,
     input: Option<InputKind>,
     options: CnnOptions,
-    network: Option<crate::model::GoseloNetConfig>,
-) -> Result<PolicyMaker, String> {
+    network: Option<goselo::model::GoseloNetConfig>,
+) -> Result<PolicyMaker, EvalError> {
     let own_input = kind.cnn_input();
     if own_input.is_none() && input.is_some() {
-        return Err(format!(
-            "the {} policy has no CNN input to choose (--input is for cnn, novisits and reactive)",
-            kind.name()
-        ));
+        return Err(EvalError::NoInput(kind));
     }
     let given = match (weights, own_input) {
         (Some(_), None) if kind != PolicyKind::Vin => {
-            return Err(FactoryError::NoWeights(kind).to_string())
+            return Err(FactoryError::NoWeights(kind).into())
         }
         (Some(b), None) => Some(Weights::Vin(Vin::from_bytes(
             &VinConfig::new(),
@@ -167,25 +217,25 @@ pub fn policy_maker_with(
         )?)),
         (Some(b), Some(own)) => {
             let input = input.unwrap_or(own);
-            let cfg = network.unwrap_or_else(|| crate::model::config_for(input));
+            let cfg = network.unwrap_or_else(|| goselo::model::config_for(input));
             let net = GoseloNet::from_bytes(&cfg, b, &Default::default())?;
             Some(Weights::Cnn(net, input))
         }
         // Another input's weights from `weights/` (`--input` without `--weights`).
         (None, Some(own)) if input.is_some_and(|i| i != own) => {
             let input = input.expect("just checked");
-            let (cfg, bytes) = crate::model::load_weights(input)?;
+            let (cfg, bytes) = goselo::model::load_weights(input)?;
             let net = GoseloNet::from_bytes(&cfg, &bytes, &Default::default())?;
             Some(Weights::Cnn(net, input))
         }
         (None, _) => None,
     };
-    let factory = PolicyFactory::new(kind, given, options).map_err(|e| e.to_string())?;
+    let factory = PolicyFactory::new(kind, given, options)?;
     Ok(Box::new(move || factory.make()))
 }
 
 fn encoding_size() -> usize {
-    crate::model::shipped_config().input
+    goselo::model::shipped_config().input
 }
 
 /// `count` generated VIN-style worlds of side `n` from `seed`.
@@ -195,7 +245,7 @@ pub fn generated(
     seed: u64,
     settings: &Settings,
     make: &(dyn Fn() -> Box<dyn Policy> + Sync),
-) -> Result<Summary, String> {
+) -> Result<Summary, EvalError> {
     generated_outcomes(n, count, seed, settings, make).map(|o| summarise(&o))
 }
 
@@ -206,8 +256,8 @@ pub fn generated_outcomes(
     seed: u64,
     settings: &Settings,
     make: &(dyn Fn() -> Box<dyn Policy> + Sync),
-) -> Result<Vec<Outcome>, String> {
-    crate::grid::Grid::check_size(n, n).map_err(|e| e.to_string())?;
+) -> Result<Vec<Outcome>, EvalError> {
+    goselo::grid::Grid::check_size(n, n)?;
     let mut r = rng(seed);
     let mut outcomes = Vec::new();
     let mut tries = 0;
@@ -219,8 +269,7 @@ pub fn generated_outcomes(
         let mut tasks = Vec::new();
         while tasks.len() < (count - outcomes.len()).min(batch) && tries < count * 10 {
             tries += 1;
-            let grid = generate(MapKind::Vin, n, n, rand::Rng::random(&mut r))
-                .map_err(|e| e.to_string())?;
+            let grid = generate(MapKind::Vin, n, n, rand::Rng::random(&mut r))?;
             if let Some(task) = random_task(&grid, settings.rule, 2.0, &mut r) {
                 tasks.push((grid, task));
             }
@@ -258,7 +307,7 @@ pub fn movingai(
     per_map: usize,
     settings: &Settings,
     make: &(dyn Fn() -> Box<dyn Policy> + Sync),
-) -> Result<Summary, String> {
+) -> Result<Summary, EvalError> {
     movingai_outcomes(maps, scen, per_map, settings, make).map(|o| summarise(&o))
 }
 
@@ -269,9 +318,16 @@ pub fn movingai_outcomes(
     per_map: usize,
     settings: &Settings,
     make: &(dyn Fn() -> Box<dyn Policy> + Sync),
-) -> Result<Vec<Outcome>, String> {
+) -> Result<Vec<Outcome>, EvalError> {
     let read = |p: &Path| {
-        std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))
+        std::fs::read_to_string(p).map_err(|e| EvalError::Read {
+            path: p.display().to_string(),
+            reason: e.to_string(),
+        })
+    };
+    let format = |p: &Path| {
+        let path = p.display().to_string();
+        move |error| EvalError::Format { path, error }
     };
     let dir = if maps.is_dir() {
         maps.to_path_buf()
@@ -281,37 +337,35 @@ pub fn movingai_outcomes(
     // (scen file, its scenarios)
     let mut sets: Vec<Vec<Scenario>> = Vec::new();
     if let Some(scen) = scen {
-        let s =
-            parse_movingai_scen(&read(scen)?).map_err(|e| format!("{}: {e}", scen.display()))?;
+        let s = parse_movingai_scen(&read(scen)?).map_err(format(scen))?;
         sets.push(s);
     } else {
         let mut files: Vec<_> = if maps.is_dir() {
             std::fs::read_dir(maps)
-                .map_err(|e| format!("cannot read {}: {e}", maps.display()))?
+                .map_err(|e| EvalError::Read {
+                    path: maps.display().to_string(),
+                    reason: e.to_string(),
+                })?
                 .filter_map(|e| e.ok().map(|e| e.path()))
                 .filter(|p| p.extension().is_some_and(|x| x == "map"))
                 .collect()
         } else if !maps.exists() {
-            return Err(format!(
-                "cannot read {}: no such file or folder",
-                maps.display()
-            ));
+            return Err(EvalError::Read {
+                path: maps.display().to_string(),
+                reason: "no such file or folder".into(),
+            });
         } else if !matches!(maps.extension(), Some(x) if x == "map") {
-            return Err(format!(
-                "{} is not a .map file (--maps takes a MovingAI .map file or a folder of them)",
-                maps.display()
-            ));
+            return Err(EvalError::NotAMap(maps.display().to_string()));
         } else {
             vec![maps.to_path_buf()]
         };
         files.sort();
         if files.is_empty() {
-            return Err(format!("{} holds no .map files", maps.display()));
+            return Err(EvalError::NoMaps(maps.display().to_string()));
         }
         for m in files {
             let sp = m.with_extension("map.scen");
-            let s =
-                parse_movingai_scen(&read(&sp)?).map_err(|e| format!("{}: {e}", sp.display()))?;
+            let s = parse_movingai_scen(&read(&sp)?).map_err(format(&sp))?;
             sets.push(s);
         }
     }
@@ -330,8 +384,7 @@ pub fn movingai_outcomes(
         for (name, scens) in by_map {
             if !grids.contains_key(&name) {
                 let p = dir.join(&name);
-                let g =
-                    parse_movingai_map(&read(&p)?).map_err(|e| format!("{}: {e}", p.display()))?;
+                let g = parse_movingai_map(&read(&p)?).map_err(format(&p))?;
                 grids.insert(name.clone(), g);
             }
             chosen.push((name, spread(scens, per_map)));
@@ -351,7 +404,7 @@ pub fn movingai_outcomes(
         })
         .collect();
     if episodes.is_empty() {
-        return Err("the scenario files hold no scenario".into());
+        return Err(EvalError::NoScenarios);
     }
     Ok(run_all(&episodes, settings, make)
         .into_iter()

@@ -5,15 +5,15 @@
 
 use crate::average::WeightAverage;
 use crate::dataset::{collect, Driving, MapMix, MixKind, Samples};
-use crate::encoder::InputKind;
-use crate::eval::{vin_worlds_success, Summary};
-use crate::generate::rng;
-use crate::model::{CnnPolicy, Cpu, GoseloNet, GoseloNetConfig};
+use crate::summary::{vin_worlds_success, Summary};
 use burn::backend::Autodiff;
 use burn::module::AutodiffModule;
 use burn::optim::{AdamConfig, GradientsParams, Optimizer};
 use burn::tensor::backend::Backend;
 use burn::tensor::{Tensor, TensorData};
+use goselo::encoder::InputKind;
+use goselo::generate::rng;
+use goselo::model::{CnnPolicy, Cpu, GoseloNet, GoseloNetConfig};
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::seq::SliceRandom;
 use rand::Rng;
@@ -55,7 +55,7 @@ pub struct TrainConfig {
     pub average: bool,
     pub validation_episodes: usize,
     /// Route-guided expert episodes on [`MapMix::routes`] in round 0, each step labelled
-    /// toward the waypoint driven to ([`crate::route`]; 0: none).
+    /// toward the waypoint driven to ([`goselo::route`]; 0: none).
     pub route_episodes: u64,
     /// Route-guided episodes each DAgger round adds, the network driving with the route on.
     pub route_dagger_episodes: u64,
@@ -82,7 +82,7 @@ impl Default for TrainConfig {
             // one whose pure-mode figures keep those of the weights before on every set
             // (docs/experiments/route-guided.md).
             seed: 1,
-            input: crate::model::SHIPPED_INPUT,
+            input: goselo::model::SHIPPED_INPUT,
             mix: MixKind::default(),
             // 3 000 and 1 000 episodes on the standard mix's 22 maps, scaled to the small
             // mix's 34 (4 636 and 1 545) so that each of the 22 keeps its expected number of
@@ -99,7 +99,7 @@ impl Default for TrainConfig {
             validation_episodes: 100,
             route_episodes: 1200,
             route_dagger_episodes: 600,
-            route_spacing: crate::route::DEFAULT_SPACING,
+            route_spacing: goselo::route::DEFAULT_SPACING,
             unknown_route_episodes: 1500,
             unknown_route_dagger_episodes: 800,
         }
@@ -235,7 +235,7 @@ pub fn validation_success(
     input: InputKind,
 ) -> Summary {
     let policy = CnnPolicy::plain(net.clone(), Default::default(), input);
-    let make = || -> Box<dyn crate::policy::Policy> { Box::new(policy.clone()) };
+    let make = || -> Box<dyn goselo::policy::Policy> { Box::new(policy.clone()) };
     vin_worlds_success(
         n,
         count,
@@ -342,7 +342,7 @@ pub fn train(
             } else {
                 CnnPolicy::plain(net, Default::default(), cfg.input)
             };
-            let mut make = || -> Box<dyn crate::policy::Policy> { Box::new(policy.clone()) };
+            let mut make = || -> Box<dyn goselo::policy::Policy> { Box::new(policy.clone()) };
             let extra = collect(
                 &mix,
                 cfg.seed,

@@ -4,10 +4,10 @@
 //! the route does the driving; where GOSELO stays up and greedy falls, the network does; where
 //! GOSELO falls too, the spacing asks more than a reactive network sees.
 
-use crate::eval::Summary;
 use crate::evalcli::{movingai, policy_maker, Settings};
-use crate::grid::CornerRule;
-use crate::policy::PolicyKind;
+use crate::summary::Summary;
+use goselo::grid::CornerRule;
+use goselo::policy::PolicyKind;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -33,7 +33,7 @@ pub fn run(
     per_map: usize,
     spacings: &[u32],
     jobs: usize,
-) -> Result<Vec<Point>, String> {
+) -> Result<Vec<Point>, crate::evalcli::EvalError> {
     let mut out = Vec::new();
     for policy in POLICIES {
         let make = policy_maker(policy, None, None)?;

@@ -1,12 +1,12 @@
 //! Benchmarks that print figures: the median time of one GOSELO encoding and of one expert
 //! replan on generated maps of several sizes.
 
-use crate::encoder::Encoder;
-use crate::eval::median;
-use crate::generate::{generate, rng, MapKind};
-use crate::grid::{Cell, CornerRule, Dir};
-use crate::planner::CostField;
-use crate::scenarios::random_task;
+use goselo::encoder::Encoder;
+use goselo::eval::median;
+use goselo::generate::{generate, rng, MapKind};
+use goselo::grid::{Cell, CornerRule, Dir};
+use goselo::planner::CostField;
+use goselo::scenarios::random_task;
 use std::time::Instant;
 
 /// One row of the benchmark table (times in microseconds).
@@ -37,11 +37,11 @@ pub fn run(sizes: &[u32], encoding_size: usize, reps: usize, with_crate: bool) -
             .collect();
         let visits = vec![0u32; grid.len()];
         let mut enc = Encoder::new(&grid, &visits, encoding_size).expect("valid size");
-        let mut out = vec![0.0f32; crate::encoder::CHANNELS * encoding_size * encoding_size];
+        let mut out = vec![0.0f32; goselo::encoder::CHANNELS * encoding_size * encoding_size];
         let encode: Vec<f64> = tasks
             .iter()
             .map(|t| {
-                let frame = crate::encoder::Frame::new(t.start, t.goal, Dir::E);
+                let frame = goselo::encoder::Frame::new(t.start, t.goal, Dir::E);
                 time_us(|| enc.encode_into(&frame, &mut out))
             })
             .collect();
@@ -115,7 +115,7 @@ pub struct DecisionRow {
 }
 
 /// A free cell far from `a` and `b`, to toggle between decisions.
-fn spare_cell(grid: &crate::grid::Grid, a: Cell, b: Cell) -> Option<Cell> {
+fn spare_cell(grid: &goselo::grid::Grid, a: Cell, b: Cell) -> Option<Cell> {
     grid.free_cells()
         .filter(|&c| c != a && c != b)
         .max_by(|x, y| {
@@ -124,24 +124,39 @@ fn spare_cell(grid: &crate::grid::Grid, a: Cell, b: Cell) -> Option<Cell> {
         })
 }
 
+/// Why the decision benchmark could not run on a side.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum BenchError {
+    #[error(transparent)]
+    Grid(#[from] goselo::grid::GridError),
+    #[error("the generated map of side {0} has no connected pair")]
+    NoPair(u32),
+    #[error("the generated map of side {0} has no free cell away from the task to edit")]
+    NoSpareCell(u32),
+    #[error(transparent)]
+    Navigator(#[from] goselo::navigator::NavigatorError),
+    #[error(transparent)]
+    Edit(#[from] goselo::navigator::EditError),
+    #[error(transparent)]
+    Weights(#[from] goselo::weights::WeightsError),
+}
+
 /// Decision times on a VIN-style map of each side: GOSELO over `steps` steps; VIN and the
 /// expert after an edit of a far cell (which forces them to plan again), fewer runs on big maps.
-pub fn decisions(sizes: &[u32], steps: usize) -> Result<Vec<DecisionRow>, String> {
-    use crate::navigator::{Navigator, Status};
-    use crate::policy::{ExpertPolicy, Policy};
+pub fn decisions(sizes: &[u32], steps: usize) -> Result<Vec<DecisionRow>, BenchError> {
+    use goselo::navigator::{Navigator, Status};
+    use goselo::policy::{ExpertPolicy, Policy};
     let mut rows = Vec::new();
     for &n in sizes {
-        let grid = generate(MapKind::Vin, n, n, 42).map_err(|e| e.to_string())?;
-        let (start, goal) = crate::scenarios::far_pair(&grid, CornerRule::Cut)
-            .ok_or("the generated map has no connected pair")?;
-        let spare = spare_cell(&grid, start, goal).ok_or("no spare cell")?;
-        let nav = |p: Box<dyn Policy>| {
-            Navigator::new(grid.clone(), start, goal, CornerRule::Cut, p, 32)
-                .map_err(|e| e.to_string())
-        };
+        let grid = generate(MapKind::Vin, n, n, 42)?;
+        let (start, goal) =
+            goselo::scenarios::far_pair(&grid, CornerRule::Cut).ok_or(BenchError::NoPair(n))?;
+        let spare = spare_cell(&grid, start, goal).ok_or(BenchError::NoSpareCell(n))?;
+        let nav =
+            |p: Box<dyn Policy>| Navigator::new(grid.clone(), start, goal, CornerRule::Cut, p, 32);
         // GOSELO over `steps` steps (after 10 to warm up), back to the start on arrival.
-        let goselo_steps = |unknown: bool| -> Result<Vec<f64>, String> {
-            let mut g = nav(Box::new(crate::model::CnnPolicy::shipped()?))?;
+        let goselo_steps = |unknown: bool| -> Result<Vec<f64>, BenchError> {
+            let mut g = nav(Box::new(goselo::model::CnnPolicy::shipped()?))?;
             g.set_unknown_terrain(unknown);
             let mut times = Vec::new();
             for i in 0..steps + 10 {
@@ -152,7 +167,7 @@ pub fn decisions(sizes: &[u32], steps: usize) -> Result<Vec<DecisionRow>, String
                     times.push(t / 1e3);
                 }
                 if matches!(g.status(), Status::Arrived | Status::Boxed) {
-                    g.set_robot(start).map_err(|e| e.to_string())?;
+                    g.set_robot(start)?;
                 }
             }
             Ok(times)
@@ -174,7 +189,7 @@ pub fn decisions(sizes: &[u32], steps: usize) -> Result<Vec<DecisionRow>, String
             129..=512 => (2, 5),
             _ => (1, 3),
         };
-        let mut v = nav(Box::new(crate::vin::VinPolicy::shipped()?))?;
+        let mut v = nav(Box::new(goselo::vin::VinPolicy::shipped()?))?;
         let vin = after_edit(&mut v, vin_reps);
         let mut e = nav(Box::new(ExpertPolicy::new()))?;
         let expert = after_edit(&mut e, expert_reps);
@@ -183,7 +198,7 @@ pub fn decisions(sizes: &[u32], steps: usize) -> Result<Vec<DecisionRow>, String
             goselo_ms: median(goselo),
             goselo_unknown_ms: median(goselo_unknown),
             vin_ms: median(vin),
-            vin_iterations: crate::vin::iterations(n, n),
+            vin_iterations: goselo::vin::iterations(n, n),
             expert_ms: median(expert),
         });
     }

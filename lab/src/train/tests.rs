@@ -26,8 +26,9 @@ fn the_learning_rate_halves_each_round_and_anneals_in_the_last() {
 #[test]
 fn the_defaults_are_the_shipped_weights_settings() {
     // `goselo train` (weights/README.md) must be the run the shipped card records.
-    let card: serde_json::Value = serde_json::from_str(include_str!("../../weights/goselo.json"))
-        .expect("the shipped card is JSON");
+    let card: serde_json::Value =
+        serde_json::from_str(include_str!("../../../weights/goselo.json"))
+            .expect("the shipped card is JSON");
     let defaults = serde_json::to_value(TrainConfig::default()).unwrap();
     assert_eq!(card["config"], defaults);
 }
@@ -43,7 +44,7 @@ fn with_average_training_writes_other_weights_and_says_so_on_the_card() {
         unknown_route_episodes: 2,
         ..Default::default()
     };
-    let net_cfg = crate::model::config_for(cfg.input)
+    let net_cfg = goselo::model::config_for(cfg.input)
         .with_channels([4, 4, 4])
         .with_hidden(8);
     let averaged = TrainConfig {

@@ -59,29 +59,29 @@ fn budget_times(s: &str) -> Result<f64, String> {
 pub enum Command {
     /// Train the GOSELO CNN from nothing and write the weights and their card.
     Train {
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().seed)]
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().seed)]
         seed: u64,
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().expert_episodes, value_parser = clap::value_parser!(u64).range(1..))]
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().expert_episodes, value_parser = clap::value_parser!(u64).range(1..))]
         expert_episodes: u64,
         /// DAgger rounds after the expert round.
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().dagger_rounds)]
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().dagger_rounds)]
         dagger_rounds: u32,
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().dagger_episodes, value_parser = clap::value_parser!(u64).range(1..))]
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().dagger_episodes, value_parser = clap::value_parser!(u64).range(1..))]
         dagger_episodes: u64,
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().epochs_per_round, value_parser = clap::value_parser!(u32).range(1..))]
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().epochs_per_round, value_parser = clap::value_parser!(u32).range(1..))]
         epochs: u32,
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().validation_episodes, value_parser = at_least_one())]
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().validation_episodes, value_parser = at_least_one())]
         validation_episodes: usize,
         /// Let the last round's learning rate fall linearly towards zero.
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().anneal)]
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().anneal)]
         anneal: bool,
         /// DAgger rounds roll out the policy as eval and the page drive it (mirror
         /// averaging and loop escape), not the paper's rollout (tried, not shipped).
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().full_rollout)]
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().full_rollout)]
         full_rollout: bool,
         /// Write the moving average of the weights over the last round's batches instead of
         /// the last weights: `--average` or `--average true` on, `--average false` off.
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().average,
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().average,
               action = clap::ArgAction::Set, num_args = 0..=1, default_missing_value = "true")]
         average: bool,
         /// The network's input: goselo-rule (the shipped weights': GOSELO plus a plane that
@@ -90,7 +90,7 @@ pub enum Command {
         /// goselo-local (GOSELO plus a local view), goselo-sqrt (the obstacle means' square
         /// roots), goselo-near (the crops of a goal at most 64 cells away on the way to the
         /// real one).
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().input)]
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().input)]
         input: goselo::encoder::InputKind,
         /// The training maps: caves (the shipped weights': small plus one cellular-automaton cave
         /// of each of 48², 64², 96², 128² and 192²), small (the baselines' and the weights' before
@@ -103,8 +103,8 @@ pub enum Command {
         /// with VIN-style worlds of 12²–28² eight times as often; tried) or rules (small's maps,
         /// every other episode on a VIN-style world larger than 28² without corner cutting, for
         /// --input goselo-rule; tried).
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().mix)]
-        mix: goselo::dataset::MixKind,
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().mix)]
+        mix: goselo_lab::dataset::MixKind,
         /// Channels of the three convolutions (default: the shipped network's).
         #[arg(long, value_delimiter = ',', value_parser = at_least_one())]
         channels: Option<Vec<usize>>,
@@ -118,20 +118,20 @@ pub enum Command {
         /// Route-guided expert episodes in round 0 on maps of real-map structure (rooms with
         /// one-cell doors, one-cell corridors, dense clutter, caves, mazes), each step labelled
         /// toward the waypoint driven to (0: none).
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().route_episodes)]
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().route_episodes)]
         route_episodes: u64,
         /// Route-guided episodes each DAgger round adds, the network driving with the route on.
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().route_dagger_episodes)]
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().route_dagger_episodes)]
         route_dagger_episodes: u64,
         /// Route-guided expert episodes in round 0 in unknown terrain, on the same maps: the
         /// robot sees with its laser, each step labelled by the expert on what it has seen.
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().unknown_route_episodes)]
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().unknown_route_episodes)]
         unknown_route_episodes: u64,
         /// The same each DAgger round adds, the network driving.
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().unknown_route_dagger_episodes)]
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().unknown_route_dagger_episodes)]
         unknown_route_dagger_episodes: u64,
         /// The waypoint spacing of the route-guided episodes (1 to 4096 cells).
-        #[arg(long, default_value_t = goselo::train::TrainConfig::default().route_spacing,
+        #[arg(long, default_value_t = goselo_lab::train::TrainConfig::default().route_spacing,
               value_parser = spacing)]
         route_spacing: u32,
         /// Where to write the weights (the card goes beside them, `.json`); default
@@ -153,94 +153,22 @@ pub enum Command {
         out: std::path::PathBuf,
     },
     /// Run a policy on MovingAI scenarios or generated worlds and print the figures.
-    Eval {
-        #[arg(long, default_value = "cnn")]
-        policy: goselo::PolicyKind,
-        /// A MovingAI `.map` file or a folder of them.
-        #[arg(long)]
-        maps: Option<std::path::PathBuf>,
-        /// A `.scen` file whose lines name maps in the `--maps` folder (default: every
-        /// `<map>.scen` beside the maps).
-        #[arg(long)]
-        scen: Option<std::path::PathBuf>,
-        /// Scenarios per map, spread evenly across the buckets (0 = all).
-        #[arg(long, default_value_t = 200)]
-        per_map: usize,
-        /// Generated VIN-style worlds of this side instead of MovingAI files (8 or more: a
-        /// world needs room for its tasks).
-        #[arg(long, conflicts_with_all = ["maps", "scen"],
-              value_parser = clap::value_parser!(u32).range(8..=goselo::grid::MAX_SIDE as i64))]
-        size: Option<u32>,
-        #[arg(long, default_value_t = 100, value_parser = at_least_one())]
-        count: usize,
-        #[arg(long, default_value_t = 1000)]
-        seed: u64,
-        #[arg(long, default_value = "nocut")]
-        corner: goselo::CornerRule,
-        /// Step budget, in multiples of the optimal number of moves (0.1 to 100).
-        #[arg(long, default_value_t = 2.0, value_parser = budget_times, allow_negative_numbers = true)]
-        budget: f64,
-        /// Unknown terrain: the robot starts knowing nothing and sees with its laser
-        /// (±50°, 100 cells); every policy plans on what it has seen.
-        #[arg(long)]
-        unknown: bool,
-        /// Route-guided: the policy drives to waypoints along a shortest route on the map the
-        /// robot knows (every --spacing cells), the next one taken within a cell of the
-        /// current; without it, the paper's pure mode (the policy drives for the goal).
-        #[arg(long)]
-        route: bool,
-        /// Cells along the route between waypoints (1 to 4096), with --route.
-        #[arg(long, requires = "route", default_value_t = goselo::route::DEFAULT_SPACING,
-              value_parser = spacing)]
-        spacing: u32,
-        /// Weights to load instead of the shipped ones (the network's shape is read from
-        /// the card beside them, `FILE.json`, when there is one).
-        #[arg(long)]
-        weights: Option<std::path::PathBuf>,
-        /// The input the CNN weights were trained on (default: the policy's own).
-        #[arg(long)]
-        input: Option<goselo::encoder::InputKind>,
-        /// The CNN without mirror averaging (one forward pass per decision, as in the paper).
-        #[arg(long)]
-        no_mirror: bool,
-        /// The CNN without loop escape (the paper's rollout).
-        #[arg(long)]
-        no_escape: bool,
-        /// Also give the figures by optimal path length (bands 0–32, 32–64, … 1024+ cells;
-        /// JSON key `by_length`).
-        #[arg(long)]
-        by_length: bool,
-        /// Also give the figures by detour, the optimal length over the straight-line
-        /// distance (bands 1–1.05, 1.05–1.25, 1.25–1.5, 1.5–2, 2–4, 4+; JSON key `by_detour`).
-        #[arg(long)]
-        by_detour: bool,
-        /// Also give the figures by the number of the expert path's diagonal squeezes between
-        /// two blocked cells, which only corner cutting allows (bands 0, 1, 2+; JSON key
-        /// `by_squeezes`).
-        #[arg(long)]
-        by_squeezes: bool,
-        /// Episodes run at once, one thread each (0 = one per core). The outcomes are the
-        /// same for any value; the decision times are not when the threads share cores.
-        #[arg(long, default_value_t = 1)]
-        jobs: usize,
-        #[arg(long)]
-        json: bool,
-    },
+    Eval(EvalArgs),
     /// Every policy (GOSELO, VIN, reactive CNN, GOSELO without visits, expert) on the same
     /// scenarios, known and unknown terrain; writes a Markdown table.
     Results {
-        #[arg(long, default_value_t = goselo::results::ResultsConfig::default().count, value_parser = at_least_one())]
+        #[arg(long, default_value_t = goselo_lab::results::ResultsConfig::default().count, value_parser = at_least_one())]
         count: usize,
-        #[arg(long, default_value_t = goselo::results::ResultsConfig::default().per_map)]
+        #[arg(long, default_value_t = goselo_lab::results::ResultsConfig::default().per_map)]
         per_map: usize,
-        #[arg(long, default_value_t = goselo::results::ResultsConfig::default().vin_per_map)]
+        #[arg(long, default_value_t = goselo_lab::results::ResultsConfig::default().vin_per_map)]
         vin_per_map: usize,
-        #[arg(long, default_value_t = goselo::results::ResultsConfig::default().unknown_per_map)]
+        #[arg(long, default_value_t = goselo_lab::results::ResultsConfig::default().unknown_per_map)]
         unknown_per_map: usize,
-        #[arg(long, default_value_t = goselo::results::ResultsConfig::default().vin_unknown_count, value_parser = at_least_one())]
+        #[arg(long, default_value_t = goselo_lab::results::ResultsConfig::default().vin_unknown_count, value_parser = at_least_one())]
         vin_unknown_count: usize,
         /// Seed of the generated worlds (not used in training or tuning).
-        #[arg(long, default_value_t = goselo::results::ResultsConfig::default().seed)]
+        #[arg(long, default_value_t = goselo_lab::results::ResultsConfig::default().seed)]
         seed: u64,
         /// MovingAI maps folder (default data/movingai, the sample maps the project carries).
         #[arg(long)]
@@ -256,7 +184,7 @@ pub enum Command {
     /// SVG plot beside it.
     Horizon {
         /// Waypoint spacings in cells (the pure mode is measured after them).
-        #[arg(long, value_delimiter = ',', default_values_t = goselo::horizon::SPACINGS, value_parser = spacing)]
+        #[arg(long, value_delimiter = ',', default_values_t = goselo_lab::horizon::SPACINGS, value_parser = spacing)]
         spacings: Vec<u32>,
         #[arg(long, default_value_t = 200)]
         per_map: usize,
@@ -308,4 +236,80 @@ pub enum Command {
         #[arg(long)]
         routes: bool,
     },
+}
+
+/// `goselo eval`'s arguments.
+#[derive(clap::Args)]
+pub struct EvalArgs {
+    #[arg(long, default_value = "cnn")]
+    pub policy: goselo::PolicyKind,
+    /// A MovingAI `.map` file or a folder of them.
+    #[arg(long)]
+    pub maps: Option<std::path::PathBuf>,
+    /// A `.scen` file whose lines name maps in the `--maps` folder (default: every
+    /// `<map>.scen` beside the maps).
+    #[arg(long)]
+    pub scen: Option<std::path::PathBuf>,
+    /// Scenarios per map, spread evenly across the buckets (0 = all).
+    #[arg(long, default_value_t = 200)]
+    pub per_map: usize,
+    /// Generated VIN-style worlds of this side instead of MovingAI files (8 or more: a
+    /// world needs room for its tasks).
+    #[arg(long, conflicts_with_all = ["maps", "scen"],
+          value_parser = clap::value_parser!(u32).range(8..=goselo::grid::MAX_SIDE as i64))]
+    pub size: Option<u32>,
+    #[arg(long, default_value_t = 100, value_parser = at_least_one())]
+    pub count: usize,
+    #[arg(long, default_value_t = 1000)]
+    pub seed: u64,
+    #[arg(long, default_value = "nocut")]
+    pub corner: goselo::CornerRule,
+    /// Step budget, in multiples of the optimal number of moves (0.1 to 100).
+    #[arg(long, default_value_t = 2.0, value_parser = budget_times, allow_negative_numbers = true)]
+    pub budget: f64,
+    /// Unknown terrain: the robot starts knowing nothing and sees with its laser
+    /// (±50°, 100 cells); every policy plans on what it has seen.
+    #[arg(long)]
+    pub unknown: bool,
+    /// Route-guided: the policy drives to waypoints along a shortest route on the map the
+    /// robot knows (every --spacing cells), the next one taken within a cell of the
+    /// current; without it, the paper's pure mode (the policy drives for the goal).
+    #[arg(long)]
+    pub route: bool,
+    /// Cells along the route between waypoints (1 to 4096), with --route.
+    #[arg(long, requires = "route", default_value_t = goselo::route::DEFAULT_SPACING,
+          value_parser = spacing)]
+    pub spacing: u32,
+    /// Weights to load instead of the shipped ones (the network's shape is read from
+    /// the card beside them, `FILE.json`, when there is one).
+    #[arg(long)]
+    pub weights: Option<std::path::PathBuf>,
+    /// The input the CNN weights were trained on (default: the policy's own).
+    #[arg(long)]
+    pub input: Option<goselo::encoder::InputKind>,
+    /// The CNN without mirror averaging (one forward pass per decision, as in the paper).
+    #[arg(long)]
+    pub no_mirror: bool,
+    /// The CNN without loop escape (the paper's rollout).
+    #[arg(long)]
+    pub no_escape: bool,
+    /// Also give the figures by optimal path length (bands 0–32, 32–64, … 1024+ cells;
+    /// JSON key `by_length`).
+    #[arg(long)]
+    pub by_length: bool,
+    /// Also give the figures by detour, the optimal length over the straight-line
+    /// distance (bands 1–1.05, 1.05–1.25, 1.25–1.5, 1.5–2, 2–4, 4+; JSON key `by_detour`).
+    #[arg(long)]
+    pub by_detour: bool,
+    /// Also give the figures by the number of the expert path's diagonal squeezes between
+    /// two blocked cells, which only corner cutting allows (bands 0, 1, 2+; JSON key
+    /// `by_squeezes`).
+    #[arg(long)]
+    pub by_squeezes: bool,
+    /// Episodes run at once, one thread each (0 = one per core). The outcomes are the
+    /// same for any value; the decision times are not when the threads share cores.
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+    #[arg(long)]
+    pub json: bool,
 }

@@ -20,9 +20,9 @@ fn the_simd_kernels_never_dispatch_to_avx512() {
 /// build with macerator's AVX-512 backend, on an AVX-512 machine, gave 1.3127248329775674.
 #[test]
 fn a_small_training_gives_the_loss_measured_on_another_machine() {
-    use goselo::dataset::MixKind;
     use goselo::encoder::InputKind;
-    use goselo::train::{train, TrainConfig};
+    use goselo_lab::dataset::MixKind;
+    use goselo_lab::train::{train, TrainConfig};
     let cfg = TrainConfig {
         seed: 3,
         input: InputKind::GoseloRule,

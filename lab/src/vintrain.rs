@@ -3,19 +3,19 @@
 //! map, VIN's corner-cutting rule), Adam on the log of the probability the network gives to
 //! the set of optimal moves. Validation: closed-loop success on held-back worlds.
 
-use crate::eval::{vin_worlds_success, Summary};
-use crate::generate::{generate, rng, MapKind};
-use crate::grid::CornerRule;
-use crate::model::Cpu;
-use crate::planner::CostField;
-use crate::scenarios::random_task;
+use crate::summary::{vin_worlds_success, Summary};
 use crate::train::optimal_set_log_likelihood;
-use crate::vin::{input_planes, iterations, Vin, VinConfig, VinPolicy};
 use burn::backend::Autodiff;
 use burn::module::AutodiffModule;
 use burn::optim::grad_clipping::GradientClippingConfig;
 use burn::optim::{AdamConfig, GradientsParams, Optimizer};
 use burn::tensor::{Tensor, TensorData};
+use goselo::generate::{generate, rng, MapKind};
+use goselo::grid::CornerRule;
+use goselo::model::Cpu;
+use goselo::planner::CostField;
+use goselo::scenarios::random_task;
+use goselo::vin::{input_planes, iterations, Vin, VinConfig, VinPolicy};
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::Rng;
 use serde::Serialize;
@@ -123,7 +123,7 @@ fn loss(logits: Tensor<Train, 2>, b: &Batch) -> Tensor<Train, 1> {
 
 /// Closed-loop success of `net` on `count` held-back VIN-style worlds of side `n`.
 pub fn validation_success(net: &Vin<Cpu>, n: u32, count: usize, seed: u64) -> Summary {
-    let make = || -> Box<dyn crate::policy::Policy> {
+    let make = || -> Box<dyn goselo::policy::Policy> {
         Box::new(VinPolicy::new(net.clone(), Default::default()))
     };
     vin_worlds_success(n, count, seed ^ 0x5A5A_0000_0000_0000 ^ n as u64, 8, &make)

@@ -2,10 +2,10 @@
 //! scenarios — generated VIN-style worlds of 16², 28², 64² (corner cutting, VIN's rule) and
 //! the MovingAI sample maps (no corner cutting) — in known and in unknown terrain.
 
-use crate::eval::Summary;
 use crate::evalcli::{generated, movingai, policy_maker_with, CnnOptions, Settings};
-use crate::grid::CornerRule;
-use crate::policy::PolicyKind;
+use crate::summary::Summary;
+use goselo::grid::CornerRule;
+use goselo::policy::PolicyKind;
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -64,7 +64,7 @@ fn vin_sets(cfg: &ResultsConfig) -> String {
 }
 
 /// One row of the table: a policy, its name there, the CNN policies' options (ignored by
-/// the others) and whether it drives route-guided ([`crate::route`], the default spacing).
+/// the others) and whether it drives route-guided ([`goselo::route`], the default spacing).
 #[derive(Clone, Copy, Debug)]
 pub struct RowSpec {
     pub policy: PolicyKind,
@@ -87,7 +87,7 @@ const fn routed(policy: PolicyKind, name: &'static str) -> RowSpec {
         policy,
         name,
         options: CnnOptions::FULL,
-        route: Some(crate::route::DEFAULT_SPACING),
+        route: Some(goselo::route::DEFAULT_SPACING),
     }
 }
 
@@ -144,7 +144,7 @@ fn run_row(spec: RowSpec, cfg: &ResultsConfig) -> Row {
     for (t, unknown) in [false, true].into_iter().enumerate() {
         for (s, &n) in SIZES.iter().enumerate() {
             cells[t][s] = match &make {
-                Err(e) => Entry::Skipped(e.clone()),
+                Err(e) => Entry::Skipped(e.to_string()),
                 Ok(make) => {
                     let count = if kind == PolicyKind::Vin && unknown {
                         cfg.vin_unknown_count.min(cfg.count)
@@ -160,7 +160,7 @@ fn run_row(spec: RowSpec, cfg: &ResultsConfig) -> Row {
                     };
                     match generated(n, count, cfg.seed, &settings, &**make) {
                         Ok(s) => Entry::Ran(s),
-                        Err(e) => Entry::Skipped(e),
+                        Err(e) => Entry::Skipped(e.to_string()),
                     }
                 }
             };
@@ -170,7 +170,7 @@ fn run_row(spec: RowSpec, cfg: &ResultsConfig) -> Row {
             );
         }
         cells[t][3] = match (&make, &cfg.maps) {
-            (Err(e), _) => Entry::Skipped(e.clone()),
+            (Err(e), _) => Entry::Skipped(e.to_string()),
             (_, None) => Entry::Skipped("MovingAI maps not found".into()),
             (Ok(_), Some(_)) if kind == PolicyKind::Vin && unknown => Entry::Skipped(
                 "not run: the value iteration over the whole map runs again at almost every \
@@ -199,7 +199,7 @@ fn run_row(spec: RowSpec, cfg: &ResultsConfig) -> Row {
                 };
                 match movingai(dir, None, per_map, &settings, &**make) {
                     Ok(s) => Entry::Ran(s),
-                    Err(e) => Entry::Skipped(e),
+                    Err(e) => Entry::Skipped(e.to_string()),
                 }
             }
         };
@@ -287,7 +287,7 @@ pub fn markdown(rows: &[Row], cfg: &ResultsConfig, command: &str) -> String {
         cfg.per_map,
         cfg.unknown_per_map,
         vin_sets(cfg),
-        crate::route::DEFAULT_SPACING,
+        goselo::route::DEFAULT_SPACING,
     ));
     for (t, title) in ["Known terrain", "Unknown terrain"].iter().enumerate() {
         out.push_str(&format!("## {title}\n\n"));
@@ -309,10 +309,12 @@ pub fn markdown(rows: &[Row], cfg: &ResultsConfig, command: &str) -> String {
 }
 
 /// The MovingAI folder: `$GOSELO_MOVINGAI`, else the sample maps the project carries,
-/// `data/movingai`, from the current folder or from this crate.
+/// `data/movingai`, from the current folder or from the repository this crate is in.
 pub fn default_maps() -> Option<PathBuf> {
     let rel = PathBuf::from("data/movingai");
-    let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(&rel);
+    let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join(&rel);
     let env = std::env::var_os("GOSELO_MOVINGAI").map(PathBuf::from);
     env.into_iter().chain([rel, here]).find(|p| p.is_dir())
 }

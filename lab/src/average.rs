@@ -81,8 +81,8 @@ impl WeightAverage {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::Cpu;
     use burn::nn::{Linear, LinearConfig};
+    use goselo::model::Cpu;
 
     fn values(net: &Linear<Cpu>) -> Vec<Vec<f32>> {
         let mut c = Collect(Vec::new());

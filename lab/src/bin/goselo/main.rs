@@ -10,6 +10,8 @@ fn main() {
 
 #[cfg(not(target_arch = "wasm32"))]
 mod args;
+#[cfg(not(target_arch = "wasm32"))]
+mod eval;
 
 /// Running each command (the arguments: `args.rs`).
 #[cfg(not(target_arch = "wasm32"))]
@@ -17,13 +19,13 @@ mod cli {
     use super::args::{Args, Command};
     use clap::Parser;
 
-    fn fail(msg: impl std::fmt::Display) -> ! {
+    pub(super) fn fail(msg: impl std::fmt::Display) -> ! {
         eprintln!("error: {msg}");
         std::process::exit(2)
     }
 
     /// `--jobs`: 0 is one per core.
-    fn threads(jobs: usize) -> usize {
+    pub(super) fn threads(jobs: usize) -> usize {
         match jobs {
             0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
             n => n,
@@ -103,7 +105,7 @@ mod cli {
         let args = Args::parse();
         if matches!(
             args.command,
-            Command::Eval { .. }
+            Command::Eval(_)
                 | Command::Results { .. }
                 | Command::Bench { .. }
                 | Command::Horizon { .. }
@@ -135,7 +137,7 @@ mod cli {
             } => {
                 let out = out.unwrap_or_else(|| goselo::model::weights_path(input));
                 check_writable(&out);
-                let cfg = goselo::train::TrainConfig {
+                let cfg = goselo_lab::train::TrainConfig {
                     seed,
                     input,
                     mix,
@@ -166,7 +168,7 @@ mod cli {
                 if let Some(side) = input_side {
                     net_cfg.input = side;
                 }
-                let (net, report) = goselo::train::train(&cfg, &net_cfg, false);
+                let (net, report) = goselo_lab::train::train(&cfg, &net_cfg, false);
                 save_trained(
                     &out,
                     &net.to_bytes(),
@@ -184,7 +186,7 @@ mod cli {
                 out,
             } => {
                 check_writable(&out);
-                let cfg = goselo::vintrain::VinTrainConfig {
+                let cfg = goselo_lab::vintrain::VinTrainConfig {
                     seed,
                     steps,
                     learning_rate,
@@ -192,7 +194,7 @@ mod cli {
                     ..Default::default()
                 };
                 let net_cfg = goselo::vin::VinConfig::new();
-                let (net, report) = goselo::vintrain::train(&cfg, &net_cfg, false);
+                let (net, report) = goselo_lab::vintrain::train(&cfg, &net_cfg, false);
                 save_trained(
                     &out,
                     &net.to_bytes(),
@@ -202,148 +204,7 @@ mod cli {
                     report.seconds,
                 );
             }
-            Command::Eval {
-                policy,
-                maps,
-                scen,
-                per_map,
-                size,
-                count,
-                seed,
-                corner,
-                budget,
-                unknown,
-                route,
-                spacing,
-                weights,
-                input,
-                no_mirror,
-                no_escape,
-                by_length,
-                by_detour,
-                by_squeezes,
-                jobs,
-                json,
-            } => {
-                let options = goselo::evalcli::CnnOptions {
-                    mirror: !no_mirror,
-                    escape: !no_escape,
-                };
-                // The card beside CNN weights: their shape and the input they were trained on
-                // (VIN's card is of another network, its shape fixed).
-                let cnn = matches!(
-                    policy,
-                    goselo::PolicyKind::Cnn
-                        | goselo::PolicyKind::NoVisits
-                        | goselo::PolicyKind::Reactive
-                );
-                let card = weights
-                    .as_ref()
-                    .filter(|_| cnn)
-                    .and_then(|p| goselo::card::trained_on(&p.with_extension("json")))
-                    .transpose()
-                    .unwrap_or_else(|e| fail(e));
-                let input = match (&weights, &card) {
-                    (Some(p), Some((_, trained))) => goselo::evalcli::cnn_input(
-                        policy,
-                        input,
-                        Some(*trained),
-                        &p.display().to_string(),
-                    )
-                    .unwrap_or_else(|e| fail(e)),
-                    _ => input,
-                };
-                let network = card.map(|(net, _)| net);
-                let weights = weights.map(|p| {
-                    std::fs::read(&p)
-                        .unwrap_or_else(|e| fail(format!("cannot read {}: {e}", p.display())))
-                });
-                let make = goselo::evalcli::policy_maker_with(
-                    policy,
-                    weights.as_deref(),
-                    input,
-                    options,
-                    network,
-                )
-                .unwrap_or_else(|e| fail(e));
-                let settings = goselo::evalcli::Settings {
-                    rule: corner,
-                    budget,
-                    unknown,
-                    route: route.then_some(spacing),
-                    jobs: threads(jobs),
-                };
-                let outcomes = if let Some(n) = size {
-                    goselo::evalcli::generated_outcomes(n, count, seed, &settings, &*make)
-                        .unwrap_or_else(|e| fail(e))
-                } else {
-                    let maps = maps
-                        .unwrap_or_else(|| fail("give --maps (a .map file or folder) or --size"));
-                    goselo::evalcli::movingai_outcomes(
-                        &maps,
-                        scen.as_deref(),
-                        per_map,
-                        &settings,
-                        &*make,
-                    )
-                    .unwrap_or_else(|e| fail(e))
-                };
-                let summary = goselo::eval::summarise(&outcomes);
-                // (JSON key, table column, bands)
-                let mut groups = Vec::new();
-                if by_length {
-                    groups.push(("by_length", "optimal", goselo::eval::by_length(&outcomes)));
-                }
-                if by_detour {
-                    groups.push(("by_detour", "detour", goselo::eval::by_detour(&outcomes)));
-                }
-                if by_squeezes {
-                    let bands = goselo::eval::by_squeezes(&outcomes);
-                    groups.push(("by_squeezes", "squeezes", bands));
-                }
-                if json {
-                    let mut v = serde_json::to_value(&summary).expect("serialisable");
-                    for (key, _, bands) in &groups {
-                        v[*key] = serde_json::to_value(bands).expect("serialisable");
-                    }
-                    println!("{v}");
-                } else {
-                    let row = |first: &str, s: &goselo::eval::Summary| {
-                        println!(
-                            "{first}{:>9} {:>12.1}% {:>16.3} {:>22.3}",
-                            s.episodes,
-                            100.0 * s.success_rate,
-                            s.mean_path_ratio,
-                            s.median_ms_per_decision
-                        )
-                    };
-                    let header = |first: &str| {
-                        println!(
-                            "{first}{:>9} {:>13} {:>16} {:>22}",
-                            "episodes", "success rate", "mean path ratio", "median ms / decision"
-                        )
-                    };
-                    if groups.is_empty() {
-                        header("");
-                        row("", &summary);
-                    }
-                    // One table per breakdown, its bands in the first column, then the whole.
-                    for (i, (_, column, bands)) in groups.iter().enumerate() {
-                        if i > 0 {
-                            println!();
-                        }
-                        header(&format!("{column:>13} "));
-                        for b in bands {
-                            let label = match b.max {
-                                Some(m) => format!("{}–{}", b.min, m),
-                                None => format!("{}+", b.min),
-                            };
-                            row(&format!("{label:>13} "), &b.summary);
-                        }
-                        row(&format!("{:>13} ", "all"), &summary);
-                    }
-                }
-            }
+            Command::Eval(args) => super::eval::run(args),
             Command::Results {
                 count,
                 per_map,
@@ -362,8 +223,8 @@ mod cli {
                         m.display()
                     ));
                 }
-                let maps = maps.or_else(goselo::results::default_maps);
-                let cfg = goselo::results::ResultsConfig {
+                let maps = maps.or_else(goselo_lab::results::default_maps);
+                let cfg = goselo_lab::results::ResultsConfig {
                     count,
                     per_map,
                     vin_per_map,
@@ -375,11 +236,11 @@ mod cli {
                     ..Default::default()
                 };
                 let t = std::time::Instant::now();
-                let rows = goselo::results::run(&cfg);
+                let rows = goselo_lab::results::run(&cfg);
                 let command = std::env::args()
                     .skip(1)
                     .fold("goselo".to_string(), |a, b| a + " " + &b);
-                let md = goselo::results::markdown(&rows, &cfg, &command);
+                let md = goselo_lab::results::markdown(&rows, &cfg, &command);
                 if let Some(dir) = out.parent() {
                     let _ = std::fs::create_dir_all(dir);
                 }
@@ -401,10 +262,10 @@ mod cli {
             } => {
                 check_writable(&out);
                 let maps = maps
-                    .or_else(goselo::results::default_maps)
+                    .or_else(goselo_lab::results::default_maps)
                     .unwrap_or_else(|| fail("no MovingAI maps: give --maps"));
                 let t = std::time::Instant::now();
-                let points = goselo::horizon::run(&maps, per_map, &spacings, threads(jobs))
+                let points = goselo_lab::horizon::run(&maps, per_map, &spacings, threads(jobs))
                     .unwrap_or_else(|e| fail(e));
                 let command = std::env::args()
                     .skip(1)
@@ -413,11 +274,14 @@ mod cli {
                 let name = svg
                     .file_name()
                     .map_or("horizon.svg".into(), |n| n.to_string_lossy().into_owned());
-                let md = goselo::horizon::markdown(&points, per_map, &command, &name);
+                let md = goselo_lab::horizon::markdown(&points, per_map, &command, &name);
                 if let Some(dir) = out.parent() {
                     let _ = std::fs::create_dir_all(dir);
                 }
-                for (path, text) in [(&out, md.clone()), (&svg, goselo::horizon::svg(&points))] {
+                for (path, text) in [
+                    (&out, md.clone()),
+                    (&svg, goselo_lab::horizon::svg(&points)),
+                ] {
                     std::fs::write(path, text)
                         .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", path.display())));
                 }
@@ -482,7 +346,7 @@ mod cli {
                     }
                     let mut clock = goselo::eval::system_clock();
                     for &n in &sizes {
-                        for r in goselo::route_bench::run(&[n], reps, &mut clock) {
+                        for r in goselo_lab::route_bench::run(&[n], reps, &mut clock) {
                             if json {
                                 println!("{}", serde_json::to_string(&r).expect("serialisable"));
                             } else {
@@ -514,9 +378,10 @@ mod cli {
                     }
                     // One size at a time, printed as it completes (VIN takes minutes at 1024²).
                     for &n in &sizes {
-                        let rows =
-                            goselo::evalcli::on_own_pool(|| goselo::bench::decisions(&[n], reps))
-                                .unwrap_or_else(|e| fail(e));
+                        let rows = goselo_lab::evalcli::on_own_pool(|| {
+                            goselo_lab::bench::decisions(&[n], reps)
+                        })
+                        .unwrap_or_else(|e| fail(e));
                         for r in rows {
                             if json {
                                 println!("{}", serde_json::to_string(&r).expect("serialisable"));
@@ -535,7 +400,7 @@ mod cli {
                     }
                     return;
                 }
-                let rows = goselo::bench::run(&sizes, encoding_size, reps, with_crate);
+                let rows = goselo_lab::bench::run(&sizes, encoding_size, reps, with_crate);
                 if json {
                     println!(
                         "{}",
