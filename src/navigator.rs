@@ -357,6 +357,19 @@ impl Navigator {
         }
         self.sense();
         let blocked = self.blocked_moves();
+        if blocked.iter().all(|&b| b) {
+            // Boxed in: no move to decide, so no step and no visit (the path accounts for
+            // every visit, as `resume` rebuilds them).
+            self.status = self.current_status();
+            return StepReport {
+                status: self.status,
+                dir: None,
+                avoided: false,
+                bumped: false,
+                at: self.agent,
+                blocked,
+            };
+        }
         let ai = self.grid.index(self.agent);
         self.visits[ai] = self.visits[ai].saturating_add(1);
         self.encoder.set_visits(self.agent, self.visits[ai]);

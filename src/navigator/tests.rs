@@ -116,10 +116,17 @@ fn boxed_in_robot_stays_put() {
         8,
     )
     .unwrap();
-    let r = nav.step();
-    assert_eq!(r.status, Status::Boxed);
-    assert_eq!(r.dir, None);
+    for _ in 0..3 {
+        let r = nav.step();
+        assert_eq!(r.status, Status::Boxed);
+        assert_eq!(r.dir, None);
+        assert_eq!(r.blocked, [true; 8]);
+    }
     assert_eq!(nav.agent(), Cell::new(1, 1));
+    // No step taken, so no visit and no path: what `resume` rebuilds from the path is what
+    // the robot has.
+    assert_eq!((nav.steps(), nav.path().len()), (0, 1));
+    assert_eq!(nav.visits().iter().sum::<u32>(), 0);
 }
 
 #[test]
