@@ -89,7 +89,18 @@ const MAX_RECORD_BYTES: usize = 64 << 20;
 #[derive(Serialize, Deserialize)]
 struct RawParam {
     id: String,
-    param: TensorData,
+    param: RawTensor,
+}
+
+/// A tensor as burn writes it (`TensorData`: bytes, shape, type), its shape read as a `Vec`:
+/// burn reads it into a `SmallVec`, which reserves as many dimensions as the length field
+/// claims before reading one, so that a short file asked for exabytes (found by fuzzing,
+/// fuzz/regressions/weights); serde's `Vec` reserves cautiously and stops at the file's end.
+#[derive(Serialize, Deserialize)]
+struct RawTensor {
+    bytes: burn::tensor::Bytes,
+    shape: Vec<usize>,
+    dtype: burn::tensor::DType,
 }
 
 /// A `Linear` layer's record: weight and bias.
@@ -252,7 +263,12 @@ fn check_param<E: Element>(name: &str, raw: &RawParam, want: &[usize]) -> Result
             size.map_or("more".to_string(), |s| s.to_string())
         ));
     }
-    if !data.iter::<f32>().all(f32::is_finite) {
+    let values = TensorData {
+        bytes: data.bytes.clone(),
+        shape: shape.into(),
+        dtype: data.dtype,
+    };
+    if !values.iter::<f32>().all(f32::is_finite) {
         return Err(format!("{name} holds a value that is not a finite number"));
     }
     Ok(())

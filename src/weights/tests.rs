@@ -159,8 +159,8 @@ fn the_raw_reading_writes_back_the_same_bytes() {
         panic!("fc2 is linear")
     };
     let bias = &mut fc2.bias.as_mut().unwrap().param;
-    let short = bias.bytes[..14].to_vec();
-    *bias = TensorData::from_bytes_vec(short, [8], bias.dtype);
+    let short = TensorData::from_bytes_vec(bias.bytes[..14].to_vec(), [8], bias.dtype);
+    bias.bytes = short.bytes;
     let e = read(&shipped_config(), &rewrite(&raw))
         .expect_err("refused")
         .to_string();
