@@ -1,6 +1,8 @@
 // Side-by-side comparison of the page's policies on the current task. It runs in a worker of
 // its own (a second instance of worker.js), so the robot keeps driving meanwhile.
 
+import { say } from './ui.js';
+
 const LABELS = { cnn: 'GOSELO', vin: 'VIN', expert: 'Expert', greedy: 'Greedy' };
 const ms = (v) => v.toFixed(v < 0.1 ? 3 : v < 100 ? 2 : 0);
 
@@ -76,4 +78,47 @@ export function showComparison(table, runs, task) {
     + '<thead><tr><th>policy</th><th>reached</th><th>length</th><th>ratio</th><th title="median per decision">ms/step</th><th title="all decisions together">ms total</th></tr></thead>'
     + `<tbody>${rows.join('')}</tbody>`;
   table.hidden = false;
+}
+
+const $ = (id) => document.getElementById(id);
+let comparing = false;
+
+/** This episode's task, from where it started, as the comparison runs it: the map's text
+ * from `text()`, then the robot's start and the goal from the snapshot that came with it
+ * (`now()` gives [snapshot, cells]: the same map, even when a load waited in the worker
+ * ahead of the call), with the page's `settings`. */
+export async function episodeTask(text, now, settings) {
+  const mapText = await text();
+  const [snap, cells] = now();
+  const s = snap.state;
+  const task = { text: mapText, robot: { x: snap.path[0], y: snap.path[1] }, goal: s.goal, ...settings };
+  if (cells[task.robot.y * s.width + task.robot.x]) {
+    throw new Error(`this episode's start (${task.robot.x}, ${task.robot.y}) has been painted over since; Reset starts an episode where the robot stands`);
+  }
+  return task;
+}
+
+/** Runs every policy on the task `taskNow()` resolves to and shows the table; while it runs,
+ * the Compare button stops it. `showError(text)` says why it could not run. */
+export async function comparePolicies(taskNow, showError) {
+  const button = $('compare');
+  if (comparing) { stopComparison(); return; }
+  comparing = true;
+  button.textContent = 'Stop';
+  $('comparison').hidden = true;
+  $('comparison').replaceChildren();
+  say($('compare-status'), 'running…');
+  try {
+    const task = await taskNow();
+    await compareTask(task, (runs, next) => {
+      if (runs.length) showComparison($('comparison'), runs, task);
+      say($('compare-status'), next ? `running ${next}…` : '');
+    });
+  } catch (e) {
+    if (e.message === 'stopped') say($('compare-status'), 'stopped');
+    else { say($('compare-status'), ''); showError(`Could not compare: ${e.message}`); }
+  } finally {
+    comparing = false;
+    button.textContent = 'Compare policies';
+  }
 }

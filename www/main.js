@@ -2,7 +2,7 @@
 import { WorldView, channelCanvases, drawChannels, drawRose } from './render.js';
 import { attachInput } from './input.js';
 import { say, showStats, Plot, pace, typedWhole } from './ui.js';
-import { compareTask, showComparison, stopComparison } from './compare.js';
+import { comparePolicies, episodeTask } from './compare.js';
 import { scenarioJson, parseScenario, toMovingAi, toUrlHash, fromUrlHash } from './share.js';
 import { RouteControls } from './route.js';
 import { DecisionWorker, INTERRUPTED } from './decisions.js';
@@ -13,6 +13,7 @@ import { WeightsControl } from './weights.js';
 import { attachKeys } from './keys.js';
 import { MapPicker } from './maps.js';
 import { readUpload, download } from './upload.js';
+import { WorldKeeper, offer } from './keep.js';
 
 const $ = (id) => document.getElementById(id);
 const DIRS = ['E', 'SE', 'S', 'SW', 'W', 'NW', 'N', 'NE'];
@@ -52,7 +53,7 @@ const drawn = { world: null, rose: null, encoding: null };
 /** Whether the inputs `now` differ from those a part was last drawn from (`last`). */
 const changed = (now, last) => !last || now.some((v, i) => v !== last[i]);
 
-const worker = new DecisionWorker({ onView: accept, onError: (m) => showError(`The decision worker failed: ${m}`) });
+const worker = new DecisionWorker({ onView: accept, onError: (m) => { workerFailed(m); } });
 const call = (op, args) => worker.call(op, args);
 const weights = new WeightsControl({
   call, beforeChange: () => dropSlowDecision({ resume: true }), failed: showError,
@@ -62,6 +63,9 @@ const weights = new WeightsControl({
   },
 });
 const workerWeights = () => weights.forWorker();
+/** The world kept in the browser's storage, and the offer of one a previous visit kept. */
+const keeper = new WorldKeeper();
+let kept = null;
 const tasks = new Tasks({
   call, dropSlowDecision, showError, snap: () => snap, budget: () => budget,
   started: async () => { prev = null; view.resetVisits(); await refreshOptimal(); setPlaying(true); },
@@ -92,16 +96,21 @@ function slowDecision() {
 }
 
 /**
- * If a decision has run past SLOW_MS, drops it: a fresh worker gets the map as it is now, the
- * robot where it stands and the page's policy, corner rule and terrain, and then the calls
- * that were waiting behind the decision (the walls painted meanwhile, say). With `resume`
- * (a change of policy or corner rule) the episode goes on: the fresh worker takes up the
- * robot's path so far and, in unknown terrain, what it had seen; otherwise a new episode
- * starts where the robot stands (as Reset does). Resolves to whether it dropped one.
+ * If a decision has run past SLOW_MS, drops it (`rebuild`). With `resume` (a change of policy
+ * or corner rule) the episode goes on; otherwise a new episode starts where the robot stands
+ * (as Reset does). Resolves to whether it dropped one.
  */
 async function dropSlowDecision({ resume = false } = {}) {
   const slow = slowDecision();
   if (!slow || rebuilding) return false;
+  return rebuild(resume, `stopped ${slow.policy}'s decision after ${slow.seconds.toFixed(0)} s`);
+}
+
+/** A fresh decision worker, given the map as it is now, the robot where it stands and the
+ * page's policy, corner rule and terrain, and then the calls that were waiting behind the
+ * dropped one (the walls painted meanwhile, say). With `resume` it takes up the robot's path
+ * so far and, in unknown terrain, what it had seen. `why` opens the notice. */
+async function rebuild(resume, why) {
   rebuilding = true;
   try {
     const s = snap.state;
@@ -125,12 +134,24 @@ async function dropSlowDecision({ resume = false } = {}) {
         outcome += ` (the episode could not be taken up: ${e.message})`;
       }
     }
-    notice = { text: `stopped ${slow.policy}'s decision after ${slow.seconds.toFixed(0)} s; ${outcome}`, until: performance.now() + NOTICE_MS };
+    notice = { text: `${why}; ${outcome}`, until: performance.now() + NOTICE_MS };
     statusLine();
     return true;
   } finally {
     rebuilding = false;
   }
+}
+
+/** The decision worker died (`message`): a fresh one takes the world up where it was, at most
+ * MAX_RESTARTS times a minute (a world that kills every worker is said, not retried). */
+const MAX_RESTARTS = 3;
+let restarts = [];
+async function workerFailed(message) {
+  const now = performance.now();
+  restarts = restarts.filter((t) => now - t < 60000);
+  if (!snap || rebuilding || restarts.length >= MAX_RESTARTS) return showError(`The decision worker failed: ${message}`);
+  restarts.push(now);
+  if (!(await rebuild(true, `the decision worker stopped (${message}); a fresh one took over`))) showError(`The decision worker failed: ${message}`);
 }
 
 function statusLine() {
@@ -166,7 +187,7 @@ async function refreshOptimal() {
 function onFree(cs, move) {
   const w = snap.state.width;
   const c = cs.findLast((c) => c.x < w && c.y < snap.state.height && !cells[c.y * w + c.x]);
-  if (c) move(c).catch(() => {});
+  if (c) { kept?.decline(); move(c).catch(() => {}); }
 }
 
 /** The page's policy, corner rule, route, terrain and weights, as a map load gives them the
@@ -192,7 +213,7 @@ let mapIds = 0;
  * after a dropped decision (`dropSlowDecision`), the same map again. (Not "while
  * `rebuilding`": a map the user loads during a rebuild is a new map.) */
 async function load(src, extra = {}, { rebuild = false, keepScenarios = rebuild } = {}) {
-  if (!rebuild) maps.began(); // (a dropped decision's rebuild, inside a load or not, is no new map)
+  if (!rebuild) { maps.began(); kept?.decline(); } // (a dropped decision's rebuild is no new map)
   try {
     if (!rebuild) await dropSlowDecision();
     // A rebuild after a dropped decision is the same map: the edits aimed at it still apply.
@@ -279,6 +300,7 @@ function frame(now) {
       view.draw({ pose, goal: snap.state.goal, waypoints: snap.state.waypoints, expertPath, showVisits, showExpert, fan: snap.fan, from: snap.state.agent });
       drawn.world = world;
     }
+    if (!rebuilding) keeper.watch(snap, () => ({ scenario: currentScenario(), unknown: snap.state.unknownTerrain }));
     if (snap.encoding !== drawn.encoding) {
       drawChannels(channels, snap.encoding, snap.encodingSize);
       drawn.encoding = snap.encoding;
@@ -297,6 +319,7 @@ function frame(now) {
 
 /** Sends an edit; `after` runs once it is made, its error is shown. Returns the call. */
 function edit(op, args, after) {
+  kept?.decline();
   const done = call(op, args);
   done.then(after).catch((e) => { if (e.message !== INTERRUPTED) showError(e.message); });
   return done;
@@ -382,40 +405,6 @@ async function importScenario(text) {
   say($('status'), 'scenario imported', 'ok');
 }
 
-/** Runs every policy on this episode's task (from where it started) and shows the table;
- * while it runs the button stops it. */
-let comparing = false;
-async function comparePolicies() {
-  const button = $('compare');
-  if (comparing) { stopComparison(); return; }
-  if (!snap) return;
-  comparing = true;
-  button.textContent = 'Stop';
-  $('comparison').hidden = true;
-  $('comparison').replaceChildren();
-  say($('compare-status'), 'running…');
-  try {
-    const text = await call('movingai');
-    // Robot and goal from the snapshot that came with the map's text: the same map, even when
-    // a load waited in the worker ahead of this call.
-    const s = snap.state;
-    const task = { text, robot: { x: snap.path[0], y: snap.path[1] }, goal: s.goal, corner: $('corner').value, route: route.setting(), unknown: $('unknown').checked, weights: workerWeights() };
-    if (cells[task.robot.y * s.width + task.robot.x]) {
-      throw new Error(`this episode's start (${task.robot.x}, ${task.robot.y}) has been painted over since; Reset starts an episode where the robot stands`);
-    }
-    await compareTask(task, (runs, next) => {
-      if (runs.length) showComparison($('comparison'), runs, task);
-      say($('compare-status'), next ? `running ${next}…` : '');
-    });
-  } catch (e) {
-    if (e.message === 'stopped') say($('compare-status'), 'stopped');
-    else { say($('compare-status'), ''); showError(`Could not compare: ${e.message}`); }
-  } finally {
-    comparing = false;
-    button.textContent = 'Compare policies';
-  }
-}
-
 async function main() {
   const missing = unsupported();
   if (missing) throw new Error(missing);
@@ -445,7 +434,8 @@ async function main() {
   $('corner').onchange = () => setting('corner', { name: $('corner').value }, refreshOptimal);
   $('route').onchange = () => { route.showMode(); setting('route', route.setting()); };
   $('spacing').onchange = setSpacing;
-  $('compare').onclick = comparePolicies;
+  const taskSettings = () => ({ corner: $('corner').value, route: route.setting(), unknown: $('unknown').checked, weights: workerWeights() });
+  $('compare').onclick = () => { if (snap) comparePolicies(() => episodeTask(() => call('movingai'), () => [snap, cells], taskSettings()), showError); };
   $('play').onclick = () => setPlaying(!playing);
   $('step').onclick = () => { setPlaying(false); step(); };
   $('reset').onclick = () => setting('reset', {}, () => { view.resetVisits(); refreshOptimal(); setPlaying(true); });
@@ -490,9 +480,13 @@ async function main() {
     try { await importScenario(shared); } catch (e) { await load(source); showError(`The link's scenario: ${e.message}`); }
   } else {
     await load(source);
+    const record = keeper.saved();
+    const was = $('unknown').checked;
+    const restore = (r) => { $('unknown').checked = r.unknown; return importScenario(r.scenario).catch((e) => { $('unknown').checked = was; showError(`The kept world: ${e.message}`); }); };
+    if (record) kept = offer(keeper, record, restore);
   }
   document.body.dataset.ready = '1';
-  window.goselo = { call, get snap() { return snap; }, get known() { return known; }, view, setPlaying };
+  window.goselo = { call, get snap() { return snap; }, get known() { return known; }, view, setPlaying, worker, keeper };
   requestAnimationFrame(frame);
 }
 
