@@ -14,6 +14,8 @@ if [ -x node_modules/.bin/wasm-opt ]; then
 else
   echo "[build-wasm] node_modules/.bin/wasm-opt missing (run scripts/setup.sh): module not optimised" >&2
 fi
+# The node entry and the conditional exports (scripts/package-json.mjs).
+node scripts/package-json.mjs
 mkdir -p www/maps
 SAMPLES="${GOSELO_MOVINGAI:-data/movingai}"
 names=()

@@ -3,12 +3,9 @@
 // Usage: node compare.mjs path/to/map.map [budget] (in this folder after `npm install`, as
 // drive.mjs)
 import { readFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
-import { initSync, Navigator } from 'goselo';
+import { Navigator } from 'goselo';
 
 process.on('uncaughtException', (e) => { console.error(`compare.mjs: ${e.message}`); process.exit(2); });
-const require = createRequire(import.meta.url);
-initSync({ module: readFileSync(require.resolve('goselo/goselo_bg.wasm')) });
 
 const [file, budget = '2'] = process.argv.slice(2);
 if (!file) { console.error('usage: node compare.mjs map.map [budget]'); process.exit(2); }

@@ -6,13 +6,10 @@
 // In this folder, after `bash scripts/build-wasm.sh` and `npm install` (package.json takes the
 // package from ../../pkg): node drive.mjs ../../www/maps/arena.map
 import { readFileSync, existsSync } from 'node:fs';
-import { createRequire } from 'node:module';
-import { initSync, Navigator } from 'goselo';
+import { Navigator } from 'goselo';
 
 // A file that cannot be read, a bad map or a policy the package does not have: its reason.
 process.on('uncaughtException', (e) => { console.error(`drive.mjs: ${e.message}`); process.exit(2); });
-const require = createRequire(import.meta.url);
-initSync({ module: readFileSync(require.resolve('goselo/goselo_bg.wasm')) });
 
 const args = process.argv.slice(2);
 const p = args.indexOf('--pure');
