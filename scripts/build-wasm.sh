@@ -28,5 +28,13 @@ if [ -d "$SAMPLES" ]; then
   done
 fi
 (IFS=,; echo "[${names[*]}]") > www/maps/index.json
-# The module's size as it is downloaded: raw, and gzipped as a static host sends it.
-echo "[build-wasm] pkg/goselo_bg.wasm: $(wc -c < pkg/goselo_bg.wasm) bytes, $(gzip -9 -c pkg/goselo_bg.wasm | wc -c) gzipped"
+# The module compressed as a static host sends it (brotli at its best, gzip -9), beside it for
+# scripts/serve.mjs, and its sizes as downloaded.
+node -e "
+const z = require('node:zlib'), fs = require('node:fs'), f = 'pkg/goselo_bg.wasm', raw = fs.readFileSync(f);
+const br = z.brotliCompressSync(raw, { params: { [z.constants.BROTLI_PARAM_QUALITY]: 11, [z.constants.BROTLI_PARAM_SIZE_HINT]: raw.length } });
+const gz = z.gzipSync(raw, { level: 9 });
+fs.writeFileSync(f + '.br', br);
+fs.writeFileSync(f + '.gz', gz);
+console.log('[build-wasm] ' + f + ': ' + raw.length + ' bytes, ' + br.length + ' with brotli, ' + gz.length + ' gzipped');
+"

@@ -3,6 +3,7 @@ import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import zlib, { brotliCompressSync, gzipSync } from 'node:zlib';
 
 const root = resolve(fileURLToPath(new URL('..', import.meta.url)));
 const types = {
@@ -13,6 +14,35 @@ const types = {
   '.bpk': 'application/octet-stream', '.bin': 'application/octet-stream',
 };
 
+/** Text and the wasm module, sent compressed as a static host sends them; images and weights
+ * (already dense) as they are. */
+const COMPRESSIBLE = new Set(['.html', '.js', '.mjs', '.css', '.json', '.wasm', '.map', '.scen', '.svg', '.ts']);
+/** Compressed bodies made here, by file: { mtimeMs, br, gzip }. */
+const compressed = new Map();
+
+/** The encoding to send for an Accept-Encoding header: brotli, gzip or none. */
+export function encodingFor(accept = '') {
+  const offered = accept.split(',').map((e) => e.trim().split(';')[0]);
+  return offered.includes('br') ? 'br' : offered.includes('gzip') ? 'gzip' : null;
+}
+
+/** `body` of `file` in `encoding`: the sibling `file.br` / `file.gz` the build wrote where it
+ * is newer than the file (the build compresses the module at brotli's best), else compressed
+ * here once (brotli quality 5, gzip 6: fast enough for a first request) and kept. */
+async function encode(file, body, mtimeMs, encoding) {
+  const sibling = `${file}.${encoding === 'br' ? 'br' : 'gz'}`;
+  const s = await stat(sibling).catch(() => null);
+  if (s && s.mtimeMs >= mtimeMs) return readFile(sibling);
+  let kept = compressed.get(file);
+  if (!kept || kept.mtimeMs !== mtimeMs) compressed.set(file, (kept = { mtimeMs }));
+  if (!kept[encoding]) {
+    kept[encoding] = encoding === 'br'
+      ? brotliCompressSync(body, { params: { [zlib.constants.BROTLI_PARAM_QUALITY]: 5, [zlib.constants.BROTLI_PARAM_SIZE_HINT]: body.length } })
+      : gzipSync(body, { level: 6 });
+  }
+  return kept[encoding];
+}
+
 export function serve(port = 8080, host = '127.0.0.1') {
   const server = createServer(async (req, res) => {
     try {
@@ -20,10 +50,16 @@ export function serve(port = 8080, host = '127.0.0.1') {
       let path = normalize(decodeURIComponent(url.pathname)).replace(/^([/\\])+/, '');
       let file = join(root, path);
       if (!file.startsWith(root)) { res.writeHead(403).end('forbidden'); return; }
-      if ((await stat(file).catch(() => null))?.isDirectory()) file = join(file, 'index.html');
-      const body = await readFile(file);
-      res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream',
-        'cache-control': 'no-cache' });
+      let info = await stat(file).catch(() => null);
+      if (info?.isDirectory()) { file = join(file, 'index.html'); info = await stat(file); }
+      let body = await readFile(file);
+      const headers = { 'content-type': types[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-cache' };
+      const encoding = COMPRESSIBLE.has(extname(file)) ? encodingFor(req.headers['accept-encoding']) : null;
+      if (encoding) {
+        body = await encode(file, body, info.mtimeMs, encoding);
+        Object.assign(headers, { 'content-encoding': encoding, vary: 'accept-encoding' });
+      }
+      res.writeHead(200, { ...headers, 'content-length': body.length });
       res.end(body);
     } catch {
       res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');

@@ -12,16 +12,29 @@ after(async () => { await env?.close(); });
 test('the page loads with no console error; first interactive and bytes measured', async () => {
   const page = await env.browser.newPage({ viewport: { width: 1200, height: 900 } });
   const errors = [];
-  let bytes = 0;
+  // Bytes as sent (the server compresses as a static host does) and as decoded, of every
+  // response finished before the robot's first step.
+  let sent = 0, decoded = 0, first = false;
+  const compressed = new Set();
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
-  page.on('response', async (r) => { try { bytes += (await r.body()).length; } catch { /* redirects */ } });
+  page.on('requestfinished', async (r) => {
+    if (first) return;
+    const [sizes, response] = [await r.sizes(), await r.response()];
+    sent += sizes.responseBodySize + sizes.responseHeadersSize;
+    decoded += (await response.body()).length;
+    if (response.headers()['content-encoding']) compressed.add(new URL(r.url()).pathname.split('/').pop());
+  });
   const t0 = Date.now();
   await page.goto(env.url);
   await page.waitForSelector('body[data-ready="1"]', { timeout: 20000 });
   const firstInteractive = Date.now() - t0;
+  await page.waitForFunction(() => window.goselo.snap.state.steps > 0, null, { timeout: 20000 });
+  first = true;
+  const firstStep = Date.now() - t0;
+  console.log(`first interactive: ${firstInteractive} ms, first step ${firstStep} ms; before it: ${sent} bytes sent (${(sent / 1024).toFixed(0)} KiB), ${decoded} decoded`);
+  assert.ok(compressed.has('goselo_bg.wasm') && compressed.has('main.js'), `sent compressed: ${[...compressed]}`);
   await page.waitForTimeout(1500);
-  console.log(`first interactive: ${firstInteractive} ms; bytes transferred: ${bytes} (${(bytes / 1e6).toFixed(2)} MB)`);
   await page.screenshot({ path: `${OUT}/page-loaded.png` });
   assert.deepEqual(errors, []);
   const s = await state(page);

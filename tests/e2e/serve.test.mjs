@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { serve, badPort } from '../../scripts/serve.mjs';
+import { serve, badPort, encodingFor } from '../../scripts/serve.mjs';
 
 const script = new URL('../../scripts/serve.mjs', import.meta.url).pathname;
 
@@ -34,4 +34,34 @@ test('demo.sh refuses a PORT that cannot be one before it builds anything', () =
   assert.equal(r.status, 2);
   assert.equal(r.stderr.toString(), "demo.sh: PORT must be a whole number from 0 to 65535, not 'abc'\n");
   assert.equal(r.stdout.toString(), '', 'nothing built');
+});
+
+test('serve.mjs sends text and the module compressed, brotli where the browser takes it, else gzip', async () => {
+  assert.equal(encodingFor('gzip, deflate, br, zstd'), 'br');
+  assert.equal(encodingFor('gzip;q=1.0, deflate'), 'gzip');
+  assert.equal(encodingFor(''), null);
+  const server = await serve(0);
+  const url = `http://127.0.0.1:${server.address().port}/`;
+  try {
+    const { gunzipSync, brotliDecompressSync } = await import('node:zlib');
+    const { readFileSync } = await import('node:fs');
+    const plain = readFileSync(new URL('../../index.html', import.meta.url));
+    for (const [accept, decode] of [['br', brotliDecompressSync], ['gzip', gunzipSync]]) {
+      const r = await fetch(url, { headers: { 'accept-encoding': accept } });
+      assert.equal(r.headers.get('content-encoding'), accept);
+      // (fetch decodes what it is sent; the raw bytes are read back through a second request.)
+      assert.deepEqual(Buffer.from(await r.arrayBuffer()), plain);
+      const raw = await new Promise((ok) => import('node:http').then(({ get }) => get(url, { headers: { 'accept-encoding': accept } }, (res) => {
+        const parts = [];
+        res.on('data', (d) => parts.push(d));
+        res.on('end', () => ok(Buffer.concat(parts)));
+      })));
+      assert.deepEqual(decode(raw), plain);
+      assert.ok(raw.length < plain.length / 2, `${accept}: ${raw.length} of ${plain.length}`);
+    }
+    const none = await new Promise((ok) => import('node:http').then(({ get }) => get(url, (res) => ok(res.headers))));
+    assert.equal(none['content-encoding'], undefined, 'no encoding asked, none sent');
+  } finally {
+    server.close();
+  }
 });
