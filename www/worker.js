@@ -7,7 +7,8 @@ let cellsVersion = -1;
 let sentEpisode = -1, sentCells = 0;
 /** The page's id of the map this worker holds (`load`'s `map`, in every snapshot). */
 let mapId = null;
-const ready = init();
+let wasmMemory = null;
+const ready = init().then((exports) => { wasmMemory = exports.memory; });
 
 /** Thrown by an edit aimed at another map than the one held: the page acted on a map that a
  * load has replaced since (its answer still on the way). The edit is dropped. */
@@ -92,6 +93,8 @@ const ops = {
   budget({ times = 2 }) { return nav.budgetSteps(times) ?? null; },
   movingai() { return nav.toMovingAi(); },
   compare({ policies = [], budget = 2 }) { return nav.compare(policies, budget); },
+  // The bytes of this worker's wasm memory (the soak, scripts/soak-page.mjs, watches it).
+  memory() { return wasmMemory.buffer.byteLength; },
 };
 
 function snapshot() {
