@@ -475,7 +475,8 @@ async function main() {
     brush: () => Number($('brush').value),
     tool: () => document.querySelector('input[name=tool]:checked').value,
   });
-  const shared = fromUrlHash(location.hash);
+  let shared = null, damaged = null;
+  try { shared = fromUrlHash(location.hash); } catch (e) { damaged = e; }
   if (shared) {
     try { await importScenario(shared); } catch (e) { await load(source); showError(`The link's scenario: ${e.message}`); }
   } else {
@@ -484,6 +485,7 @@ async function main() {
     const was = $('unknown').checked;
     const restore = (r) => { $('unknown').checked = r.unknown; return importScenario(r.scenario).catch((e) => { $('unknown').checked = was; showError(`The kept world: ${e.message}`); }); };
     if (record) kept = offer(keeper, record, restore);
+    if (damaged) showError(`The link's scenario: ${damaged.message}`);
   }
   document.body.dataset.ready = '1';
   window.goselo = { call, get snap() { return snap; }, get known() { return known; }, view, setPlaying, worker, keeper };

@@ -79,9 +79,14 @@ export function toUrlHash(json) {
   return `#s=${b64}`;
 }
 
+/** The scenario JSON of a share link's hash (`#s=…`); null for a hash that is no such link.
+ * Throws an Error for a link whose scenario is damaged (cut short, say): base64 of a length
+ * no encoder writes (found by fuzzing: atob threw a DOMException and the page did not
+ * start). */
 export function fromUrlHash(hash) {
   const m = /^#s=([A-Za-z0-9_-]+)$/.exec(hash);
   if (!m) return null;
   const b64 = m[1].replace(/-/g, '+').replace(/_/g, '/');
+  if (b64.length % 4 === 1) throw new Error(`the link is damaged: ${b64.length} base64 characters, which no scenario encodes to`);
   return atob(b64 + '='.repeat((4 - (b64.length % 4)) % 4));
 }

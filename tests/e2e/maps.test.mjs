@@ -140,6 +140,14 @@ test('a scenario exported as a link opens the same map, robot and goal', async (
   await page.close();
 });
 
+test('a link cut short opens the page on its default map and says the link is damaged', async () => {
+  const { page } = await open(env, '#s=eyJmb3JtYXQiOiJnb3NlbG8tc2NlbmFyaW8iLCJ2ZXJzaW9uIjoxLCJ3aWR0aCI6M');
+  assert.equal(await page.isHidden('#error'), false);
+  assert.match(await page.textContent('#error'), /^The link's scenario: the link is damaged: 65 base64 characters, which no scenario encodes to/);
+  assert.ok((await state(page)).width > 0, 'the default map is loaded');
+  await page.close();
+});
+
 test('a scenario JSON that names no policy of the page, too big a map or a robot on a wall is refused, and the policy and corner rule stay', async () => {
   const { page, errors } = await open(env);
   await uploadText(page, 'open.map', openMap(12));
