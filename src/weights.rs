@@ -241,9 +241,14 @@ fn check_param<E: Element>(name: &str, raw: &RawParam, want: &[usize]) -> Result
     }
     let data = &raw.param;
     if data.dtype != E::dtype() {
+        // A quantized type's Debug reads its scheme's own length field, which a file can set
+        // past its storage: it panicked (found by fuzzing, fuzz/regressions/weights).
+        let stored = match data.dtype {
+            burn::tensor::DType::QFloat(_) => "a quantized type".to_string(),
+            other => format!("{other:?}"),
+        };
         return Err(format!(
-            "{name} is stored as {:?}, this network reads {:?}",
-            data.dtype,
+            "{name} is stored as {stored}, this network reads {:?}",
             E::dtype()
         ));
     }
