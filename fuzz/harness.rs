@@ -162,7 +162,8 @@ fn policy(k: u8) -> Box<dyn Policy> {
 /// policy, corner rule, unknown terrain, route on and off, resume), its invariants checked
 /// after each: the robot on a free cell of the true map at the end of its path, one visit
 /// for each step of the episode (the cell it was taken from: the path less its last cell),
-/// the status consistent with the robot and the goal.
+/// the status consistent with the robot and the goal, and after a step with the goal's
+/// reachability.
 pub fn navigator(data: &[u8]) {
     let mut b = Bytes(data);
     let side = 4 + u32::from(b.byte() % 44);
@@ -188,6 +189,16 @@ pub fn navigator(data: &[u8]) {
             0..=3 => {
                 for _ in 0..1 + b.byte() % 8 {
                     nav.step();
+                }
+                // The status is the last step's: an edit counts from the next step on.
+                if matches!(nav.status(), Status::Moving | Status::NoPath) {
+                    let reachable = nav.goal_reachable();
+                    assert_eq!(
+                        nav.status() == Status::Moving,
+                        reachable,
+                        "{:?}",
+                        nav.status()
+                    );
                 }
             }
             4 => {
@@ -239,9 +250,6 @@ fn check(nav: &mut Navigator) {
     match nav.status() {
         Status::Arrived => assert_eq!(a, nav.goal()),
         _ => assert_ne!(a, nav.goal(), "{:?} on the goal", nav.status()),
-    }
-    if nav.status() == Status::NoPath {
-        assert!(!nav.goal_reachable());
     }
     let _ = nav.update_route();
     assert!(nav.truth().contains(nav.target()));

@@ -236,6 +236,9 @@ impl Navigator {
     pub fn last_encoding(&self) -> Option<&Encoding> {
         self.last_encoding.as_ref()
     }
+    /// The status as of the last step, new episode or change of rule or terrain: an edit of
+    /// the map counts from the next step on, which floods the map (when it must) once however
+    /// many cells a stroke painted.
     pub fn status(&self) -> Status {
         self.status
     }
