@@ -349,14 +349,7 @@ impl Navigator {
     pub fn step(&mut self) -> StepReport {
         if self.agent == self.goal {
             self.status = Status::Arrived;
-            return StepReport {
-                status: self.status,
-                dir: None,
-                avoided: false,
-                bumped: false,
-                at: self.agent,
-                blocked: self.blocked_moves(),
-            };
+            return self.standing(self.blocked_moves());
         }
         self.sense();
         let blocked = self.blocked_moves();
@@ -364,14 +357,7 @@ impl Navigator {
             // Boxed in: no move to decide, so no step and no visit (the path accounts for
             // every visit, as `resume` rebuilds them).
             self.status = self.current_status();
-            return StepReport {
-                status: self.status,
-                dir: None,
-                avoided: false,
-                bumped: false,
-                at: self.agent,
-                blocked,
-            };
+            return self.standing(blocked);
         }
         let ai = self.grid.index(self.agent);
         self.visits[ai] = self.visits[ai].saturating_add(1);
@@ -435,6 +421,18 @@ impl Navigator {
             dir: choice,
             avoided,
             bumped,
+            at: self.agent,
+            blocked,
+        }
+    }
+
+    /// The report of a step in which there is nothing to decide and the robot stays.
+    fn standing(&self, blocked: [bool; 8]) -> StepReport {
+        StepReport {
+            status: self.status,
+            dir: None,
+            avoided: false,
+            bumped: false,
             at: self.agent,
             blocked,
         }
