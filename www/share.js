@@ -10,8 +10,21 @@ export const CORNERS = ['nocut', 'cut'];
  * (tests/e2e/api.test.mjs holds the two equal). */
 export const MAX_SPACING = 4096;
 
+/** The encodings made, by cells array: the page replaces its cells with each map version
+ * and never writes into them, so an array's encoding holds; the world kept twice a second
+ * (keep.js) then costs a lookup while only the robot moves (a 512² map took 36 ms to encode
+ * here, a 2048² one 325). */
+const encoded = new WeakMap();
+
 /** Run-length encoding of row-major 0/1 cells: base-36 run lengths, free run first. */
 export function encodeCells(cells) {
+  if (typeof cells === 'object' && encoded.has(cells)) return encoded.get(cells);
+  const text = runLengths(cells);
+  if (typeof cells === 'object') encoded.set(cells, text);
+  return text;
+}
+
+function runLengths(cells) {
   const runs = [];
   let cur = 0, n = 0;
   for (const c of cells) {
