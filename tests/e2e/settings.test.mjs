@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, writeFileSync, readFileSync, existsSync } from 'node:fs';
+import { mkdtempSync, writeFileSync, readFileSync, existsSync, readdirSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { tmpdir } from 'node:os';
 import { join, extname, normalize } from 'node:path';
@@ -100,10 +100,13 @@ test('a Vite build (Vite from the npm registry, no configuration) drives the rob
   writeFileSync(join(dir, 'index.html'), '<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,"><script type="module" src="/main.js"></script>');
   // (init() then the rest, not a top-level await: Vite's default targets predate it.)
   writeFileSync(join(dir, 'main.js'), `import init, { Navigator } from 'goselo';\ninit().then(() => {${DRIVE}\ndocument.body.dataset.result = JSON.stringify(result);\n});\n`);
+  // The emitted files are read from dist/, not from the log: Vite colours its log
+  // whenever the environment asks for colour (FORCE_COLOR), even into a pipe.
   const log = execFileSync('npx', ['vite', 'build'], { cwd: dir, stdio: 'pipe' }).toString();
-  const wasm = /dist\/assets\/goselo_bg-[\w-]+\.wasm\s+([\d.,]+ kB)/.exec(log);
+  const assets = join(dir, 'dist', 'assets');
+  const wasm = existsSync(assets) && readdirSync(assets).find((f) => /^goselo_bg-[\w-]+\.wasm$/.test(f));
   assert.ok(wasm, `the build emits the module as an asset:\n${log}`);
-  console.log(`vite build: the module ${wasm[1]}`);
+  console.log(`vite build: the module ${wasm}, ${statSync(join(assets, wasm)).size} bytes`);
   const server = await serveDir(join(dir, 'dist'));
   const result = await resultOf(`http://127.0.0.1:${server.address().port}/`);
   server.close();
