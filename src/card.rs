@@ -144,13 +144,13 @@ pub fn user_network(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::SHIPPED_WEIGHTS;
+    use crate::model::shipped_weights;
 
     #[test]
     fn a_users_weights_are_checked_with_their_card_before_anything_is_built() {
         let card = include_str!("../weights/goselo.json");
-        assert!(user_network(SHIPPED_WEIGHTS, None, 32).is_ok());
-        assert!(user_network(SHIPPED_WEIGHTS, Some(card), 32).is_ok());
+        assert!(user_network(shipped_weights(), None, 32).is_ok());
+        assert!(user_network(shipped_weights(), Some(card), 32).is_ok());
         let c = SHIPPED_INPUT.channels();
         let narrow = GoseloNetConfig::new().with_in_channels(c).with_hidden(64);
         let bytes = narrow.init::<Cpu>(&Default::default()).to_bytes();
@@ -191,56 +191,56 @@ mod tests {
                 "fc1.weight is [768, 64], in this network [768, 192]",
             ),
             (
-                SHIPPED_WEIGHTS,
+                shipped_weights(),
                 Some(narrow_card.into()),
                 32,
                 "fc1.weight is [768, 192], in this network [768, 64]",
             ),
             (
-                SHIPPED_WEIGHTS,
+                shipped_weights(),
                 Some("{".into()),
                 32,
                 "cannot read the card: ",
             ),
             (
-                SHIPPED_WEIGHTS,
+                shipped_weights(),
                 Some("{}".into()),
                 32,
                 "missing field `network`",
             ),
-            (SHIPPED_WEIGHTS, None, 24, "of 24×24"),
+            (shipped_weights(), None, 24, "of 24×24"),
             (
-                SHIPPED_WEIGHTS,
+                shipped_weights(),
                 Some(card_of(&shipped, "novisits")),
                 32,
                 "trained on the 'novisits' input",
             ),
             (
-                SHIPPED_WEIGHTS,
+                shipped_weights(),
                 Some(card_of(&shipped, "nonsense")),
                 32,
                 "unknown variant `nonsense`",
             ),
             (
-                SHIPPED_WEIGHTS,
+                shipped_weights(),
                 Some(card_of(&net("12, 24, 48", 6, 1_000_000_000), "goselo")),
                 32,
                 "at most 4000000 are loaded",
             ),
             (
-                SHIPPED_WEIGHTS,
+                shipped_weights(),
                 Some(card_of(&net("12, 0, 48", 6, 192), "goselo")),
                 32,
                 "a layer of width 0",
             ),
             (
-                SHIPPED_WEIGHTS,
+                shipped_weights(),
                 Some(card_of(&net("12, 24, 48", 7, 192), "goselo")),
                 32,
                 "takes 7 channels of 32×32",
             ),
             (
-                SHIPPED_WEIGHTS,
+                shipped_weights(),
                 Some(card_of(&shipped, SHIPPED_INPUT.name())),
                 32,
                 "",

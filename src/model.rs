@@ -53,8 +53,20 @@ pub enum ModelError {
 /// The inference backend: burn's ndarray backend on the CPU (natively and in wasm).
 pub type Cpu = burn::backend::NdArray<f32>;
 
-/// The shipped weights (half precision, burn's binary record).
-pub const SHIPPED_WEIGHTS: &[u8] = include_bytes!("../weights/goselo.bin");
+/// The shipped weights as embedded: `weights/goselo.bin` packed by `goselo pack`
+/// ([`crate::weights::pack`]; a test checks that they are that file packed).
+pub const SHIPPED_PACKED: &[u8] = include_bytes!("../weights/goselo.q8");
+
+/// The shipped weights: [`SHIPPED_PACKED`] unpacked, a half-precision burn binary record
+/// (unpacked once).
+pub fn shipped_weights() -> &'static [u8] {
+    static RECORD: std::sync::OnceLock<Vec<u8>> = std::sync::OnceLock::new();
+    RECORD.get_or_init(|| {
+        let fresh = shipped_config().init::<Cpu>(&Default::default());
+        crate::weights::pack::unpack(&fresh, SHIPPED_PACKED)
+            .expect("the embedded weights unpack (the tests unpack them)")
+    })
+}
 
 /// The input the shipped weights were trained on (their card, `weights/goselo.json`, says the
 /// same; a test checks it): what `CnnPolicy::shipped`, `goselo eval --policy cnn`, `goselo
@@ -165,12 +177,20 @@ impl<B: Backend> GoseloNet<B> {
             .expect("recording to memory cannot fail")
     }
 
-    /// Loads weights written by [`GoseloNet::to_bytes`] into a network of shape `config`.
+    /// Loads weights written by [`GoseloNet::to_bytes`], or those packed by `goselo pack`
+    /// ([`crate::weights::pack`]), into a network of shape `config`.
     pub fn from_bytes(
         config: &GoseloNetConfig,
         bytes: &[u8],
         device: &B::Device,
     ) -> Result<Self, WeightsError> {
+        let unpacked;
+        let bytes = if bytes.starts_with(crate::weights::pack::MAGIC) {
+            unpacked = crate::weights::pack::unpack(&config.init::<B>(device), bytes)?;
+            unpacked.as_slice()
+        } else {
+            bytes
+        };
         crate::weights::load::<B, _, HalfPrecisionSettings>(
             config.init::<B>(device),
             bytes,
@@ -199,7 +219,7 @@ pub fn weights_path(input: InputKind) -> std::path::PathBuf {
 /// an error when the card says they were trained on another input.
 pub fn load_weights(input: InputKind) -> Result<(GoseloNetConfig, Vec<u8>), ModelError> {
     if input == SHIPPED_INPUT {
-        return Ok((shipped_config(), SHIPPED_WEIGHTS.to_vec()));
+        return Ok((shipped_config(), shipped_weights().to_vec()));
     }
     let rel = weights_path(input);
     let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(&rel);
@@ -235,7 +255,7 @@ pub fn shipped_config() -> GoseloNetConfig {
 
 /// The shipped network on the CPU backend.
 pub fn shipped() -> Result<GoseloNet<Cpu>, WeightsError> {
-    GoseloNet::from_bytes(&shipped_config(), SHIPPED_WEIGHTS, &Default::default())
+    GoseloNet::from_bytes(&shipped_config(), shipped_weights(), &Default::default())
 }
 
 /// The network shape for `input` at the shipped sizes.

@@ -128,8 +128,7 @@ enum RawLayer {
 /// A record read as burn lays it out for a network of `Conv2d` and `Linear` layers, before
 /// anything in it is checked.
 struct RawRecord {
-    /// Kept for the tests, which write the record again from what was read.
-    #[cfg_attr(not(test), allow(dead_code))]
+    /// Written again by [`pack::write_raw`].
     metadata: BurnMetadata,
     layers: Vec<RawLayer>,
     /// Bytes after the last layer's record.
@@ -313,6 +312,8 @@ where
         .map_err(|e| error(e.to_string()))?;
     Ok(fresh.load_record(record))
 }
+
+pub mod pack;
 
 #[cfg(test)]
 mod tests;

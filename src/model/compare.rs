@@ -35,8 +35,8 @@ pub struct WeightsDiff {
 /// ids burn draws at random; this compares what the network computes with.
 ///
 /// ```
-/// use goselo::model::{compare_weights, shipped_config, SHIPPED_WEIGHTS};
-/// let d = compare_weights(&shipped_config(), SHIPPED_WEIGHTS, SHIPPED_WEIGHTS).unwrap();
+/// use goselo::model::{compare_weights, shipped_config, shipped_weights};
+/// let d = compare_weights(&shipped_config(), shipped_weights(), shipped_weights()).unwrap();
 /// assert_eq!((d.values, d.differ), (162_992, 0));
 /// ```
 pub fn compare_weights(
@@ -66,7 +66,7 @@ pub fn compare_weights(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{shipped, shipped_config, SHIPPED_WEIGHTS};
+    use crate::model::{shipped, shipped_config, shipped_weights};
 
     #[test]
     fn weights_compare_by_value_not_by_record_bytes() {
@@ -84,8 +84,8 @@ mod tests {
             .map(|(i, _)| i + name.len() + 1)
             .expect("the settings name, then the first id");
         again[at] = if again[at] == b'a' { b'b' } else { b'a' };
-        assert_ne!(again.as_slice(), SHIPPED_WEIGHTS);
-        let same = compare_weights(&cfg, SHIPPED_WEIGHTS, &again).unwrap();
+        assert_ne!(again.as_slice(), shipped_weights());
+        let same = compare_weights(&cfg, shipped_weights(), &again).unwrap();
         assert_eq!(
             same,
             WeightsDiff {
@@ -95,14 +95,14 @@ mod tests {
         );
         // Freshly initialised weights differ almost everywhere.
         let fresh = cfg.init::<Cpu>(&Default::default()).to_bytes();
-        let d = compare_weights(&cfg, SHIPPED_WEIGHTS, &fresh).unwrap();
+        let d = compare_weights(&cfg, shipped_weights(), &fresh).unwrap();
         assert_eq!(d.values, 162_992);
         assert!(d.differ > 150_000, "{d:?}");
         // A record for another shape is refused, naming the file.
         let other = GoseloNetConfig::new()
             .with_hidden(64)
             .init::<Cpu>(&Default::default());
-        let e = compare_weights(&cfg, SHIPPED_WEIGHTS, &other.to_bytes())
+        let e = compare_weights(&cfg, shipped_weights(), &other.to_bytes())
             .unwrap_err()
             .to_string();
         assert!(e.starts_with("the second file: "), "{e}");

@@ -1,5 +1,5 @@
 use super::*;
-use crate::model::{shipped_config, Cpu, GoseloNet, GoseloNetConfig, SHIPPED_WEIGHTS};
+use crate::model::{shipped_config, shipped_weights, Cpu, GoseloNet, GoseloNetConfig};
 
 fn read(config: &GoseloNetConfig, bytes: &[u8]) -> Result<GoseloNet<Cpu>, WeightsError> {
     GoseloNet::from_bytes(config, bytes, &Default::default())
@@ -20,13 +20,13 @@ fn the_shapes_are_the_networks_parameters() {
 #[test]
 fn bytes_that_are_not_a_record_are_an_error() {
     let config = shipped_config();
-    read(&config, SHIPPED_WEIGHTS).unwrap();
+    read(&config, shipped_weights()).unwrap();
     // In words, where it stops (bincode's own errors are Rust debug text:
     // `UnexpectedEnd { additional: 462 }`).
     for (bytes, says) in [
         (&b"not weights"[..], "(metadata: the file ends early)"),
         (&[], "(metadata: the file ends early)"),
-        (&SHIPPED_WEIGHTS[..1000], "(conv1: the file ends early)"),
+        (&shipped_weights()[..1000], "(conv1: the file ends early)"),
     ] {
         let e = read(&config, bytes).expect_err("refused").to_string();
         assert!(
@@ -37,9 +37,9 @@ fn bytes_that_are_not_a_record_are_an_error() {
     }
     // The shipped metadata, then text (spaces): serde's refusal, in words (before:
     // `OtherString("invalid value: integer `32`, …")`, as a README read as weights gave).
-    let mut rest = SHIPPED_WEIGHTS;
+    let mut rest = shipped_weights();
     take::<BurnMetadata>(&mut rest).unwrap();
-    let mut text = SHIPPED_WEIGHTS[..SHIPPED_WEIGHTS.len() - rest.len()].to_vec();
+    let mut text = shipped_weights()[..shipped_weights().len() - rest.len()].to_vec();
     text.extend([b' '; 600]);
     let e = read(&config, &text).expect_err("refused").to_string();
     assert!(
@@ -61,7 +61,7 @@ fn a_record_of_another_shape_is_refused_by_name() {
         "{e}"
     );
     let vin =
-        crate::vin::Vin::<Cpu>::from_bytes(&crate::vin::VinConfig::new(), SHIPPED_WEIGHTS, &dev);
+        crate::vin::Vin::<Cpu>::from_bytes(&crate::vin::VinConfig::new(), shipped_weights(), &dev);
     assert!(vin.is_err(), "GOSELO's weights are not VIN's");
 }
 
@@ -76,7 +76,7 @@ fn the_reader_walks_the_records_burn_writes() {
     // bias).
     let dev = Default::default();
     let config = shipped_config();
-    assert!(read(&config, SHIPPED_WEIGHTS).is_ok());
+    assert!(read(&config, shipped_weights()).is_ok());
     assert!(vin(crate::vin::SHIPPED_VIN_WEIGHTS).is_ok());
     let small = GoseloNetConfig::new().with_hidden(32);
     assert!(read(&small, &small.init::<Cpu>(&dev).to_bytes()).is_ok());
@@ -97,8 +97,8 @@ fn the_reader_walks_the_records_burn_writes() {
 #[test]
 fn each_fault_is_named() {
     let config = shipped_config();
-    let n = SHIPPED_WEIGHTS.len();
-    let mut longer = SHIPPED_WEIGHTS.to_vec();
+    let n = shipped_weights().len();
+    let mut longer = shipped_weights().to_vec();
     longer.push(0);
     let e = read(&config, &longer).expect_err("refused").to_string();
     assert!(
@@ -107,14 +107,14 @@ fn each_fault_is_named() {
     );
     // The file ends with fc2.bias: its eight half-precision values, its shape (a length
     // and 8) and its type; the last value made infinite.
-    let mut inf = SHIPPED_WEIGHTS.to_vec();
+    let mut inf = shipped_weights().to_vec();
     inf[n - 5..n - 3].copy_from_slice(&0x7c00u16.to_le_bytes());
     let e = read(&config, &inf).expect_err("refused").to_string();
     assert!(
         e.contains("fc2.bias holds a value that is not a finite number"),
         "{e}"
     );
-    let e = vin(SHIPPED_WEIGHTS).expect_err("refused").to_string();
+    let e = vin(shipped_weights()).expect_err("refused").to_string();
     assert!(e.starts_with("cannot read the VIN weights: "), "{e}");
     // VIN's record (full precision) has the layout of GOSELO's with 342 bytes more; its
     // first parameter says what differs.
@@ -129,15 +129,7 @@ fn each_fault_is_named() {
 
 /// The record written again from what [`read_raw`] read: so the reader's layout is burn's.
 fn rewrite(raw: &RawRecord) -> Vec<u8> {
-    let config = bincode::config::standard();
-    let mut out = bincode::serde::encode_to_vec(&raw.metadata, config).unwrap();
-    for layer in &raw.layers {
-        out.extend(match layer {
-            RawLayer::Conv2d(c) => bincode::serde::encode_to_vec(c, config).unwrap(),
-            RawLayer::Linear(l) => bincode::serde::encode_to_vec(l, config).unwrap(),
-        });
-    }
-    out
+    pack::write_raw(raw)
 }
 
 #[test]
@@ -146,7 +138,7 @@ fn the_raw_reading_writes_back_the_same_bytes() {
     let goselo = layers(&shipped_config().init::<Cpu>(&dev));
     let vin_layers = layers(&crate::vin::VinConfig::new().init::<Cpu>(&dev));
     for (layers, bytes) in [
-        (&goselo, SHIPPED_WEIGHTS),
+        (&goselo, shipped_weights()),
         (&vin_layers, crate::vin::SHIPPED_VIN_WEIGHTS),
     ] {
         let raw = read_raw(layers, bytes).unwrap();
@@ -154,7 +146,7 @@ fn the_raw_reading_writes_back_the_same_bytes() {
         assert!(rewrite(&raw) == bytes, "the layout differs from burn's");
     }
     // Values that do not fill the shape: two bytes short of fc2.bias's eight.
-    let mut raw = read_raw(&goselo, SHIPPED_WEIGHTS).unwrap();
+    let mut raw = read_raw(&goselo, shipped_weights()).unwrap();
     let RawLayer::Linear(fc2) = &mut raw.layers[4] else {
         panic!("fc2 is linear")
     };
@@ -190,7 +182,7 @@ fn no_damaged_record_panics() {
     for len in (0..v.len()).step_by(7) {
         count(vin(&v[..len]).is_ok());
     }
-    let g = SHIPPED_WEIGHTS;
+    let g = shipped_weights();
     for i in 0..600 {
         for b in [0x00, 0x7f, 0xff] {
             let mut m = g.to_vec();

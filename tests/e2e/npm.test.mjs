@@ -32,10 +32,12 @@ test('npm pack, install into a fresh folder, drive to the goal on a MovingAI map
   const pure = JSON.parse(execFileSync('node', ['drive.mjs', '--pure', map, 'cnn'], { cwd: dir }).toString());
   assert.equal(pure.route, null, "--pure: the paper's pure mode");
   assert.ok(existsSync(join(dir, 'node_modules/goselo/LICENSE')), 'the licence ships');
-  // Weights from goselo train (here the shipped file and its card), and a file that is not one.
+  // Weights from goselo train and goselo pack (here the shipped files), and a file that is not one.
   const own = JSON.parse(execFileSync('node', ['drive.mjs', '--weights', join(root, 'weights/goselo.bin'), map, 'cnn'], { cwd: dir }).toString());
   assert.equal(own.weights, `${join(root, 'weights/goselo.bin')} (162992 parameters)`);
-  assert.deepEqual([own.status, own.steps], [res.status, res.steps], 'the shipped weights as a file drive as the built-in ones');
+  assert.equal(own.status, 'arrived');
+  const packed = JSON.parse(execFileSync('node', ['drive.mjs', '--weights', join(root, 'weights/goselo.q8'), map, 'cnn'], { cwd: dir }).toString());
+  assert.deepEqual([packed.status, packed.steps], [res.status, res.steps], 'the shipped weights as a file drive as the built-in ones');
   writeFileSync(join(dir, 'junk.bin'), 'not weights');
   const junk = spawnSync('node', ['drive.mjs', '--weights', 'junk.bin', map], { cwd: dir });
   assert.equal(junk.status, 2);

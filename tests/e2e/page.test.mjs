@@ -34,6 +34,7 @@ test('the page loads with no console error; first interactive and bytes measured
   const firstStep = Date.now() - t0;
   console.log(`first interactive: ${firstInteractive} ms, first step ${firstStep} ms; before it: ${sent} bytes sent (${(sent / 1024).toFixed(0)} KiB), ${decoded} decoded`);
   assert.ok(compressed.has('goselo_bg.wasm') && compressed.has('main.js'), `sent compressed: ${[...compressed]}`);
+  assert.ok(sent <= 600_000, `at most 600 KB before the first step, not ${sent} bytes`);
   await page.waitForTimeout(1500);
   await page.screenshot({ path: `${OUT}/page-loaded.png` });
   assert.deepEqual(errors, []);

@@ -155,10 +155,10 @@ fn wins_on_fixed_worlds(size: usize, make: impl Fn() -> Box<dyn goselo::Policy>)
 
 #[wasm_bindgen_test]
 fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
-    use goselo::model::{Cpu, GoseloNetConfig, SHIPPED_INPUT, SHIPPED_WEIGHTS};
+    use goselo::model::{shipped_weights, Cpu, GoseloNetConfig, SHIPPED_INPUT};
     let mut n = WasmNavigator::from_builtin(js("vin16")).unwrap();
     n.step().unwrap();
-    for bad in [&b"not weights"[..], &[], &SHIPPED_WEIGHTS[..1000]] {
+    for bad in [&b"not weights"[..], &[], &shipped_weights()[..1000]] {
         let m = message(n.set_weights(bytes(bad), JsValue::NULL).err().unwrap());
         assert!(m.starts_with("cannot read the weights: "), "{m}");
     }
@@ -167,7 +167,7 @@ fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
     // aborts the module, which goes on answering.
     let mut refused = 0;
     for i in 0..300 {
-        let mut m = SHIPPED_WEIGHTS.to_vec();
+        let mut m = shipped_weights().to_vec();
         m[i] ^= 0xff;
         refused += n.set_weights(bytes(&m), JsValue::NULL).is_err() as u32;
     }
@@ -213,7 +213,7 @@ fn other_weights_drive_the_cnn_and_bad_ones_are_refused() {
     let runs = json(&n.compare(js_list(&["cnn"]), 2.0).unwrap());
     assert_eq!(runs[0]["policy"], "cnn");
     // The shipped weights given back as a file drive as the shipped ones do.
-    n.set_weights(bytes(SHIPPED_WEIGHTS), JsValue::NULL)
+    n.set_weights(bytes(shipped_weights()), JsValue::NULL)
         .unwrap();
     n.use_shipped_weights().unwrap();
     assert_eq!(state(&n)["customWeights"], false);
@@ -243,7 +243,7 @@ fn a_value_that_is_not_a_string_where_one_is_due_is_named() {
     let m = message(n.set_corner_rule(JsValue::UNDEFINED).unwrap_err());
     assert_eq!(m, "name must be a string, got undefined");
     let m = message(
-        n.set_weights(bytes(goselo::model::SHIPPED_WEIGHTS), num.clone())
+        n.set_weights(bytes(goselo::model::shipped_weights()), num.clone())
             .unwrap_err(),
     );
     assert_eq!(m, "card must be a string, got number");
@@ -263,6 +263,6 @@ fn a_value_that_is_not_a_string_where_one_is_due_is_named() {
     assert_eq!(state(&n), before, "nothing changed");
     // An absent card is the shipped shape, as before.
     assert!(n
-        .set_weights(bytes(goselo::model::SHIPPED_WEIGHTS), JsValue::UNDEFINED)
+        .set_weights(bytes(goselo::model::shipped_weights()), JsValue::UNDEFINED)
         .is_ok());
 }

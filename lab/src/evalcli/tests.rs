@@ -75,7 +75,7 @@ fn the_input_of_weights_is_their_cards_and_another_is_refused() {
 
 #[test]
 fn weights_or_an_input_for_a_policy_without_them_are_refused() {
-    let bin = Some(goselo::model::SHIPPED_WEIGHTS);
+    let bin = Some(goselo::model::shipped_weights());
     let err = |r: Result<PolicyMaker, EvalError>| r.err().expect("refused").to_string();
     assert_eq!(
         err(policy_maker(PolicyKind::Expert, bin, None)),

@@ -208,6 +208,17 @@ pub enum Command {
         /// The second weights file, for a network of the same shape.
         second: std::path::PathBuf,
     },
+    /// Pack GOSELO weights for the download (the large matrices as 8-bit integers with a
+    /// scale per output, the rest as it was): what the page, the package and every command
+    /// run as the shipped weights is `weights/goselo.bin` packed into `weights/goselo.q8`.
+    Pack {
+        /// The half-precision weights, as `train` writes them.
+        #[arg(default_value = "weights/goselo.bin")]
+        input: std::path::PathBuf,
+        /// Where to write them packed.
+        #[arg(long, default_value = "weights/goselo.q8")]
+        out: std::path::PathBuf,
+    },
     /// Median time of one encoding and one expert replan on generated maps.
     Bench {
         /// Map sides (8 or more: a VIN-style world needs room for its tasks).

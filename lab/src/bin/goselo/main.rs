@@ -315,6 +315,22 @@ mod cli {
                     std::process::exit(1);
                 }
             }
+            Command::Pack { input, out } => {
+                let record = std::fs::read(&input)
+                    .unwrap_or_else(|e| fail(format!("cannot read {}: {e}", input.display())));
+                let fresh =
+                    goselo::model::shipped_config().init::<goselo::model::Cpu>(&Default::default());
+                let packed =
+                    goselo::weights::pack::pack(&fresh, &record).unwrap_or_else(|e| fail(e));
+                std::fs::write(&out, &packed)
+                    .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", out.display())));
+                println!(
+                    "{}: {} bytes, packed {} bytes",
+                    out.display(),
+                    record.len(),
+                    packed.len()
+                );
+            }
             Command::Bench {
                 sizes,
                 encoding_size,
