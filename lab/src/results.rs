@@ -2,8 +2,13 @@
 //! scenarios — generated VIN-style worlds of 16², 28², 64² (corner cutting, VIN's rule) and
 //! the MovingAI sample maps (no corner cutting) — in known and in unknown terrain.
 
-use crate::evalcli::{generated, movingai, policy_maker_with, CnnOptions, Settings};
-use crate::summary::Summary;
+use crate::bench::DecisionRow;
+use crate::evalcli::{
+    generated_outcomes, movingai_outcomes, policy_maker_with, CnnOptions, Settings,
+};
+use crate::plots::{line_chart, Series, YAxis};
+use crate::summary::{by_detour, by_length, summarise, Band, Summary};
+use goselo::eval::Outcome;
 use goselo::grid::CornerRule;
 use goselo::policy::PolicyKind;
 use serde::Serialize;
@@ -35,13 +40,15 @@ pub struct ResultsConfig {
 impl Default for ResultsConfig {
     fn default() -> Self {
         ResultsConfig {
-            count: 200,
-            per_map: 20,
+            // Enough to tell 98 % from 99 % (the Wilson intervals of 1 000 episodes there are
+            // about 1.6 and 1.2 points wide).
+            count: 1000,
+            per_map: 50,
             // VIN runs the same sets as the others since its recurrence became a plain loop
             // (docs/experiments/log.md: 2 and 50 before).
-            vin_per_map: 20,
-            unknown_per_map: 4,
-            vin_unknown_count: 200,
+            vin_per_map: 50,
+            unknown_per_map: 20,
+            vin_unknown_count: 1000,
             seed: 11000,
             budget: 2.0,
             maps: None,
@@ -92,8 +99,15 @@ const fn routed(policy: PolicyKind, name: &'static str) -> RowSpec {
 }
 
 /// The rows, in order: the route-guided policies, then the paper's pure mode.
-pub const ROWS: [RowSpec; 10] = [
+pub const ROWS: [RowSpec; 11] = [
     routed(PolicyKind::Cnn, "Route + GOSELO"),
+    RowSpec {
+        options: CnnOptions::PAPER,
+        ..routed(
+            PolicyKind::Cnn,
+            "Route + GOSELO, paper's rollout (no mirror averaging, no loop escape)",
+        )
+    },
     routed(PolicyKind::Greedy, "Route + greedy"),
     routed(PolicyKind::Vin, "Route + VIN"),
     routed(PolicyKind::Expert, "Route + expert"),
@@ -124,12 +138,15 @@ pub enum Entry {
     Skipped(String),
 }
 
-/// One policy's figures: `[known, unknown]` x `[16², 28², 64², MovingAI]`.
+/// One policy's figures: `[known, unknown]` x `[16², 28², 64², MovingAI]`, and every
+/// known-terrain episode of the row by optimal length and by detour.
 #[derive(Clone, Debug, Serialize)]
 pub struct Row {
     pub policy: PolicyKind,
     pub name: &'static str,
     pub cells: [[Entry; 4]; 2],
+    pub by_length: Vec<Band>,
+    pub by_detour: Vec<Band>,
 }
 
 fn run_row(spec: RowSpec, cfg: &ResultsConfig) -> Row {
@@ -141,6 +158,18 @@ fn run_row(spec: RowSpec, cfg: &ResultsConfig) -> Row {
     } = spec;
     let make = policy_maker_with(kind, None, None, options, None);
     let mut cells: [[Entry; 4]; 2] = Default::default();
+    let mut known: Vec<Outcome> = Vec::new();
+    // A cell's figures, its outcomes kept for the bands when in known terrain.
+    let mut cell = |r: Result<Vec<Outcome>, crate::evalcli::EvalError>, unknown: bool| match r {
+        Ok(mut o) => {
+            let s = summarise(&o);
+            if !unknown {
+                known.append(&mut o);
+            }
+            Entry::Ran(s)
+        }
+        Err(e) => Entry::Skipped(e.to_string()),
+    };
     for (t, unknown) in [false, true].into_iter().enumerate() {
         for (s, &n) in SIZES.iter().enumerate() {
             cells[t][s] = match &make {
@@ -158,10 +187,10 @@ fn run_row(spec: RowSpec, cfg: &ResultsConfig) -> Row {
                         route,
                         jobs: cfg.jobs,
                     };
-                    match generated(n, count, cfg.seed, &settings, &**make) {
-                        Ok(s) => Entry::Ran(s),
-                        Err(e) => Entry::Skipped(e.to_string()),
-                    }
+                    cell(
+                        generated_outcomes(n, count, cfg.seed, &settings, &**make),
+                        unknown,
+                    )
                 }
             };
             eprintln!(
@@ -197,10 +226,10 @@ fn run_row(spec: RowSpec, cfg: &ResultsConfig) -> Row {
                     route,
                     jobs: cfg.jobs,
                 };
-                match movingai(dir, None, per_map, &settings, &**make) {
-                    Ok(s) => Entry::Ran(s),
-                    Err(e) => Entry::Skipped(e.to_string()),
-                }
+                cell(
+                    movingai_outcomes(dir, None, per_map, &settings, &**make),
+                    unknown,
+                )
             }
         };
         eprintln!(
@@ -212,6 +241,8 @@ fn run_row(spec: RowSpec, cfg: &ResultsConfig) -> Row {
         policy: kind,
         name,
         cells,
+        by_length: by_length(&known),
+        by_detour: by_detour(&known),
     }
 }
 
@@ -235,6 +266,136 @@ pub fn run(cfg: &ResultsConfig) -> Vec<Row> {
     })
 }
 
+/// The rows each plot of success by band draws: the paper's comparison in the pure mode, and
+/// the route with the network and with the greedy step (the route's other rows lack a set or
+/// reach everything).
+const BAND_ROWS: [&str; 8] = [
+    "Route + GOSELO",
+    "Route + greedy",
+    "GOSELO",
+    "GOSELO, paper's rollout (no mirror averaging, no loop escape)",
+    "VIN",
+    "Reactive CNN",
+    "GOSELO without visits",
+    "Expert (Dijkstra)",
+];
+
+/// A band's point is drawn when it holds at least this many episodes.
+pub const MIN_BAND_EPISODES: usize = 10;
+
+/// A shorter name for a legend.
+fn legend(name: &str) -> String {
+    name.replace(" (no mirror averaging, no loop escape)", "")
+        .replace(" (Dijkstra)", "")
+}
+
+/// Success by band for [`BAND_ROWS`]: `bands` picks a row's bands, whose lower edges are
+/// `first` and then `edges`.
+fn band_chart(
+    rows: &[Row],
+    first: f64,
+    edges: &[f64],
+    bands: impl Fn(&Row) -> &Vec<Band>,
+    x_title: &str,
+) -> String {
+    let lows: Vec<f64> = std::iter::once(first)
+        .chain(edges.iter().copied())
+        .collect();
+    let labels: Vec<String> = lows
+        .iter()
+        .enumerate()
+        .map(|(i, lo)| match edges.get(i) {
+            Some(hi) => format!("{lo}–{hi}"),
+            None => format!("{lo}+"),
+        })
+        .collect();
+    let series: Vec<Series> = BAND_ROWS
+        .iter()
+        .filter_map(|name| rows.iter().find(|r| r.name == *name))
+        .map(|r| Series {
+            name: legend(r.name),
+            values: lows
+                .iter()
+                .map(|lo| {
+                    bands(r)
+                        .iter()
+                        .find(|b| b.min == *lo && b.summary.episodes >= MIN_BAND_EPISODES)
+                        .map(|b| b.summary.success_rate)
+                })
+                .collect(),
+        })
+        .collect();
+    line_chart(&labels, x_title, "success", YAxis::Percent, &series)
+}
+
+/// The sides [`svgs`]' plot of decision time takes ([`crate::bench::decisions`]).
+pub const TIME_SIDES: [u32; 6] = [16, 32, 64, 128, 256, 512];
+
+/// One decision's median time against the map's side, GOSELO's against VIN's and the
+/// expert's right after an edit (when they must plan again over the whole map).
+fn time_chart(decisions: &[DecisionRow]) -> String {
+    let series = |name: &str, f: fn(&DecisionRow) -> f64| Series {
+        name: name.into(),
+        values: decisions
+            .iter()
+            .map(|d| Some(f(d)).filter(|v| *v > 0.0))
+            .collect(),
+    };
+    let series = [
+        series("GOSELO", |d| d.goselo_ms),
+        series("GOSELO, unknown terrain", |d| d.goselo_unknown_ms),
+        series("VIN, after an edit", |d| d.vin_ms),
+        series("Expert, after an edit", |d| d.expert_ms),
+    ];
+    let all: Vec<f64> = series
+        .iter()
+        .flat_map(|s| s.values.iter().flatten().copied())
+        .collect();
+    let lo = all.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = all.iter().copied().fold(0.0, f64::max);
+    let (min, max) = if all.is_empty() {
+        (0.01, 1.0)
+    } else {
+        let (a, b) = (lo.log10().floor(), hi.log10().ceil());
+        (10f64.powf(a), 10f64.powf(b.max(a + 1.0)))
+    };
+    let labels: Vec<String> = decisions.iter().map(|d| format!("{}²", d.size)).collect();
+    line_chart(
+        &labels,
+        "map side (VIN-style worlds)",
+        "median ms per decision",
+        YAxis::LogMs { min, max },
+        &series,
+    )
+}
+
+/// The plots `goselo results` writes beside the table, as (file name, SVG): success by
+/// detour band and by optimal length (every known-terrain episode of a row), and one
+/// decision's time against the map's side (`decisions`, from [`crate::bench::decisions`]).
+pub fn svgs(rows: &[Row], decisions: &[DecisionRow]) -> Vec<(&'static str, String)> {
+    use crate::summary::{DETOUR_BAND_EDGES, LENGTH_BAND_EDGES};
+    let detour = band_chart(
+        rows,
+        1.0,
+        &DETOUR_BAND_EDGES,
+        |r| &r.by_detour,
+        "detour: optimal length over straight-line distance",
+    );
+    let length = band_chart(
+        rows,
+        0.0,
+        &LENGTH_BAND_EDGES,
+        |r| &r.by_length,
+        "optimal path length, cells",
+    );
+    let time = time_chart(decisions);
+    vec![
+        ("results-detour.svg", detour),
+        ("results-length.svg", length),
+        ("results-time.svg", time),
+    ]
+}
+
 /// The table as Markdown.
 pub fn markdown(rows: &[Row], cfg: &ResultsConfig, command: &str) -> String {
     let mut notes: Vec<String> = Vec::new();
@@ -247,9 +408,12 @@ pub fn markdown(rows: &[Row], cfg: &ResultsConfig, command: &str) -> String {
                 } else {
                     format!("{:.3}", s.mean_path_ratio)
                 };
+                let (lo, hi) = s.wilson().unwrap_or((f64::NAN, f64::NAN));
                 format!(
-                    "{:.1} % · {ratio} <sub>({})</sub>",
+                    "{:.1} % <sub>{:.1}–{:.1}</sub> · {ratio} <sub>({})</sub>",
                     100.0 * s.success_rate,
+                    100.0 * lo,
+                    100.0 * hi,
                     s.episodes
                 )
             }
@@ -268,8 +432,10 @@ pub fn markdown(rows: &[Row], cfg: &ResultsConfig, command: &str) -> String {
     let mut out = String::new();
     out.push_str("# Results\n\n");
     out.push_str(&format!(
-        "Written by `{command}`. Each cell: success rate · mean path-length ratio to the \
-         optimum over the successful episodes <sub>(episodes)</sub>. Step budget {}× the \
+        "Written by `{command}`. Each cell: success rate <sub>its 95 % Wilson interval</sub> · \
+         mean path-length ratio to the optimum over the successful episodes \
+         <sub>(episodes)</sub>; two policies differ beyond chance where their intervals do \
+         not overlap. Step budget {}× the \
          optimal number of moves. Generated worlds: VIN-style, seed {} (not used in \
          training), {} per size, corner cutting (VIN's rule). MovingAI: the sample maps of \
          `data/movingai`, {} scenarios per map spread across the buckets, no corner \
@@ -298,6 +464,17 @@ pub fn markdown(rows: &[Row], cfg: &ResultsConfig, command: &str) -> String {
         }
         out.push('\n');
     }
+    out.push_str(&format!(
+        "## Plots\n\nSuccess by detour band and by optimal length, every known-terrain episode \
+         of a row pooled (the generated worlds and MovingAI); a band's point where it holds at \
+         least {MIN_BAND_EPISODES} episodes. Decision time: one decision's median on a VIN-style \
+         world of each side, VIN's and the expert's right after an edit (they plan again over \
+         the whole map), measured after the table by the same command (`goselo bench \
+         --decisions`).\n\n\
+         ![success by detour](results-detour.svg)\n\n\
+         ![success by optimal length](results-length.svg)\n\n\
+         ![decision time against the map](results-time.svg)\n\n"
+    ));
     if !notes.is_empty() {
         out.push_str("Notes:\n\n");
         for (k, n) in notes.iter().enumerate() {

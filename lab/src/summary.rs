@@ -17,6 +17,32 @@ pub struct Summary {
     pub median_ms_per_decision: f64,
 }
 
+impl Summary {
+    /// The 95 % Wilson score interval of the success rate, `(low, high)`; `None` for no
+    /// episodes. Unlike the normal approximation it stays inside `[0, 1]` and is not empty
+    /// at 0 % or 100 %.
+    ///
+    /// ```
+    /// use goselo_lab::summary::Summary;
+    /// let s = Summary { episodes: 1000, success_rate: 0.99, mean_path_ratio: 1.0, median_ms_per_decision: 0.1 };
+    /// let (lo, hi) = s.wilson().unwrap();
+    /// assert!((lo - 0.9817).abs() < 1e-4 && (hi - 0.9946).abs() < 1e-4);
+    /// ```
+    pub fn wilson(&self) -> Option<(f64, f64)> {
+        if self.episodes == 0 {
+            return None;
+        }
+        const Z: f64 = 1.959_963_984_540_054;
+        let n = self.episodes as f64;
+        // The count of successes the rate was made of.
+        let p = (self.success_rate * n).round() / n;
+        let z2 = Z * Z;
+        let centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+        let half = Z / (1.0 + z2 / n) * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt();
+        Some(((centre - half).max(0.0), (centre + half).min(1.0)))
+    }
+}
+
 /// Summarises outcomes.
 pub fn summarise(outcomes: &[Outcome]) -> Summary {
     let n = outcomes.len();

@@ -127,8 +127,8 @@ fn results_table_has_every_row_and_both_terrains() {
         maps: None,
         ..Default::default()
     };
-    let rows = goselo_lab::results::run(&cfg);
-    let md = goselo_lab::results::markdown(&rows, &cfg, "goselo results --count 3");
+    let ran = goselo_lab::results::run(&cfg);
+    let md = goselo_lab::results::markdown(&ran, &cfg, "goselo results --count 3");
     for spec in goselo_lab::results::ROWS {
         let name = spec.name;
         assert_eq!(
@@ -152,6 +152,32 @@ fn results_table_has_every_row_and_both_terrains() {
     );
     assert_eq!(md.matches("<sub>(2)</sub>").count(), vins * 3);
     assert!(md.contains("| Route + GOSELO |") && md.contains("| GOSELO |"));
+    // Each cell its 95 % interval: three successes of three leave 43.9 % to 100 %.
+    assert!(
+        md.contains("100.0 % <sub>43.9–100.0</sub> · 1.000 <sub>(3)</sub>"),
+        "{md}"
+    );
+    // The plots: every band of the 9 known worlds a row ran (fewer than the 10 a point needs),
+    // so no points there; the decision times, one point a side for each of four lines.
+    let decisions = goselo_lab::bench::decisions(&[16, 32], 5).unwrap();
+    let svgs = goselo_lab::results::svgs(&ran, &decisions);
+    let names: Vec<&str> = svgs.iter().map(|(n, _)| *n).collect();
+    assert_eq!(
+        names,
+        [
+            "results-detour.svg",
+            "results-length.svg",
+            "results-time.svg"
+        ]
+    );
+    for (name, svg) in &svgs {
+        assert!(md.contains(&format!("]({name})")), "{name} linked");
+        assert!(svg.contains(">GOSELO</text>"), "{svg}");
+    }
+    assert_eq!(svgs[0].1.matches("<circle").count(), 0);
+    assert!(svgs[0].1.contains(">Expert</text>"));
+    assert!(svgs[2].1.contains(">Expert, after an edit</text>"));
+    assert_eq!(svgs[2].1.matches("<circle").count(), 4 * 2);
 }
 /// What an outcome says, without its decision times (which differ run to run).
 fn figures(o: &goselo::eval::Outcome) -> (bool, u64, f64, f64, f64) {

@@ -237,6 +237,8 @@ mod cli {
                 };
                 let t = std::time::Instant::now();
                 let rows = goselo_lab::results::run(&cfg);
+                let decisions = goselo_lab::bench::decisions(&goselo_lab::results::TIME_SIDES, 200)
+                    .unwrap_or_else(|e| fail(e));
                 let command = std::env::args()
                     .skip(1)
                     .fold("goselo".to_string(), |a, b| a + " " + &b);
@@ -244,11 +246,23 @@ mod cli {
                 if let Some(dir) = out.parent() {
                     let _ = std::fs::create_dir_all(dir);
                 }
+                let md = format!(
+                    "{md}The run took {:.0} s on {} threads.\n",
+                    t.elapsed().as_secs_f64(),
+                    cfg.jobs
+                );
                 std::fs::write(&out, &md)
                     .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", out.display())));
+                // The plots beside the table, which links them by file name.
+                let dir = out.parent().unwrap_or(std::path::Path::new(""));
+                for (name, svg) in goselo_lab::results::svgs(&rows, &decisions) {
+                    let path = dir.join(name);
+                    std::fs::write(&path, svg)
+                        .unwrap_or_else(|e| fail(format!("cannot write {}: {e}", path.display())));
+                }
                 print!("{md}");
                 eprintln!(
-                    "wrote {} in {:.0} s",
+                    "wrote {} and its plots in {:.0} s",
                     out.display(),
                     t.elapsed().as_secs_f64()
                 );
