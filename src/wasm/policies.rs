@@ -70,7 +70,7 @@ impl WasmNavigator {
     }
 
     /// Drives the `cnn` policy with other weights: `bytes`, a weights file `goselo train`
-    /// wrote, and `card`, the JSON card it wrote beside them (the network's shape; without
+    /// wrote (or `goselo pack` packed), and `card`, the JSON card it wrote beside them (the network's shape; without
     /// it, the shipped shape). Both are checked before anything changes: a file that is not
     /// such a record, or one of another shape, is an error that says what is wrong, and the
     /// weights driving stay. If the robot drives with `cnn`, it goes on with the new weights

@@ -284,7 +284,7 @@ test('the CNN drives with weights the user loads, on every map after; bad files 
     assert.equal((await state(page)).customWeights, false);
   };
   await refused([{ name: 'junk.bin', mimeType: 'application/octet-stream', buffer: Buffer.from('not weights') }], /^junk\.bin: cannot read the weights: not a burn binary record of this network/);
-  await refused([{ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('x') }], /notes\.txt: choose a weights file \(\.bin\)/);
+  await refused([{ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('x') }], /notes\.txt: choose a weights file \(\.bin or \.q8\)/);
   await refused([weights('novisits.bin'), weights('novisits.json')], /trained on the 'novisits' input; here the network sees the GOSELO map/);
   // VIN's record is not a GOSELO network's.
   await refused([weights('vin.bin')], /^vin\.bin: cannot read the weights: /);
@@ -305,6 +305,11 @@ test('the CNN drives with weights the user loads, on every map after; bad files 
   await waitFor(page, (s) => !s.customWeights);
   assert.equal(await page.textContent('#weights-name'), 'shipped');
   assert.equal(await page.isHidden('#weights-shipped'), true);
+  // The packed file `goselo pack` writes (the shipped weights themselves), no card needed.
+  await page.setInputFiles('#weights-file', [weights('goselo.q8')]);
+  await page.waitForFunction(() => document.getElementById('weights-name').textContent === 'goselo.q8 (162,992 parameters)');
+  await page.click('#weights-shipped');
+  await waitFor(page, (s) => !s.customWeights);
   assert.deepEqual(errors, []);
   await page.close();
 });
