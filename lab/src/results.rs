@@ -40,8 +40,8 @@ pub struct ResultsConfig {
 impl Default for ResultsConfig {
     fn default() -> Self {
         ResultsConfig {
-            // Enough to tell 98 % from 99 % (the Wilson intervals of 1 000 episodes there are
-            // about 1.6 and 1.2 points wide).
+            // The 95 % Wilson intervals of 1 000 episodes at 98 % and 99 % are 1.8 and 1.3
+            // points wide (200 episodes: 4.2 and 3.3).
             count: 1000,
             per_map: 50,
             // VIN runs the same sets as the others since its recurrence became a plain loop
