@@ -117,82 +117,41 @@ fn display(p: PolicyKind) -> &'static str {
     }
 }
 
-/// The curve as an SVG line plot: success (0–100 %) against the spacing on a log scale, the
-/// pure mode a point of its own at the right.
+/// The curve as an SVG line plot ([`crate::plots::line_chart`]): success against the
+/// spacing, one line per policy of [`POLICIES`], the pure mode a point of its own at the right.
 pub fn svg(points: &[Point]) -> String {
-    let (w, h, left, right, top, bottom) = (560.0, 320.0, 56.0, 24.0, 20.0, 56.0);
+    use crate::plots::{line_chart, Series, YAxis};
     let spacings: Vec<Option<u32>> = points
         .iter()
         .filter(|p| p.policy == POLICIES[0])
         .map(|p| p.spacing)
         .collect();
-    let n = spacings.len().max(2) as f64;
-    let x = |i: usize| left + (w - left - right) * i as f64 / (n - 1.0);
-    let y = |rate: f64| top + (h - top - bottom) * (1.0 - rate);
-    let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\" font-size=\"12\">\n\
-         <rect width=\"{w}\" height=\"{h}\" fill=\"white\"/>\n"
-    );
-    for k in 0..=4 {
-        let (gy, end, label_x) = (y(k as f64 / 4.0), w - right, left - 6.0);
-        let _ = writeln!(
-            s,
-            "<line x1=\"{left}\" x2=\"{end}\" y1=\"{gy:.1}\" y2=\"{gy:.1}\" stroke=\"#ddd\"/>\
-             <text x=\"{label_x}\" y=\"{:.1}\" text-anchor=\"end\">{}%</text>",
-            gy + 4.0,
-            k * 25
-        );
-    }
-    for (i, sp) in spacings.iter().enumerate() {
-        let name = sp.map_or("none".into(), |v| v.to_string());
-        let _ = writeln!(
-            s,
-            "<text x=\"{:.1}\" y=\"{}\" text-anchor=\"middle\">{name}</text>",
-            x(i),
-            h - bottom + 18.0
-        );
-    }
-    let _ = writeln!(
-        s,
-        "<text x=\"{:.1}\" y=\"{}\" text-anchor=\"middle\">waypoint spacing, cells (none: the paper's pure mode)</text>",
-        left + (w - left - right) / 2.0,
-        h - 14.0
-    );
-    let colours = ["#1d4ed8", "#ea580c"];
-    for (k, policy) in POLICIES.iter().enumerate() {
-        let pts: Vec<(f64, f64)> = spacings
-            .iter()
-            .enumerate()
-            .filter_map(|(i, sp)| {
-                points
-                    .iter()
-                    .find(|p| p.policy == *policy && p.spacing == *sp)
-                    .map(|p| (x(i), y(p.summary.success_rate)))
-            })
-            .collect();
-        let line: Vec<String> = pts.iter().map(|(a, b)| format!("{a:.1},{b:.1}")).collect();
-        let c = colours[k % colours.len()];
-        let _ = writeln!(
-            s,
-            "<polyline fill=\"none\" stroke=\"{c}\" stroke-width=\"2\" points=\"{}\"/>",
-            line.join(" ")
-        );
-        for (a, b) in &pts {
-            let _ = writeln!(
-                s,
-                "<circle cx=\"{a:.1}\" cy=\"{b:.1}\" r=\"3.5\" fill=\"{c}\"/>"
-            );
-        }
-        let _ = writeln!(
-            s,
-            "<text x=\"{}\" y=\"{}\" fill=\"{c}\">route + {}</text>",
-            left + 10.0,
-            top + 16.0 + 16.0 * k as f64 + (h - top - bottom) * 0.55,
-            display(*policy)
-        );
-    }
-    s.push_str("</svg>\n");
-    s
+    let labels: Vec<String> = spacings
+        .iter()
+        .map(|s| s.map_or("none".into(), |v| v.to_string()))
+        .collect();
+    let series: Vec<Series> = POLICIES
+        .iter()
+        .map(|&policy| Series {
+            name: format!("route + {}", display(policy)),
+            values: spacings
+                .iter()
+                .map(|&sp| {
+                    points
+                        .iter()
+                        .find(|p| p.policy == policy && p.spacing == sp)
+                        .map(|p| p.summary.success_rate)
+                })
+                .collect(),
+        })
+        .collect();
+    line_chart(
+        &labels,
+        "waypoint spacing, cells (none: the paper's pure mode)",
+        "success",
+        YAxis::Percent,
+        &series,
+    )
 }
 
 #[cfg(test)]
@@ -230,5 +189,6 @@ mod tests {
         assert_eq!(plot.matches("<circle").count(), 4);
         assert_eq!(plot.matches("<polyline").count(), 2);
         assert!(plot.starts_with("<svg") && plot.trim_end().ends_with("</svg>"));
+        assert!(plot.contains(">route + GOSELO</text>") && plot.contains(">none</text>"));
     }
 }
