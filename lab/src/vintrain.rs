@@ -11,7 +11,7 @@ use burn::optim::grad_clipping::GradientClippingConfig;
 use burn::optim::{AdamConfig, GradientsParams, Optimizer};
 use burn::tensor::{Tensor, TensorData};
 use goselo::generate::{generate, rng, MapKind};
-use goselo::grid::CornerRule;
+use goselo::grid::{CornerRule, Dir};
 use goselo::model::Cpu;
 use goselo::planner::CostField;
 use goselo::scenarios::random_task;
@@ -32,6 +32,16 @@ pub struct VinTrainConfig {
     pub sizes: Vec<(u32, usize)>,
     pub learning_rate: f64,
     pub validation_episodes: usize,
+    /// Held-back worlds per side (8², 16², 28², 64², apart from the validation worlds) on
+    /// which every 100-step checkpoint is driven closed-loop; the network that reaches the
+    /// most goals in all is kept. 0: the checkpoint of the lowest mean loss is kept instead.
+    pub select_episodes: usize,
+    /// The loss's weight at a cell whose optimal moves include a diagonal squeeze between two
+    /// blocked cells (1: every labelled cell alike); where the closed loop fails most.
+    pub squeeze_weight: f64,
+    /// Weights to start from instead of the small random ones (a longer training in
+    /// stages); the card names the file, and that file's own card its training.
+    pub init: Option<std::path::PathBuf>,
 }
 
 impl Default for VinTrainConfig {
@@ -44,6 +54,9 @@ impl Default for VinTrainConfig {
             sizes: vec![(8, 32), (16, 32), (28, 16)],
             learning_rate: 3e-3,
             validation_episodes: 100,
+            select_episodes: 0,
+            squeeze_weight: 1.0,
+            init: None,
         }
     }
 }
@@ -53,17 +66,22 @@ pub struct VinReport {
     pub maps: usize,
     pub labelled_cells: usize,
     pub final_loss: f64,
-    /// Mean loss over the last 40 steps before the kept network's checkpoint (every 100
-    /// steps, the lowest kept).
+    /// Mean loss over the last 40 steps before the kept network's checkpoint.
     pub best_loss: f64,
-    /// Closed-loop success on held-back VIN-style worlds of 16², 28², 64² (corner cutting,
+    /// The kept checkpoint's step, and its goals reached on the selection worlds (0 when
+    /// the checkpoint is chosen by loss).
+    pub best_step: usize,
+    pub best_selection_successes: usize,
+    /// Every checkpoint: `(step, mean loss, selection goals reached)`.
+    pub checkpoints: Vec<(usize, f64, usize)>,
+    /// Closed-loop success on held-back VIN-style worlds of 8², 16², 28², 64² (corner cutting,
     /// budget 2x).
     pub validation_success: Vec<(u32, Summary)>,
     pub seconds: f64,
 }
 
-/// One batch: inputs `[M, 2, n, n]`, optimal-move masks `[M·n·n, 8]`, labelled-cell mask
-/// `[M·n·n, 1]`.
+/// One batch: inputs `[M, 2, n, n]`, optimal-move masks `[M·n·n, 8]`, each cell's loss
+/// weight `[M·n·n, 1]` (0 where unlabelled).
 struct Batch {
     x: Vec<f32>,
     optimal: Vec<f32>,
@@ -72,7 +90,7 @@ struct Batch {
     labelled: usize,
 }
 
-fn batch(n: u32, maps: usize, seed: u64) -> Batch {
+fn batch(n: u32, maps: usize, seed: u64, squeeze_weight: f32) -> Batch {
     let mut r = rng(seed);
     let cells = (n * n) as usize;
     let mut b = Batch {
@@ -100,21 +118,32 @@ fn batch(n: u32, maps: usize, seed: u64) -> Batch {
             let optimal = field.optimal_moves(&grid, c);
             b.optimal
                 .extend(optimal.map(|o| (labelled && o) as u8 as f32));
-            b.valid.push(labelled as u8 as f32);
+            let squeeze = labelled
+                && (0..8).any(|k| {
+                    optimal[k]
+                        && grid
+                            .step(c, Dir::from_index(k), CornerRule::Cut)
+                            .is_some_and(|t| grid.squeezes(c, t))
+                });
+            b.valid.push(if squeeze {
+                squeeze_weight
+            } else {
+                labelled as u8 as f32
+            });
         }
         b.maps += 1;
     }
     b
 }
 
-/// `-mean log P(optimal set)` over the labelled cells.
+/// `-mean log P(optimal set)` over the labelled cells, each with its weight.
 fn loss(logits: Tensor<Train, 2>, b: &Batch) -> Tensor<Train, 1> {
     let device = logits.device();
     let p = b.valid.len();
     let optimal =
         Tensor::<Train, 2>::from_data(TensorData::new(b.optimal.clone(), [p, 8]), &device);
     let valid = Tensor::<Train, 2>::from_data(TensorData::new(b.valid.clone(), [p, 1]), &device);
-    let n = b.labelled.max(1) as f32;
+    let n = b.valid.iter().sum::<f32>().max(1.0);
     (optimal_set_log_likelihood(logits, optimal) * valid)
         .sum()
         .neg()
@@ -129,18 +158,53 @@ pub fn validation_success(net: &Vin<Cpu>, n: u32, count: usize, seed: u64) -> Su
     vin_worlds_success(n, count, seed ^ 0x5A5A_0000_0000_0000 ^ n as u64, 8, &make)
 }
 
-/// Trains VIN from nothing.
-pub fn train(cfg: &VinTrainConfig, net_cfg: &VinConfig, quiet: bool) -> (Vin<Cpu>, VinReport) {
+/// Goals `net` reaches on `count` selection worlds of each side: worlds of their own seeds,
+/// apart from the validation worlds and from the seeds `goselo eval` and `goselo results` use.
+fn selection_successes(net: &Vin<Cpu>, count: usize, seed: u64) -> usize {
+    let make = || -> Box<dyn goselo::policy::Policy> {
+        Box::new(VinPolicy::new(net.clone(), Default::default()))
+    };
+    [8, 16, 28, 64]
+        .into_iter()
+        .map(|n| {
+            let s = vin_worlds_success(n, count, seed ^ 0xC3C3_0000_0000_0000 ^ n as u64, 8, &make);
+            (s.success_rate * s.episodes as f64).round() as usize
+        })
+        .sum()
+}
+
+/// Trains VIN, from nothing or from `cfg.init`; `Err` when `cfg.init` cannot be read as VIN
+/// weights.
+pub fn train(
+    cfg: &VinTrainConfig,
+    net_cfg: &VinConfig,
+    quiet: bool,
+) -> Result<(Vin<Cpu>, VinReport), String> {
+    if !(cfg.squeeze_weight.is_finite() && cfg.squeeze_weight >= 0.0) {
+        return Err(format!(
+            "the squeeze weight must be a number at least 0, not {}",
+            cfg.squeeze_weight
+        ));
+    }
     let t0 = std::time::Instant::now();
     let device = Default::default();
     <Train as burn::tensor::backend::Backend>::seed(&device, cfg.seed);
-    let mut model: Vin<Train> = net_cfg.init(&device);
+    let mut model: Vin<Train> = match &cfg.init {
+        None => net_cfg.init(&device),
+        Some(path) => {
+            let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            Vin::from_bytes(net_cfg, &bytes, &device)
+                .map_err(|e| format!("{}: {e}", path.display()))?
+        }
+    };
     // Clipped: the values of K iterations can grow fast when the recurrence weights do.
     let mut optim = AdamConfig::new()
         .with_grad_clipping(Some(GradientClippingConfig::Norm(1.0)))
         .init();
-    // The network with the lowest mean loss over a window of 100 steps is the one returned.
-    let mut best: Option<(f64, Vin<Cpu>)> = None;
+    // Every 100 steps a checkpoint; the one returned reaches the most selection goals (ties:
+    // the earlier), or with `select_episodes` 0 has the lowest mean loss. Measured: a lower
+    // loss does not mean more goals reached (docs/experiments/weights-log.md).
+    let mut best: Option<(usize, f64, usize, Vin<Cpu>)> = None;
     let bar = if quiet {
         ProgressBar::hidden()
     } else {
@@ -152,10 +216,16 @@ pub fn train(cfg: &VinTrainConfig, net_cfg: &VinConfig, quiet: bool) -> (Vin<Cpu
             .progress_chars("=> "),
     );
     let (mut maps, mut labelled) = (0, 0);
+    let mut checkpoints = Vec::new();
     let mut recent = Vec::new();
     for step in 0..cfg.steps {
         let (n, m) = cfg.sizes[step % cfg.sizes.len()];
-        let b = batch(n, m, cfg.seed.wrapping_mul(1_000_003) ^ step as u64);
+        let b = batch(
+            n,
+            m,
+            cfg.seed.wrapping_mul(1_000_003) ^ step as u64,
+            cfg.squeeze_weight as f32,
+        );
         maps += b.maps;
         labelled += b.labelled;
         let x = Tensor::<Train, 4>::from_data(
@@ -191,15 +261,35 @@ pub fn train(cfg: &VinTrainConfig, net_cfg: &VinConfig, quiet: bool) -> (Vin<Cpu
             if !quiet && bar.is_hidden() {
                 eprintln!("step {}: loss {mean:.3}", step + 1);
             }
-            if mean.is_finite() && best.as_ref().is_none_or(|(l, _)| mean < *l) {
-                best = Some((mean, model.valid()));
+            if mean.is_finite() {
+                let net = model.valid();
+                let reached = if cfg.select_episodes > 0 {
+                    selection_successes(&net, cfg.select_episodes, cfg.seed)
+                } else {
+                    0
+                };
+                let better = best.as_ref().is_none_or(|(r, l, _, _)| {
+                    if cfg.select_episodes > 0 {
+                        reached > *r
+                    } else {
+                        mean < *l
+                    }
+                });
+                if !quiet && bar.is_hidden() && cfg.select_episodes > 0 {
+                    eprintln!("step {}: {reached} selection goals reached", step + 1);
+                }
+                checkpoints.push((step + 1, mean, reached));
+                if better {
+                    best = Some((reached, mean, step + 1, net));
+                }
             }
         }
     }
     bar.finish();
-    let (best_loss, net) = best.unwrap_or_else(|| (f64::NAN, model.valid()));
+    let (best_selection_successes, best_loss, best_step, net) =
+        best.unwrap_or_else(|| (0, f64::NAN, cfg.steps, model.valid()));
     let mut success = Vec::new();
-    for n in [16, 28, 64] {
+    for n in [8, 16, 28, 64] {
         let s = validation_success(&net, n, cfg.validation_episodes, cfg.seed);
         if !quiet {
             eprintln!(
@@ -215,8 +305,96 @@ pub fn train(cfg: &VinTrainConfig, net_cfg: &VinConfig, quiet: bool) -> (Vin<Cpu
         labelled_cells: labelled,
         final_loss: recent.iter().sum::<f64>() / recent.len().max(1) as f64,
         best_loss,
+        best_step,
+        best_selection_successes,
+        checkpoints,
         validation_success: success,
         seconds: t0.elapsed().as_secs_f64(),
     };
-    (net, report)
+    Ok((net, report))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_network_kept_is_the_checkpoint_that_reached_most_selection_goals() {
+        let cfg = VinTrainConfig {
+            steps: 300,
+            sizes: vec![(8, 4)],
+            validation_episodes: 1,
+            select_episodes: 10,
+            ..Default::default()
+        };
+        let (net, report) = train(&cfg, &VinConfig::new(), true).unwrap();
+        assert_eq!(report.checkpoints.len(), 3);
+        let most = report.checkpoints.iter().map(|c| c.2).max().unwrap();
+        let first = report.checkpoints.iter().find(|c| c.2 == most).unwrap();
+        assert_eq!(
+            (report.best_step, report.best_selection_successes),
+            (first.0, most)
+        );
+        // The figure on the card is the returned network's own, driven again.
+        assert_eq!(
+            selection_successes(&net, cfg.select_episodes, cfg.seed),
+            report.best_selection_successes
+        );
+    }
+
+    #[test]
+    fn the_squeeze_weight_raises_only_labelled_cells_and_a_negative_one_is_refused() {
+        let (plain, heavy) = (batch(16, 6, 9, 1.0), batch(16, 6, 9, 5.0));
+        assert_eq!(plain.optimal, heavy.optimal, "the same maps and labels");
+        let squeezing = heavy.valid.iter().filter(|&&w| w == 5.0).count();
+        assert!(squeezing > 0, "VIN-style worlds of 16² have squeezes");
+        for (p, h) in plain.valid.iter().zip(&heavy.valid) {
+            assert!(*h == *p || (*p == 1.0 && *h == 5.0), "{p} -> {h}");
+        }
+        assert_eq!(plain.valid.iter().sum::<f32>(), plain.labelled as f32);
+        let bad = VinTrainConfig {
+            squeeze_weight: -1.0,
+            ..Default::default()
+        };
+        let e = train(&bad, &VinConfig::new(), true).err().unwrap();
+        assert!(e.contains("squeeze weight"), "{e}");
+    }
+
+    #[test]
+    fn training_goes_on_from_init_weights_and_refuses_a_bad_file() {
+        let dir = std::env::temp_dir().join(format!("goselo-vin-init-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let start = dir.join("start.bin");
+        std::fs::write(&start, goselo::vin::SHIPPED_VIN_WEIGHTS).unwrap();
+        // One step at a learning rate of zero: the network it returns is the one it read.
+        let cfg = VinTrainConfig {
+            steps: 1,
+            sizes: vec![(8, 2)],
+            learning_rate: 0.0,
+            validation_episodes: 1,
+            init: Some(start),
+            ..Default::default()
+        };
+        let (net, _) = train(&cfg, &VinConfig::new(), true).unwrap();
+        let grid = generate(MapKind::Vin, 8, 8, 3).unwrap();
+        let goal = grid.free_cells().last().unwrap();
+        let x = || {
+            Tensor::<Cpu, 4>::from_data(
+                TensorData::new(input_planes(&grid, goal), [1, 2, 8, 8]),
+                &Default::default(),
+            )
+        };
+        let shipped = goselo::vin::shipped().unwrap();
+        assert_eq!(net.plan_dense(x(), 10), shipped.plan_dense(x(), 10));
+        // A file that is not VIN weights: an error naming it, no training.
+        let bad = dir.join("bad.bin");
+        std::fs::write(&bad, b"not weights").unwrap();
+        let cfg = VinTrainConfig {
+            init: Some(bad.clone()),
+            ..cfg
+        };
+        let e = train(&cfg, &VinConfig::new(), true).err().unwrap();
+        assert!(e.contains(&bad.display().to_string()), "{e}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }

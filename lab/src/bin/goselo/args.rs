@@ -139,16 +139,27 @@ pub enum Command {
         #[arg(long)]
         out: Option<std::path::PathBuf>,
     },
-    /// Train the VIN baseline from nothing and write `weights/vin.bin` and its card.
+    /// Train the VIN baseline (from nothing, or on from `--init`) and write `weights/vin.bin` and its card.
     TrainVin {
-        #[arg(long, default_value_t = 1)]
+        #[arg(long, default_value_t = goselo_lab::vintrain::VinTrainConfig::default().seed)]
         seed: u64,
-        #[arg(long, default_value_t = 5000, value_parser = at_least_one())]
+        #[arg(long, default_value_t = goselo_lab::vintrain::VinTrainConfig::default().steps, value_parser = at_least_one())]
         steps: usize,
-        #[arg(long, default_value_t = 3e-3)]
+        #[arg(long, default_value_t = goselo_lab::vintrain::VinTrainConfig::default().learning_rate)]
         learning_rate: f64,
-        #[arg(long, default_value_t = 100, value_parser = at_least_one())]
+        #[arg(long, default_value_t = goselo_lab::vintrain::VinTrainConfig::default().validation_episodes, value_parser = at_least_one())]
         validation_episodes: usize,
+        /// Worlds per side on which each checkpoint is driven to choose the one kept (0: the
+        /// lowest loss is kept).
+        #[arg(long, default_value_t = goselo_lab::vintrain::VinTrainConfig::default().select_episodes)]
+        select_episodes: usize,
+        /// The loss's weight at cells whose optimal moves squeeze diagonally between two walls
+        /// (tried at 5: no gain, docs/experiments/weights-log.md).
+        #[arg(long, default_value_t = goselo_lab::vintrain::VinTrainConfig::default().squeeze_weight)]
+        squeeze_weight: f64,
+        /// Start from these VIN weights instead of from nothing (training in stages).
+        #[arg(long)]
+        init: Option<std::path::PathBuf>,
         #[arg(long, default_value = "weights/vin.bin")]
         out: std::path::PathBuf,
     },

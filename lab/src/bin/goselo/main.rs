@@ -183,6 +183,9 @@ mod cli {
                 steps,
                 learning_rate,
                 validation_episodes,
+                select_episodes,
+                squeeze_weight,
+                init,
                 out,
             } => {
                 check_writable(&out);
@@ -191,10 +194,14 @@ mod cli {
                     steps,
                     learning_rate,
                     validation_episodes,
+                    select_episodes,
+                    squeeze_weight,
+                    init,
                     ..Default::default()
                 };
                 let net_cfg = goselo::vin::VinConfig::new();
-                let (net, report) = goselo_lab::vintrain::train(&cfg, &net_cfg, false);
+                let (net, report) =
+                    goselo_lab::vintrain::train(&cfg, &net_cfg, false).unwrap_or_else(|e| fail(e));
                 save_trained(
                     &out,
                     &net.to_bytes(),
