@@ -77,6 +77,7 @@ pub use avoid::{AVOIDANCE_ORDER, LOOP_TOP, LOOP_VISITS};
 pub struct Navigator {
     grid: Grid,
     visits: Vec<u32>,
+    legs: avoid::Legs,
     encoder: Encoder,
     agent: Cell,
     goal: Cell,
@@ -125,6 +126,7 @@ impl Navigator {
             .check_encoding_size(encoding_size)
             .map_err(NavigatorError::Policy)?;
         let mut nav = Navigator {
+            legs: avoid::Legs::new(grid.len()),
             grid,
             visits,
             encoder,
@@ -173,10 +175,6 @@ impl Navigator {
     pub fn unknown_terrain(&self) -> bool {
         self.unknown.is_some()
     }
-    /// In unknown terrain, which cells the robot has seen (row-major).
-    pub fn seen(&self) -> Option<&[bool]> {
-        self.unknown.as_ref().map(|u| u.seen.as_slice())
-    }
     pub fn visits(&self) -> &[u32] {
         &self.visits
     }
@@ -194,13 +192,6 @@ impl Navigator {
     }
     pub fn policy_name(&self) -> &'static str {
         self.policy.name()
-    }
-    /// Unknown terrain: where the rays of a laser scan from the robot's cell and heading end
-    /// ([`crate::sensor::Laser::fan`]), what the next step's scan will reveal up to; `None`
-    /// when the terrain is known.
-    pub fn laser_fan(&self) -> Option<Vec<glam::DVec2>> {
-        let u = self.unknown.as_ref()?;
-        Some(u.laser.fan(&u.truth, self.agent, self.heading.degrees()))
     }
     /// Where the robot stood after each step, the start first: one cell per step, so a step
     /// that bumped into an unseen obstacle (unknown terrain) repeats the cell it was spent on.
@@ -292,6 +283,7 @@ impl Navigator {
                 self.encoder.set_visits(c, 0);
             }
         }
+        self.legs.clear();
         self.path = vec![self.agent];
         if let Some(r) = self.route.as_mut() {
             r.forget();
@@ -364,6 +356,7 @@ impl Navigator {
         self.encoder.set_visits(self.agent, self.visits[ai]);
 
         let target = self.update_route();
+        self.legs.stand(ai, target);
         let encoding = self.policy.input().or(self.keep_encoding).map(|kind| {
             self.encoder
                 .encode_as(kind, self.agent, target, self.heading, self.rule)
@@ -382,13 +375,15 @@ impl Navigator {
         self.last_scores = scores;
         self.last_encoding = encoding;
 
+        let escape = self.policy.escapes_loops();
         let here = avoid::Surroundings {
             grid: &self.grid,
             rule: self.rule,
             agent: self.agent,
             visits: &self.visits,
+            legs: escape.then_some(&self.legs),
         };
-        let (choice, avoided) = avoid::decide(&here, &scores, self.policy.escapes_loops());
+        let (choice, avoided) = avoid::decide(&here, &scores, escape);
         let mut bumped = false;
         if let Some(d) = choice {
             // Legal on the known map; in unknown terrain the true map may still say no.

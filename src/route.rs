@@ -42,8 +42,9 @@ pub const NEAR: u32 = 1;
 
 /// The robot has strayed, and is routed again from where it stands, when its cost-to-go
 /// exceeds the current waypoint's by more than this many spacings (at the route's making it
-/// exceeds it by about one spacing).
-pub const STRAY_SPACINGS: f64 = 2.0;
+/// exceeds it by about one spacing): a quarter of a spacing off its way. 1.25 over 1.1, 1.5,
+/// 2 and 3 by measurement in unknown terrain (docs/experiments/route-guided.md, tries 6 and 8).
+pub const STRAY_SPACINGS: f64 = 1.25;
 
 /// A spacing that is not a whole number of cells from 1 to [`MAX_SPACING`].
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]

@@ -65,9 +65,13 @@ impl Navigator {
         let robot = *path.last().expect("checked: not empty");
         self.agent = robot;
         self.new_episode();
+        // The way so far is one leg toward the target the route layer now gives (the goal: the
+        // route is laid again at the next step), as the pure mode's whole episode is.
+        let target = self.target();
         for &c in &path[..path.len() - 1] {
             let i = self.grid.index(c);
             self.visits[i] = self.visits[i].saturating_add(1);
+            self.legs.stand(i, target);
         }
         // Once for the whole map and path (one cell at a time, a flat table costs O(W·H)
         // each).

@@ -209,6 +209,33 @@ fn loop_escape_leaves_a_two_cell_loop() {
     assert_eq!(run(true), Status::Arrived);
 }
 
+/// A resumed episode keeps what loop escape knows of the way so far: the resumed robot leaves
+/// the two-cell loop as the original does.
+#[test]
+fn a_resumed_episode_escapes_loops_as_the_original_would() {
+    let make = || {
+        Navigator::new(
+            open(12, 3),
+            Cell::new(3, 1),
+            Cell::new(10, 1),
+            CornerRule::NoCut,
+            Box::new(Oscillating { escape: true }),
+            8,
+        )
+        .unwrap()
+    };
+    let mut a = make();
+    for _ in 0..3 {
+        a.step();
+    }
+    let mut b = make();
+    b.resume(a.path(), None).unwrap();
+    while a.status() == Status::Moving && a.steps() < 40 {
+        assert_eq!(b.step(), a.step());
+    }
+    assert_eq!(a.status(), Status::Arrived);
+}
+
 #[test]
 fn loop_escape_turns_away_from_a_cell_already_stood_on() {
     let grid = open(5, 5);
@@ -218,6 +245,7 @@ fn loop_escape_turns_away_from_a_cell_already_stood_on() {
             rule: CornerRule::Cut,
             agent: Cell::new(2, 2),
             visits,
+            legs: None,
         };
         avoid::decide(&here, scores, escape)
     };
@@ -234,6 +262,62 @@ fn loop_escape_turns_away_from_a_cell_already_stood_on() {
     // A cell stood on fewer times than LOOP_VISITS does not trigger it.
     visits[grid.index(Cell::new(3, 2))] = LOOP_VISITS - 1;
     assert_eq!(decide(&visits, &scores, true), (Some(Dir::E), false));
+}
+
+/// Loop escape and forced avoidance count a cell's visits only when it was stood on during the
+/// current leg: after the target changes, the robot may go back over its trail.
+#[test]
+fn avoidance_counts_the_visits_of_the_current_leg() {
+    let grid = open(5, 5);
+    let (here, east, west) = (Cell::new(2, 2), Cell::new(3, 2), Cell::new(1, 2));
+    let (a, b) = (Cell::new(4, 4), Cell::new(0, 0));
+    let mut visits = vec![0u32; 25];
+    let mut legs = avoid::Legs::new(25);
+    for c in [east, west] {
+        visits[grid.index(c)] = 1;
+    }
+    // East stood on while driving to `a`, west while driving to `b`; now driving to `b`.
+    legs.stand(grid.index(east), a);
+    legs.stand(grid.index(west), b);
+    legs.stand(grid.index(here), b);
+    assert!(!legs.on_leg(grid.index(east)));
+    assert!(legs.on_leg(grid.index(west)) && legs.on_leg(grid.index(here)));
+    let mut scores = [0.0f32; 8];
+    scores[Dir::E.index()] = 1.0;
+    scores[Dir::SE.index()] = 0.9;
+    let decide = |legs: Option<&avoid::Legs>, scores: &[f32; 8]| {
+        let at = avoid::Surroundings {
+            grid: &grid,
+            rule: CornerRule::Cut,
+            agent: here,
+            visits: &visits,
+            legs,
+        };
+        avoid::decide(&at, scores, true)
+    };
+    // East was stood on on another leg: no loop, the best move stands.
+    assert_eq!(decide(Some(&legs), &scores), (Some(Dir::E), false));
+    // Counting every visit, it is one, and loop escape turns to SE.
+    assert_eq!(decide(None, &scores), (Some(Dir::SE), false));
+    // West, stood on this leg, is one.
+    let mut west_first = [0.0f32; 8];
+    west_first[Dir::W.index()] = 1.0;
+    west_first[Dir::SW.index()] = 0.9;
+    assert_eq!(decide(Some(&legs), &west_first), (Some(Dir::SW), false));
+    // A new episode forgets every leg.
+    legs.clear();
+    assert!(!legs.on_leg(grid.index(west)));
+}
+
+/// In the pure mode the target is the goal all episode: one leg, every visit counts.
+#[test]
+fn an_episode_in_the_pure_mode_is_one_leg() {
+    let mut legs = avoid::Legs::new(4);
+    let goal = Cell::new(1, 1);
+    for i in 0..4 {
+        legs.stand(i, goal);
+    }
+    assert!((0..4).all(|i| legs.on_leg(i)));
 }
 
 /// The step report names the moves the map and the corner rule refused where the robot

@@ -26,6 +26,19 @@ impl Navigator {
         self.status = self.current_status();
     }
 
+    /// In unknown terrain, which cells the robot has seen (row-major).
+    pub fn seen(&self) -> Option<&[bool]> {
+        self.unknown.as_ref().map(|u| u.seen.as_slice())
+    }
+
+    /// Unknown terrain: where the rays of a laser scan from the robot's cell and heading end
+    /// ([`crate::sensor::Laser::fan`]), what the next step's scan will reveal up to; `None`
+    /// when the terrain is known.
+    pub fn laser_fan(&self) -> Option<Vec<glam::DVec2>> {
+        let u = self.unknown.as_ref()?;
+        Some(u.laser.fan(&u.truth, self.agent, self.heading.degrees()))
+    }
+
     /// Unknown terrain: the laser scan the next step begins with, taken now, so that what it
     /// reveals is on the known map before the step (training labels what the step will see).
     /// The step's own scan then reveals nothing more: the robot has not moved or turned.
