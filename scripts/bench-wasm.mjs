@@ -30,11 +30,12 @@ if (routeOnly) {
   // route's upkeep before it timed apart (updateRoute, which the step would do first), over
   // 300 steps of the file's longest task; then one route laid again after an edit that cuts it
   // (a wall on the next waypoint), 10 times.
+  // Every map is measured twice and the second pass printed: V8 runs a wasm function first
+  // as baseline code and compiles it optimised once it is hot, so a first pass times that.
   const dir = new URL('../www/maps/', import.meta.url);
   const names = ['8room_000.map', 'AR0011SR.map', 'maze512-32-0.map', 'random512-10-0.map'];
-  console.log('wasm in node', process.version, ': route + GOSELO on 512² maps, ms');
-  console.log('              map  decision (median)  upkeep (mean of 300)  first route  re-route after an edit (median, max)');
-  for (const name of names) {
+  const max = (xs) => Math.max(...xs);
+  const measure = async (name) => {
     const nav = Navigator.fromMovingAi(await readFile(new URL(name, dir), 'utf8'));
     const tasks = Navigator.parseScenarios(await readFile(new URL(`${name}.scen`, dir), 'utf8'));
     const task = tasks.reduce((a, b) => (b.optimal > a.optimal ? b : a));
@@ -56,11 +57,14 @@ if (routeOnly) {
       nav.setCell(w[0].x, w[0].y, true);
       reroute.push(time(() => nav.updateRoute()));
     }
-    const mean = upkeep.reduce((a, b) => a + b, 0) / upkeep.length;
-    const max = (xs) => Math.max(...xs);
-    console.log(`${name.padStart(17)}  ${median(decision).toFixed(3).padStart(17)}  ${mean.toFixed(3).padStart(20)}  ${upkeep[0].toFixed(2).padStart(11)}  ${median(reroute).toFixed(2).padStart(30)}, ${max(reroute).toFixed(2)}`);
     nav.free();
-  }
+    const mean = upkeep.reduce((a, b) => a + b, 0) / upkeep.length;
+    return `${name.padStart(17)}  ${median(decision).toFixed(3).padStart(17)}  ${mean.toFixed(3).padStart(20)}  ${upkeep[0].toFixed(2).padStart(11)}  ${median(reroute).toFixed(2).padStart(30)}, ${max(reroute).toFixed(2)}`;
+  };
+  for (const name of names) await measure(name);
+  console.log('wasm in node', process.version, ': route + GOSELO on 512² maps, ms (the second pass)');
+  console.log('              map  decision (median)  upkeep (mean of 300)  first route  re-route after an edit (median, max)');
+  for (const name of names) console.log(await measure(name));
   process.exit(0);
 }
 

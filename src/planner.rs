@@ -8,10 +8,14 @@
 //! crate. The benchmark (`goselo bench --with-crate`) times both this Dijkstra and
 //! `pathfinding::dijkstra_all` on the same maps: the crate's hash-map version measured 7–18×
 //! slower on 32² to 1024² maps (and this one with a binary heap 2.0–2.7× slower), which is why
-//! the whole-grid field is hand-written.
+//! the whole-grid field is hand-written. After an edit a field is repaired where the edit
+//! changed it ([`CostField::repair`], in planner/repair.rs), not searched again.
 
 use crate::grid::{Cell, CornerRule, Dir, Grid};
 use std::f64::consts::SQRT_2;
+
+mod repair;
+pub use repair::{Repair, GIVE_UP_SHARE};
 
 /// Cost-to-go of every cell to one goal.
 #[derive(Clone, Debug)]
@@ -75,45 +79,12 @@ impl CostField {
                     return field;
                 }
                 let d = dist[i];
-                let (x, y) = (i % w, i / w);
-                let (west, east, north, south) = (x > 0, x + 1 < w, y > 0, y + 1 < h);
-                // `legal`: the move stays on the grid onto a free cell (and, diagonally,
-                // passes the corner rule).
-                let mut relax = |legal: bool, j: usize, cost: f64| {
-                    if legal {
-                        let nd = d + cost;
-                        if nd < dist[j] {
-                            dist[j] = nd;
-                            buckets[nd as usize % 3].push(j);
-                        }
+                for (legal, j, cost) in moves_from(blocked, w, h, cut, i) {
+                    let nd = d + cost;
+                    if legal && nd < dist[j] {
+                        dist[j] = nd;
+                        buckets[nd as usize % 3].push(j);
                     }
-                };
-                // A diagonal move needs its target free and, without corner cutting, both
-                // straight cells beside it (as `Grid::step`).
-                let (we, ea) = (i.wrapping_sub(1), i + 1);
-                let (no, so) = (i.wrapping_sub(w), i + w);
-                let open = |inside: bool, j: usize| inside && !blocked[j];
-                let (fw, fe, fn_, fs) = (
-                    open(west, we),
-                    open(east, ea),
-                    open(north, no),
-                    open(south, so),
-                );
-                relax(fw, we, 1.0);
-                relax(fe, ea, 1.0);
-                relax(fn_, no, 1.0);
-                relax(fs, so, 1.0);
-                let diag = |a: bool, b: bool, inside: bool, j: usize| {
-                    (inside && (cut || (a && b)) && !blocked[j], j)
-                };
-                let moves = [
-                    diag(fn_, fw, north && west, no.wrapping_sub(1)),
-                    diag(fn_, fe, north && east, no.wrapping_add(1)),
-                    diag(fs, fw, south && west, so.wrapping_sub(1)),
-                    diag(fs, fe, south && east, so.wrapping_add(1)),
-                ];
-                for (legal, j) in moves {
-                    relax(legal, j, SQRT_2);
                 }
             }
             // Nothing was pushed into this bucket meanwhile (costs rise by at least 1).
@@ -194,6 +165,46 @@ impl CostField {
         }
         Some(path)
     }
+}
+
+/// The legal moves from cell `i` of a row-major map `blocked` of width `w` and height `h`,
+/// diagonals cutting corners where `cut`, as `Grid::step` has them: each as whether it is
+/// legal, the target's index and the step's cost (the straight four first). Flat indices,
+/// no `Cell`s: the searches' inner loop.
+#[inline(always)]
+pub(crate) fn moves_from(
+    blocked: &[bool],
+    w: usize,
+    h: usize,
+    cut: bool,
+    i: usize,
+) -> [(bool, usize, f64); 8] {
+    let (x, y) = (i % w, i / w);
+    let (west, east, north, south) = (x > 0, x + 1 < w, y > 0, y + 1 < h);
+    let (we, ea) = (i.wrapping_sub(1), i + 1);
+    let (no, so) = (i.wrapping_sub(w), i + w);
+    let open = |inside: bool, j: usize| inside && !blocked[j];
+    let (fw, fe, fn_, fs) = (
+        open(west, we),
+        open(east, ea),
+        open(north, no),
+        open(south, so),
+    );
+    // A diagonal move needs its target free and, without corner cutting, both straight
+    // cells beside it.
+    let diag = |a: bool, b: bool, inside: bool, j: usize| {
+        (inside && (cut || (a && b)) && !blocked[j], j, SQRT_2)
+    };
+    [
+        (fw, we, 1.0),
+        (fe, ea, 1.0),
+        (fn_, no, 1.0),
+        (fs, so, 1.0),
+        diag(fn_, fw, north && west, no.wrapping_sub(1)),
+        diag(fn_, fe, north && east, no.wrapping_add(1)),
+        diag(fs, fw, south && west, so.wrapping_sub(1)),
+        diag(fs, fe, south && east, so.wrapping_add(1)),
+    ]
 }
 
 /// Length of a path of 8-neighbour moves (1 straight, sqrt(2) diagonal).

@@ -7,7 +7,8 @@
 //! bucket-queue Dijkstra, [`CostField`]), chosen over HPA* (`hierarchical_pathfinding`) and
 //! `pathfinding`'s A* by the figures of `goselo bench --routes` (ARCHITECTURE.md): the field
 //! gives the route from any cell, so a robot that strays is routed again without a search,
-//! and the field is made again only when the map changes under the route.
+//! and the field is brought up to date only when the map changes under the route: repaired
+//! where the change alters it ([`CostField::repair`]), made anew only when that reaches far.
 //!
 //! Re-routing happens only when needed: a new goal, corner rule or robot cell (a new episode,
 //! [`Route::forget`]), a map change that cuts the rest of the route (an edit, or in unknown
@@ -26,7 +27,7 @@
 //! ```
 
 use crate::grid::{Cell, CornerRule, Dir, Grid};
-use crate::planner::CostField;
+use crate::planner::{CostField, Repair};
 
 /// The waypoint spacing the page, the package and `goselo eval --route` use unless told
 /// otherwise, in cells along the route: the shortest at which the network, not the route,
@@ -63,18 +64,62 @@ pub struct Known<'a> {
     pub rule: CornerRule,
 }
 
-/// How often the route was made: cost fields computed (a search over the known map) and
-/// routes laid from one (a walk down the field).
+/// How often the route was made: cost fields computed (a search over the known map), fields
+/// repaired after a change of the map (only where it changed them) and routes laid from one (a
+/// walk down the field).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub struct RouteCounts {
     pub fields: u64,
+    pub repairs: u64,
     pub routes: u64,
 }
 
-/// The route's cost field and the map version it was computed on.
+/// The route's cost field, the map version it is up to date with, and that map (to find the
+/// cells a later change touched, which a repair needs).
 struct Field {
     map_version: u64,
     field: CostField,
+    map: Grid,
+}
+
+impl Field {
+    fn new(k: &Known) -> Field {
+        Field {
+            map_version: k.map_version,
+            field: CostField::new(k.grid, k.goal, k.rule),
+            map: k.grid.clone(),
+        }
+    }
+
+    /// Brings the field up to date with `k`'s map: repaired where the cells that changed
+    /// alter it ([`CostField::repair`]), made anew when that reaches too far. Whether it
+    /// was a repair.
+    fn refresh(&mut self, k: &Known) -> bool {
+        self.map_version = k.map_version;
+        if (self.map.width(), self.map.height()) != (k.grid.width(), k.grid.height()) {
+            *self = Field::new(k);
+            return false;
+        }
+        let changed = changed_cells(&self.map, k.grid);
+        for &c in &changed {
+            self.map.set_blocked(c, k.grid.is_blocked(c));
+        }
+        self.field.repair(k.grid, &changed) != Repair::Remade
+    }
+}
+
+/// The cells whose state differs between two maps of one size (rows compared whole first:
+/// an edit touches few of them).
+fn changed_cells(old: &Grid, new: &Grid) -> Vec<Cell> {
+    let w = old.width() as usize;
+    let mut out = Vec::new();
+    for (y, (a, b)) in old.cells().chunks(w).zip(new.cells().chunks(w)).enumerate() {
+        if a != b {
+            let row = a.iter().zip(b).enumerate().filter(|(_, (p, q))| p != q);
+            out.extend(row.map(|(x, _)| Cell::new(x as u32, y as u32)));
+        }
+    }
+    out
 }
 
 /// One laid route.
@@ -149,8 +194,8 @@ impl Route {
 
     /// Brings the route up to date with `k` and returns the cell the policy drives to now:
     /// the current waypoint, or the goal when no route can be laid (the goal is cut off on
-    /// the known map). Cheap when nothing changed: the field is computed again only when the
-    /// goal, the rule or a change of the map under the route asks for it.
+    /// the known map). Cheap when nothing changed: the field is made anew only for a new goal
+    /// or rule, and repaired when a change of the map under the route asks for it.
     pub fn update(&mut self, k: &Known) -> Cell {
         if k.agent == k.goal {
             self.plan = None;
@@ -168,8 +213,8 @@ impl Route {
             if p.checked != k.map_version {
                 let from = p.waypoints[..p.next].last().copied().unwrap_or(0);
                 if cut(k.grid, k.rule, &p.path[from..]) {
-                    // The field is stale where the map changed: make it again.
-                    self.field = None;
+                    // The field is stale where the map changed: bring it up to date.
+                    self.refresh_field(k);
                     self.plan = None;
                 } else {
                     p.checked = k.map_version;
@@ -178,10 +223,7 @@ impl Route {
         }
         for _ in 0..2 {
             if self.field.is_none() {
-                self.field = Some(Field {
-                    map_version: k.map_version,
-                    field: CostField::new(k.grid, k.goal, k.rule),
-                });
+                self.field = Some(Field::new(k));
                 self.counts.fields += 1;
             }
             let field = &self.field.as_ref().expect("just set").field;
@@ -220,9 +262,19 @@ impl Route {
             if fresh {
                 break;
             }
-            self.field = None;
+            self.refresh_field(k);
         }
         k.goal
+    }
+
+    /// Brings the kept field up to date with `k`'s map, counting how.
+    fn refresh_field(&mut self, k: &Known) {
+        let field = self.field.as_mut().expect("a field to bring up to date");
+        if field.refresh(k) {
+            self.counts.repairs += 1;
+        } else {
+            self.counts.fields += 1;
+        }
     }
 
     /// The route from the robot down `field`, its waypoints every `spacing` cells of route.

@@ -3,8 +3,9 @@
 //! project's cost field ([`CostField`], a bucket-queue Dijkstra from the goal over the whole
 //! map), `pathfinding`'s A* ([`goselo::planner::astar`]) and HPA* (`hierarchical_pathfinding`'s
 //! `PathCache`, its `tiles_changed` after an edit). For each: a first route from the robot to
-//! the goal, and a route again after one cell of that route is blocked; and the route's length
-//! against the optimum (HPA* is approximate).
+//! the goal, and a route again after one cell of that route is blocked (the cost field
+//! repaired, [`CostField::repair`]); and the route's length against the optimum (HPA* is
+//! approximate).
 //!
 //! HPA* runs with the crate's Moore neighbourhood, which lets diagonal moves cut corners and
 //! prices them as straight ones, so every planner here plans with corner cutting
@@ -99,15 +100,21 @@ pub fn run(sides: &[u32], reps: usize, now: &mut dyn FnMut() -> f64) -> Vec<Plan
                 length_ratio: length / optimal,
             };
 
-            // The cost field: the whole map searched from the goal, the route walked down it.
+            // The cost field: the whole map searched from the goal, the route walked down it;
+            // after the edit the field repaired where the edit changed it, as the route layer
+            // does, and the route walked again.
             let (mut first, mut again, mut length) = (Vec::new(), Vec::new(), 0.0);
             for _ in 0..reps {
-                let (path, ms) =
-                    timed(now, || CostField::new(&grid, goal, rule).path(&grid, start));
+                let ((mut field, path), ms) = timed(now, || {
+                    let field = CostField::new(&grid, goal, rule);
+                    let path = field.path(&grid, start);
+                    (field, path)
+                });
                 first.push(ms);
                 length = path.map_or(f64::NAN, |p| path_length(&p));
                 let (_, ms) = timed(now, || {
-                    CostField::new(&edited, goal, rule).path(&edited, start)
+                    field.repair(&edited, &[cut]);
+                    field.path(&edited, start)
                 });
                 again.push(ms);
             }

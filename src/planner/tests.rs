@@ -223,3 +223,86 @@ fn early_stop_is_exact_at_the_stop_cell() {
         part.distance(Cell::new(0, 0))
     );
 }
+
+/// The costs of `f` as bits, for comparing fields exactly.
+fn bits(f: &CostField) -> Vec<u64> {
+    f.dist.iter().map(|d| d.to_bits()).collect()
+}
+
+#[test]
+fn a_repaired_field_is_the_field_made_anew_bit_for_bit() {
+    use rand::{Rng, SeedableRng};
+    let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let (mut repaired, mut remade, mut raised) = (0, 0, 0);
+    for (w, h) in [(1, 9), (6, 5), (17, 13), (40, 40)] {
+        for rule in [CornerRule::Cut, CornerRule::NoCut] {
+            let mut g = Grid::new(w, h).unwrap();
+            for i in 0..g.len() {
+                g.set_blocked(g.cell(i), r.random_bool(0.25));
+            }
+            let goal = g.cell(r.random_range(0..g.len()));
+            g.set_blocked(goal, false);
+            let mut unlimited = CostField::new(&g, goal, rule);
+            let mut limited = unlimited.clone();
+            for round in 0..200 {
+                // One cell toggled, or a stroke of a few (blocked and freed mixed); now and
+                // then the goal itself.
+                let n = if round % 3 == 0 {
+                    r.random_range(2..6)
+                } else {
+                    1
+                };
+                let changed: Vec<Cell> =
+                    (0..n).map(|_| g.cell(r.random_range(0..g.len()))).collect();
+                for &c in &changed {
+                    let blocked = r.random_bool(0.5);
+                    g.set_blocked(c, blocked);
+                }
+                let fresh = CostField::new(&g, goal, rule);
+                let before = bits(&unlimited);
+                match unlimited.repair_within(&g, &changed, usize::MAX) {
+                    Repair::Cells(_) => repaired += 1,
+                    Repair::Remade => assert!(changed.contains(&goal)),
+                }
+                raised += (bits(&unlimited) != before) as u32;
+                assert_eq!(
+                    bits(&unlimited),
+                    bits(&fresh),
+                    "{w}x{h} {rule:?} {changed:?}"
+                );
+                if limited.repair(&g, &changed) == Repair::Remade {
+                    remade += 1;
+                }
+                assert_eq!(bits(&limited), bits(&fresh), "{w}x{h} {rule:?} {changed:?}");
+            }
+        }
+    }
+    // Both outcomes and real changes happened.
+    assert!(
+        repaired > 1000 && remade > 100 && raised > 500,
+        "{repaired} {remade} {raised}"
+    );
+}
+
+#[test]
+fn a_repair_reaching_too_many_cells_makes_the_field_anew() {
+    // A corridor two cells high, the goal at one end: a wall near the far end raises a few
+    // cells behind it; one near the goal raises almost all (past an eighth of the 400).
+    let mut g = Grid::new(200, 2).unwrap();
+    let goal = Cell::new(0, 0);
+    let mut field = CostField::new(&g, goal, CornerRule::NoCut);
+    g.set_blocked(Cell::new(190, 0), true);
+    let far = field.repair(&g, &[Cell::new(190, 0)]);
+    assert!(
+        matches!(far, Repair::Cells(n) if (1..=50).contains(&n)),
+        "{far:?}"
+    );
+    g.set_blocked(Cell::new(3, 0), true);
+    assert_eq!(field.repair(&g, &[Cell::new(3, 0)]), Repair::Remade);
+    assert_eq!(
+        bits(&field),
+        bits(&CostField::new(&g, goal, CornerRule::NoCut))
+    );
+    // A listed cell that did not change costs nothing.
+    assert_eq!(field.repair(&g, &[Cell::new(100, 1)]), Repair::Cells(0));
+}

@@ -72,6 +72,7 @@ fn the_next_waypoint_is_taken_within_a_cell_of_the_current_one() {
         r.counts(),
         RouteCounts {
             fields: 1,
+            repairs: 0,
             routes: 1
         }
     );
@@ -93,6 +94,7 @@ fn an_edit_that_cuts_the_route_routes_again_and_one_beside_it_does_not() {
         r.counts(),
         RouteCounts {
             fields: 1,
+            repairs: 0,
             routes: 1
         }
     );
@@ -112,9 +114,34 @@ fn an_edit_that_cuts_the_route_routes_again_and_one_beside_it_does_not() {
         r.counts(),
         RouteCounts {
             fields: 3,
+            repairs: 0,
             routes: 2
         }
     );
+}
+
+#[test]
+fn a_wall_on_the_route_in_open_ground_repairs_the_field_and_routes_round_it() {
+    let mut g = Grid::new(100, 100).unwrap();
+    let (a, goal) = (Cell::new(10, 50), Cell::new(90, 50));
+    let mut r = Route::new(8).unwrap();
+    at(&mut r, &g, a, goal);
+    let wall = r.waypoints()[1];
+    g.set_blocked(wall, true);
+    let t = r.update(&known(&g, 1, a, goal));
+    assert_eq!(
+        r.counts(),
+        RouteCounts {
+            fields: 1,
+            repairs: 1,
+            routes: 2
+        }
+    );
+    assert!(!r.plan.as_ref().unwrap().path.contains(&wall));
+    // The route a route layer new to the map lays.
+    let mut new = Route::new(8).unwrap();
+    assert_eq!(new.update(&known(&g, 1, a, goal)), t);
+    assert_eq!(new.waypoints(), r.waypoints());
 }
 
 #[test]
@@ -130,6 +157,7 @@ fn a_robot_that_strays_is_routed_again_from_where_it_stands_without_a_search() {
         r.counts(),
         RouteCounts {
             fields: 1,
+            repairs: 0,
             routes: 2
         }
     );
@@ -141,6 +169,7 @@ fn a_robot_that_strays_is_routed_again_from_where_it_stands_without_a_search() {
         r.counts(),
         RouteCounts {
             fields: 1,
+            repairs: 0,
             routes: 3
         }
     );
